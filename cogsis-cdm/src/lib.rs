@@ -1,0 +1,14 @@
+#![doc = include_str!("../README.md")]
+#![no_std]
+#![cfg_attr(docsrs, feature(doc_cfg))]
+
+#[cfg(feature = "alloc")]
+extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
+
+pub mod decision;
+
+pub use decision::{
+    DecisionError, DecisionMaker, Error, ErrorKind, ErrorType, MAX_NEEDS, NeedSet, check_urgencies,
+};
