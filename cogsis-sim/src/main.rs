@@ -1,0 +1,2 @@
+//! The `cogsis-sim` command line.
+fn main() {}
