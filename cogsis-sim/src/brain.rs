@@ -1,0 +1,89 @@
+//! The seam between the world and the robot's controller.
+//!
+//! Each control tick the world hands the controller a [`Senses`] (colour sensor, proximity
+//! ring, internal variables, zone contacts) and gets back an [`Act`]: one [`Motion`] plus what
+//! the controller was doing (its [`Behaviour`] and active needs, for the plots). Anything that
+//! implements [`Brain`] can run the robot.
+
+use cogsis_cdm::NeedSet;
+
+use crate::config::Channel;
+use crate::world::Motion;
+
+/// What the robot senses at the start of a control tick.
+#[derive(Debug, Clone, Copy)]
+pub struct Senses<'a> {
+    /// Light per channel (red, green, blue) at the robot.
+    pub rgb: [f64; 3],
+    /// Distances to the walls along [`crate::world::PROXIMITY_ANGLES_DEG`], saturated at the
+    /// sensor range.
+    pub proximity: [f64; 8],
+    /// Internal variables, in need order.
+    pub internals: &'a [f64],
+    /// Per need: whether the robot is in the need's zone now (the charging contact, the
+    /// heat sensor).
+    pub in_zone: &'a [bool],
+    /// Whether the internal variables were updated just before this tick.
+    pub new_period: bool,
+}
+
+/// What the controller was doing in a tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Behaviour {
+    /// Nothing to seek or flee: straight ahead.
+    Wander,
+    /// Climbing the gradient of a colour.
+    Seek(Channel),
+    /// Descending the gradient of a colour.
+    Flee(Channel),
+    /// Stopped while a need is being met.
+    Dwell,
+}
+
+impl Behaviour {
+    /// Short label for tables and legends.
+    pub fn label(self) -> String {
+        match self {
+            Behaviour::Wander => "wander".into(),
+            Behaviour::Seek(c) => format!("seek {}", c.name()),
+            Behaviour::Flee(c) => format!("flee {}", c.name()),
+            Behaviour::Dwell => "dwell".into(),
+        }
+    }
+}
+
+/// A controller's answer for one tick.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Act {
+    /// The motion to carry out.
+    pub motion: Motion,
+    /// What the controller was doing.
+    pub behaviour: Behaviour,
+    /// The needs its decision maker had active.
+    pub active: NeedSet,
+}
+
+/// An error from a controller, reported by the run that hit it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct BrainError(pub String);
+
+impl core::fmt::Display for BrainError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(f, "controller error: {}", self.0)
+    }
+}
+
+impl std::error::Error for BrainError {}
+
+/// A robot controller driven by the simulator, one call per control tick.
+pub trait Brain {
+    /// One control tick at simulated time `now` (seconds since the start).
+    ///
+    /// # Errors
+    /// Whatever the controller reports; the run stops with it.
+    fn tick(&mut self, senses: &Senses<'_>, now: f64) -> Result<Act, BrainError>;
+
+    /// The internal image's contents, one row per need, columns red, green, blue.
+    fn memory(&self) -> Vec<[bool; 3]>;
+}

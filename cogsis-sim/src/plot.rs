@@ -1,0 +1,516 @@
+//! SVG plots of an experiment (plotters' SVG backend; text laid out with the embedded DejaVu
+//! Sans, see `assets/LICENSE-DejaVu.txt`).
+//!
+//! - [`boxplot`]: survival per arm, as the paper's figures;
+//! - [`trace`]: the robot's path over the arena and its lamps, coloured by behaviour;
+//! - [`timeline`]: the internal variables (top) and the decisions (bottom) over time.
+
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+
+use crate::brain::Behaviour;
+use crate::config::{Channel, Config};
+use crate::experiment::{SimError, SimErrorKind};
+use crate::run::{RunResult, TracePoint};
+use crate::world::World;
+
+static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+static REGISTER: Once = Once::new();
+
+const FAMILY: &str = "sans-serif";
+
+fn register() {
+    REGISTER.call_once(|| {
+        // The embedded font is valid; a failure would only leave text unmeasured.
+        let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT);
+    });
+}
+
+fn err<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> SimError + '_ {
+    move |e| SimError::new(SimErrorKind::Io, format!("cannot draw {what}: {e}"))
+}
+
+const DARK_RED: RGBColor = RGBColor(200, 30, 30);
+const DARK_BLUE: RGBColor = RGBColor(30, 70, 200);
+const GREY: RGBColor = RGBColor(120, 120, 120);
+
+fn channel_colour(c: Channel) -> RGBColor {
+    match c {
+        Channel::Red => DARK_RED,
+        Channel::Green => RGBColor(30, 150, 50),
+        Channel::Blue => DARK_BLUE,
+    }
+}
+
+/// Box plots of survival minutes per arm with the replicates as dots.
+///
+/// # Errors
+/// Drawing errors (not expected for a string backend).
+pub fn boxplot(
+    title: &str,
+    subtitle: &str,
+    arms: &[(&str, &[f64])],
+    cap_minutes: f64,
+) -> Result<String, SimError> {
+    boxplot_inner(
+        title,
+        subtitle,
+        arms,
+        cap_minutes * 1.05,
+        "survival (simulated minutes)",
+        "decision maker",
+        &[cap_minutes],
+    )
+}
+
+/// Box plots of traversal seconds per target, with the paper's 45 s (upper quartile in the
+/// lab) and 54 s (the threshold's budget) as reference lines.
+///
+/// # Errors
+/// Drawing errors.
+pub fn boxplot_seconds(
+    title: &str,
+    subtitle: &str,
+    arms: &[(&str, &[f64])],
+    max_seconds: f64,
+) -> Result<String, SimError> {
+    boxplot_inner(
+        title,
+        subtitle,
+        arms,
+        max_seconds.max(60.0) * 1.05,
+        "time to reach the lamp (simulated seconds)",
+        "target",
+        &[45.0, 54.0],
+    )
+}
+
+fn boxplot_inner(
+    title: &str,
+    subtitle: &str,
+    arms: &[(&str, &[f64])],
+    ymax: f64,
+    y_desc: &str,
+    x_desc: &str,
+    lines: &[f64],
+) -> Result<String, SimError> {
+    register();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (520, 460)).into_drawing_area();
+        root.fill(&WHITE).map_err(err("boxplot"))?;
+        let (top, body) = root.split_vertically(44);
+        top.draw_text(title, &(FAMILY, 19).into_font().color(&BLACK), (14, 6))
+            .map_err(err("boxplot"))?;
+        top.draw_text(subtitle, &(FAMILY, 13).into_font().color(&GREY), (14, 27))
+            .map_err(err("boxplot"))?;
+        let names: Vec<&str> = arms.iter().map(|a| a.0).collect();
+        let ymax = if ymax.is_finite() { ymax.max(1.0) } else { 1.0 };
+        let mut chart = ChartBuilder::on(&body)
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(54)
+            .build_cartesian_2d(names.as_slice().into_segmented(), 0.0f32..ymax as f32)
+            .map_err(err("boxplot"))?;
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .y_desc(y_desc)
+            .x_desc(x_desc)
+            .label_style((FAMILY, 14))
+            .axis_desc_style((FAMILY, 14))
+            .draw()
+            .map_err(err("boxplot"))?;
+        for (i, (name, data)) in arms.iter().enumerate() {
+            if data.is_empty() {
+                continue;
+            }
+            let colour = if i == 0 { DARK_BLUE } else { DARK_RED };
+            let q = Quartiles::new(data);
+            chart
+                .draw_series(std::iter::once(
+                    Boxplot::new_vertical(SegmentValue::CenterOf(name), &q)
+                        .width(70)
+                        .whisker_width(0.5)
+                        .style(colour.stroke_width(2)),
+                ))
+                .map_err(err("boxplot"))?;
+            // The replicates as translucent dots on the box's axis.
+            chart
+                .draw_series(data.iter().map(|&v| {
+                    Circle::new(
+                        (SegmentValue::CenterOf(name), v as f32),
+                        3,
+                        colour.mix(0.35).filled(),
+                    )
+                }))
+                .map_err(err("boxplot"))?;
+        }
+        if let Some(first) = names.first() {
+            for &level in lines {
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        [
+                            (SegmentValue::Exact(first), level as f32),
+                            (SegmentValue::Last, level as f32),
+                        ],
+                        5,
+                        4,
+                        GREY.stroke_width(1),
+                    ))
+                    .map_err(err("boxplot"))?;
+            }
+        }
+        root.present().map_err(err("boxplot"))?;
+    }
+    Ok(svg)
+}
+
+/// The part of a trace to draw: five minutes from 5.5 min (the paper's excerpt), or the
+/// last five minutes of a shorter run.
+pub fn excerpt(trace: &[TracePoint]) -> (f64, f64) {
+    let end = trace.last().map_or(0.0, |p| p.t);
+    let start = (end - 300.0).clamp(0.0, 330.0);
+    (start, (start + 300.0).min(end))
+}
+
+fn behaviour_colour(b: Behaviour) -> RGBColor {
+    match b {
+        Behaviour::Seek(c) => channel_colour(c),
+        Behaviour::Flee(c) => match c {
+            Channel::Red => RGBColor(230, 140, 0),
+            Channel::Green => RGBColor(120, 200, 120),
+            Channel::Blue => RGBColor(120, 180, 255),
+        },
+        Behaviour::Wander => GREY,
+        Behaviour::Dwell => BLACK,
+    }
+}
+
+fn arena_panel(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    config: &Config,
+    label: &str,
+    run: &RunResult,
+) -> Result<(), SimError> {
+    let world = World::new(config);
+    let (w, h) = (config.arena.width, config.arena.height);
+    let (t0, t1) = excerpt(&run.trace);
+    let caption = format!(
+        "{label}: {:.1}–{:.1} min of a run that ended at {:.1} min",
+        t0 / 60.0,
+        t1 / 60.0,
+        run.seconds / 60.0
+    );
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FAMILY, 15))
+        .margin(8)
+        .x_label_area_size(28)
+        .y_label_area_size(36)
+        .build_cartesian_2d(0.0..w, 0.0..h)
+        .map_err(err("trace"))?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .label_style((FAMILY, 11))
+        .x_desc("x (cm)")
+        .y_desc("y (cm)")
+        .axis_desc_style((FAMILY, 12))
+        .draw()
+        .map_err(err("trace"))?;
+    // Lamp light as a tinted background, 4 cm cells.
+    let cell = 4.0;
+    let (nx, ny) = ((w / cell).ceil() as usize, (h / cell).ceil() as usize);
+    let mut cells = Vec::with_capacity(nx * ny);
+    for i in 0..nx {
+        for j in 0..ny {
+            let (x, y) = (i as f64 * cell, j as f64 * cell);
+            let rgb = world.light(x + cell / 2.0, y + cell / 2.0);
+            let f = |v: f64| (v / 160.0).clamp(0.0, 1.0);
+            let (r, g, b) = (f(rgb[0]), f(rgb[1]), f(rgb[2]));
+            let c = RGBColor(
+                (255.0 * (1.0 - 0.55 * (g + b))).clamp(0.0, 255.0) as u8,
+                (255.0 * (1.0 - 0.55 * (r + b))).clamp(0.0, 255.0) as u8,
+                (255.0 * (1.0 - 0.55 * (r + g))).clamp(0.0, 255.0) as u8,
+            );
+            cells.push(Rectangle::new(
+                [(x, y), ((x + cell).min(w), (y + cell).min(h))],
+                c.filled(),
+            ));
+        }
+    }
+    chart.draw_series(cells).map_err(err("trace"))?;
+    // Zone edges.
+    for need in &config.needs {
+        let mut pts = Vec::new();
+        for i in 0..=nx * 2 {
+            for j in 0..=ny * 2 {
+                let (x, y) = (i as f64 * cell / 2.0, j as f64 * cell / 2.0);
+                let inside = World::in_zone(need, &world.light(x, y));
+                let right = World::in_zone(need, &world.light(x + cell / 2.0, y));
+                let up = World::in_zone(need, &world.light(x, y + cell / 2.0));
+                if inside != right || inside != up {
+                    pts.push((x, y));
+                }
+            }
+        }
+        let colour = channel_colour(need.zone_channel);
+        chart
+            .draw_series(
+                pts.into_iter()
+                    .map(|p| Circle::new(p, 1, colour.mix(0.6).filled())),
+            )
+            .map_err(err("trace"))?;
+    }
+    // Path segments coloured by behaviour.
+    let pts: Vec<&TracePoint> = run
+        .trace
+        .iter()
+        .filter(|p| p.t >= t0 && p.t <= t1)
+        .collect();
+    for pair in pts.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        let colour = behaviour_colour(a.behaviour);
+        let style = if a.behaviour == Behaviour::Wander {
+            colour.stroke_width(1)
+        } else {
+            colour.stroke_width(2)
+        };
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(a.x, a.y), (b.x, b.y)],
+                style,
+            )))
+            .map_err(err("trace"))?;
+    }
+    // Dwell points, start and end.
+    chart
+        .draw_series(
+            pts.iter()
+                .filter(|p| p.behaviour == Behaviour::Dwell)
+                .map(|p| Circle::new((p.x, p.y), 4, BLACK.stroke_width(1))),
+        )
+        .map_err(err("trace"))?;
+    if let (Some(s), Some(e)) = (pts.first(), pts.last()) {
+        chart
+            .draw_series([
+                Circle::new((s.x, s.y), 6, RGBColor(20, 170, 60).filled()),
+                Circle::new((e.x, e.y), 6, WHITE.filled()),
+            ])
+            .map_err(err("trace"))?;
+        chart
+            .draw_series(std::iter::once(Circle::new(
+                (e.x, e.y),
+                6,
+                BLACK.stroke_width(1),
+            )))
+            .map_err(err("trace"))?;
+    }
+    for lamp in &config.lamps {
+        chart
+            .draw_series(std::iter::once(TriangleMarker::new(
+                (lamp.position[0], lamp.position[1]),
+                8,
+                channel_colour(lamp.channel).filled(),
+            )))
+            .map_err(err("trace"))?;
+    }
+    Ok(())
+}
+
+fn legend(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    items: &[(String, RGBColor)],
+) -> Result<(), SimError> {
+    let mut x = 12;
+    for (label, colour) in items {
+        area.draw(&Rectangle::new([(x, 8), (x + 22, 12)], colour.filled()))
+            .map_err(err("legend"))?;
+        area.draw_text(label, &(FAMILY, 12).into_font().color(&BLACK), (x + 27, 3))
+            .map_err(err("legend"))?;
+        x += 36 + 7 * label.len() as i32;
+    }
+    Ok(())
+}
+
+/// The robot's path over the arena, one panel per recorded run, coloured by behaviour.
+///
+/// # Errors
+/// Drawing errors.
+pub fn trace(
+    title: &str,
+    config: &Config,
+    runs: &[(String, &RunResult)],
+) -> Result<String, SimError> {
+    register();
+    let panel_h = 330;
+    let height = 40 + 24 + panel_h * runs.len().max(1) as u32;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (760, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err("trace"))?;
+        let (top, rest) = root.split_vertically(40);
+        top.draw_text(title, &(FAMILY, 18).into_font().color(&BLACK), (12, 10))
+            .map_err(err("trace"))?;
+        let (leg, body) = rest.split_vertically(24);
+        legend(
+            &leg,
+            &[
+                ("seek red".into(), DARK_RED),
+                ("seek blue".into(), DARK_BLUE),
+                ("flee red".into(), RGBColor(230, 140, 0)),
+                ("wander".into(), GREY),
+                ("dwell (circles)".into(), BLACK),
+                ("start".into(), RGBColor(20, 170, 60)),
+            ],
+        )?;
+        let panels = body.split_evenly((runs.len().max(1), 1));
+        for (area, (label, run)) in panels.iter().zip(runs) {
+            arena_panel(area, config, label, run)?;
+        }
+        root.present().map_err(err("trace"))?;
+    }
+    Ok(svg)
+}
+
+/// Internal variables (top) and active needs (bottom) over time, one pair of panels per run.
+///
+/// # Errors
+/// Drawing errors.
+pub fn timeline(
+    title: &str,
+    config: &Config,
+    runs: &[(String, &RunResult)],
+) -> Result<String, SimError> {
+    register();
+    let block = 300;
+    let height = 40 + 24 + block * runs.len().max(1) as u32;
+    let mut svg = String::new();
+    let colours: Vec<RGBColor> = config
+        .needs
+        .iter()
+        .map(|n| channel_colour(n.zone_channel))
+        .collect();
+    // In the conflict setup both needs live under red: draw temperature red, charge blue.
+    let colours: Vec<RGBColor> = colours
+        .iter()
+        .enumerate()
+        .map(
+            |(i, &c)| match config.needs.get(i).map(|n| n.name.as_str()) {
+                Some("temperature") => DARK_RED,
+                Some("charge") => DARK_BLUE,
+                _ => c,
+            },
+        )
+        .collect();
+    {
+        let root = SVGBackend::with_string(&mut svg, (760, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(err("timeline"))?;
+        let (top, rest) = root.split_vertically(40);
+        top.draw_text(title, &(FAMILY, 18).into_font().color(&BLACK), (12, 10))
+            .map_err(err("timeline"))?;
+        let (leg, body) = rest.split_vertically(24);
+        let items: Vec<(String, RGBColor)> = config
+            .needs
+            .iter()
+            .zip(&colours)
+            .map(|(n, &c)| (n.name.clone(), c))
+            .collect();
+        legend(&leg, &items)?;
+        let blocks = body.split_evenly((runs.len().max(1), 1));
+        for (area, (label, run)) in blocks.iter().zip(runs) {
+            let (upper, lower) = area.split_vertically(block * 2 / 3);
+            let t_end = (run.seconds / 60.0).max(0.1);
+            let vmax = config
+                .needs
+                .iter()
+                .map(|n| n.fail.map_or(n.max, |f| f.value.max(n.start)))
+                .fold(1.0f64, f64::max)
+                * 1.05;
+            let mut chart = ChartBuilder::on(&upper)
+                .caption(
+                    format!("{label}: internal sensors (run ended at {t_end:.1} min)"),
+                    (FAMILY, 14),
+                )
+                .margin(8)
+                .x_label_area_size(20)
+                .y_label_area_size(44)
+                .build_cartesian_2d(0.0..t_end, 0.0..vmax)
+                .map_err(err("timeline"))?;
+            chart
+                .configure_mesh()
+                .label_style((FAMILY, 11))
+                .y_desc("value")
+                .axis_desc_style((FAMILY, 12))
+                .draw()
+                .map_err(err("timeline"))?;
+            for (i, &c) in colours.iter().enumerate() {
+                chart
+                    .draw_series(LineSeries::new(
+                        run.timeline
+                            .iter()
+                            .filter_map(|p| p.values.get(i).map(|&v| (p.t / 60.0, v))),
+                        c.stroke_width(2),
+                    ))
+                    .map_err(err("timeline"))?;
+                // Fail point and control threshold, dashed.
+                let need = config.needs.get(i);
+                for (level, alpha) in [
+                    (need.and_then(|n| n.fail.map(|f| f.value)), 0.9),
+                    (need.and_then(|n| n.control_threshold), 0.4),
+                ] {
+                    if let Some(level) = level {
+                        chart
+                            .draw_series(DashedLineSeries::new(
+                                [(0.0, level), (t_end, level)],
+                                4,
+                                4,
+                                c.mix(alpha).stroke_width(1),
+                            ))
+                            .map_err(err("timeline"))?;
+                    }
+                }
+            }
+            let n = config.needs.len();
+            let mut chart = ChartBuilder::on(&lower)
+                .margin(8)
+                .x_label_area_size(30)
+                .y_label_area_size(44)
+                .build_cartesian_2d(0.0..t_end, 0.0..n as f64)
+                .map_err(err("timeline"))?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .label_style((FAMILY, 11))
+                .x_desc("time (simulated minutes)")
+                .y_desc("active")
+                .y_labels(n + 1)
+                .y_label_formatter(&|_| String::new())
+                .axis_desc_style((FAMILY, 12))
+                .draw()
+                .map_err(err("timeline"))?;
+            for (i, &c) in colours.iter().enumerate() {
+                let tick = config.timing.tick() / 60.0;
+                // Merge consecutive active ticks into bands.
+                let mut bands: Vec<(f64, f64)> = Vec::new();
+                for p in run.trace.iter().filter(|p| p.active & (1 << i) != 0) {
+                    let t = p.t / 60.0;
+                    match bands.last_mut() {
+                        Some(b) if t - b.1 < tick * 1.5 => b.1 = t + tick,
+                        _ => bands.push((t, t + tick)),
+                    }
+                }
+                chart
+                    .draw_series(bands.into_iter().map(|(a, b)| {
+                        Rectangle::new([(a, i as f64 + 0.1), (b, i as f64 + 0.9)], c.filled())
+                    }))
+                    .map_err(err("timeline"))?;
+            }
+        }
+        root.present().map_err(err("timeline"))?;
+    }
+    Ok(svg)
+}

@@ -1,0 +1,200 @@
+//! One simulated run: a robot, a controller and the world, stepped on the time base of
+//! DESIGN.md §4.5 until a failure, the cap, or an optional goal.
+
+use rand_core::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+use crate::brain::{Behaviour, Brain, BrainError, Senses};
+use crate::config::Config;
+use crate::world::{Cause, Internals, Pose, World};
+
+/// One recorded control tick.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TracePoint {
+    /// Simulated time, seconds.
+    pub t: f64,
+    /// Position x, cm.
+    pub x: f64,
+    /// Position y, cm.
+    pub y: f64,
+    /// What the controller was doing.
+    pub behaviour: Behaviour,
+    /// Bit mask of the active needs.
+    pub active: u32,
+}
+
+/// One recorded sensor period.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TimelinePoint {
+    /// Simulated time, seconds.
+    pub t: f64,
+    /// Internal variables after the update, in need order.
+    pub values: Vec<f64>,
+    /// Bit mask of the needs active in the tick that followed.
+    pub active: u32,
+}
+
+/// What to run for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RunSpec {
+    /// Record the per-tick trace and per-period timeline.
+    pub record: bool,
+    /// Stop as soon as the robot is in this need's zone (traversal); failures are then
+    /// ignored.
+    pub goal_zone: Option<usize>,
+    /// Track when the controller's internal image first equals the configured memory.
+    pub learning: bool,
+}
+
+/// The outcome of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    /// Simulated seconds until the run ended (failure, cap or goal).
+    pub seconds: f64,
+    /// Why it ended (`Survived` also for a reached goal or a missed goal at the cap).
+    pub cause: Cause,
+    /// Whether the goal zone was reached (always `false` without a goal).
+    pub reached: bool,
+    /// First time (s) the internal image equalled the configured memory, with learning on.
+    pub learned_at: Option<f64>,
+    /// The internal image at the end.
+    pub memory: Vec<[bool; 3]>,
+    /// Per-tick trace (empty unless recorded).
+    pub trace: Vec<TracePoint>,
+    /// Per-period timeline (empty unless recorded).
+    pub timeline: Vec<TimelinePoint>,
+}
+
+/// A uniform number in [0, 1) from the top 53 bits.
+pub fn unit(rng: &mut Pcg64) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// The SplitMix64 finaliser: decorrelates nearby seeds.
+pub fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The start pose of `seed`: uniform in the centre box of the configuration, random heading.
+pub fn start_pose(config: &Config, seed: u64) -> Pose {
+    let mut rng = Pcg64::seed_from_u64(mix(seed));
+    let cx = config.arena.width / 2.0;
+    let cy = config.arena.height / 2.0;
+    let x = cx + (2.0 * unit(&mut rng) - 1.0) * config.robot.start_half_width;
+    let y = cy + (2.0 * unit(&mut rng) - 1.0) * config.robot.start_half_height;
+    let heading = crate::world::wrap_angle((2.0 * unit(&mut rng) - 1.0) * core::f64::consts::PI);
+    Pose { x, y, heading }
+}
+
+/// Runs `brain` in the world of `config` from `pose`.
+///
+/// Per control tick k (time k · tick): on every `ticks_per_sensor_period`-th tick (k > 0) the
+/// internal variables are updated from the light at the robot, and a failure ends the run at
+/// that time; then the controller gets its senses and its motion is applied. Without failure
+/// the run ends at the cap.
+///
+/// # Errors
+/// A controller error ends the run with it.
+pub fn run<B: Brain>(
+    config: &Config,
+    world: &World,
+    brain: &mut B,
+    mut pose: Pose,
+    spec: RunSpec,
+) -> Result<RunResult, BrainError> {
+    let tick = config.timing.tick();
+    let period = u64::from(config.timing.ticks_per_sensor_period.max(1));
+    let cap_ticks = config.timing.cap_ticks();
+    let mut internals = Internals::new(&config.needs);
+    let mut in_zone = vec![false; config.needs.len()];
+    let mut trace = Vec::new();
+    let mut timeline = Vec::new();
+    let mut learned_at = None;
+    let result = |seconds, cause, reached, learned_at, brain: &B, trace, timeline| RunResult {
+        seconds,
+        cause,
+        reached,
+        learned_at,
+        memory: brain.memory(),
+        trace,
+        timeline,
+    };
+    for k in 0..=cap_ticks {
+        let t = k as f64 * tick;
+        let rgb = world.light(pose.x, pose.y);
+        let new_period = k > 0 && k % period == 0;
+        if new_period {
+            let failed = internals.update(&config.needs, &rgb);
+            if let (Some(need), None) = (failed, spec.goal_zone) {
+                return Ok(result(
+                    t,
+                    Cause::Failed(need),
+                    false,
+                    learned_at,
+                    brain,
+                    trace,
+                    timeline,
+                ));
+            }
+        }
+        for (z, n) in in_zone.iter_mut().zip(&config.needs) {
+            *z = World::in_zone(n, &rgb);
+        }
+        if let Some(g) = spec.goal_zone
+            && in_zone.get(g).copied().unwrap_or(false)
+        {
+            return Ok(result(
+                t,
+                Cause::Survived,
+                true,
+                learned_at,
+                brain,
+                trace,
+                timeline,
+            ));
+        }
+        if k == cap_ticks {
+            break;
+        }
+        let senses = Senses {
+            rgb,
+            proximity: world.proximity(&pose),
+            internals: internals.values(),
+            in_zone: &in_zone,
+            new_period,
+        };
+        let act = brain.tick(&senses, t)?;
+        if spec.learning && new_period && learned_at.is_none() && brain.memory() == config.memory {
+            learned_at = Some(t);
+        }
+        if spec.record {
+            trace.push(TracePoint {
+                t,
+                x: pose.x,
+                y: pose.y,
+                behaviour: act.behaviour,
+                active: act.active.bits(),
+            });
+            if new_period || k == 0 {
+                timeline.push(TimelinePoint {
+                    t,
+                    values: internals.values().to_vec(),
+                    active: act.active.bits(),
+                });
+            }
+        }
+        world.apply(&mut pose, act.motion);
+    }
+    Ok(result(
+        config.timing.cap,
+        Cause::Survived,
+        false,
+        learned_at,
+        brain,
+        trace,
+        timeline,
+    ))
+}

@@ -1,0 +1,297 @@
+//! The world: arena walls, lamp light, zones, the robot's body and its internal variables.
+//!
+//! The robot is a zero-mass point with a heading. It moves by [`Motion`] commands (turn, then
+//! move straight); a move that would leave the arena stops at the wall. It senses the summed
+//! lamp light per colour channel at its position, and the distance to the walls along eight
+//! directions (a ring of proximity sensors, saturating at the configured range).
+
+use crate::config::{Config, Need};
+
+/// Directions of the proximity sensors relative to the heading: 0°, ±45°, ±90°, ±135°, 180°
+/// (index 0 ahead, then counter-clockwise).
+pub const PROXIMITY_ANGLES_DEG: [f64; 8] = [0.0, 45.0, 90.0, 135.0, 180.0, -135.0, -90.0, -45.0];
+
+/// A motion command: turn by `turn` radians (counter-clockwise positive), then move `forward`
+/// cm along the new heading (negative moves backwards).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Motion {
+    /// Turn, radians, applied first.
+    pub turn: f64,
+    /// Straight move after the turn, cm.
+    pub forward: f64,
+}
+
+/// The robot's pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    /// Position x, cm.
+    pub x: f64,
+    /// Position y, cm.
+    pub y: f64,
+    /// Heading, radians, counter-clockwise from +x, kept in (−π, π].
+    pub heading: f64,
+}
+
+/// Wraps an angle into (−π, π].
+pub fn wrap_angle(a: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    if !a.is_finite() {
+        return 0.0;
+    }
+    let mut r = a % TAU;
+    if r <= -PI {
+        r += TAU;
+    } else if r > PI {
+        r -= TAU;
+    }
+    r
+}
+
+/// The static world of one configuration, with precomputed lamp constants.
+#[derive(Debug, Clone)]
+pub struct World {
+    width: f64,
+    height: f64,
+    /// (x, y, channel index, peak, 1 / (2 σ²)) per lamp.
+    lamps: Vec<(f64, f64, usize, f64, f64)>,
+    proximity_range: f64,
+    /// (cos, sin) of the proximity directions.
+    ring: [(f64, f64); 8],
+}
+
+impl World {
+    /// The world of a (validated) configuration.
+    pub fn new(config: &Config) -> Self {
+        let lamps = config
+            .lamps
+            .iter()
+            .map(|l| {
+                (
+                    l.position[0],
+                    l.position[1],
+                    l.channel.index(),
+                    l.peak,
+                    1.0 / (2.0 * l.spread * l.spread),
+                )
+            })
+            .collect();
+        let mut ring = [(1.0, 0.0); 8];
+        for (r, a) in ring.iter_mut().zip(PROXIMITY_ANGLES_DEG) {
+            let (s, c) = a.to_radians().sin_cos();
+            *r = (c, s);
+        }
+        World {
+            width: config.arena.width,
+            height: config.arena.height,
+            lamps,
+            proximity_range: config.robot.proximity_range,
+            ring,
+        }
+    }
+
+    /// Arena width, cm.
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// Arena height, cm.
+    pub fn height(&self) -> f64 {
+        self.height
+    }
+
+    /// The light per channel (red, green, blue) at (x, y).
+    pub fn light(&self, x: f64, y: f64) -> [f64; 3] {
+        let mut rgb = [0.0; 3];
+        for &(lx, ly, ch, peak, k) in &self.lamps {
+            let d2 = (x - lx) * (x - lx) + (y - ly) * (y - ly);
+            if let Some(v) = rgb.get_mut(ch) {
+                *v += peak * (-d2 * k).exp();
+            }
+        }
+        rgb
+    }
+
+    /// Whether light `rgb` puts the robot in `need`'s zone.
+    pub fn in_zone(need: &Need, rgb: &[f64; 3]) -> bool {
+        rgb.get(need.zone_channel.index())
+            .is_some_and(|&v| v > need.zone_threshold)
+    }
+
+    /// Distance from (x, y) along unit direction (dx, dy) to the nearest wall.
+    fn ray(&self, x: f64, y: f64, dx: f64, dy: f64) -> f64 {
+        let mut t = f64::INFINITY;
+        if dx > 1e-12 {
+            t = t.min((self.width - x) / dx);
+        } else if dx < -1e-12 {
+            t = t.min(-x / dx);
+        }
+        if dy > 1e-12 {
+            t = t.min((self.height - y) / dy);
+        } else if dy < -1e-12 {
+            t = t.min(-y / dy);
+        }
+        t.max(0.0)
+    }
+
+    /// The proximity ring at `pose`: distance to the walls along [`PROXIMITY_ANGLES_DEG`],
+    /// saturated at the configured range.
+    pub fn proximity(&self, pose: &Pose) -> [f64; 8] {
+        let (s, c) = pose.heading.sin_cos();
+        let mut out = [0.0; 8];
+        for (o, &(rc, rs)) in out.iter_mut().zip(&self.ring) {
+            // Rotate the sensor direction by the heading.
+            let dx = c * rc - s * rs;
+            let dy = s * rc + c * rs;
+            *o = self.ray(pose.x, pose.y, dx, dy).min(self.proximity_range);
+        }
+        out
+    }
+
+    /// Applies `m` to `pose`: turn, then move straight, stopping at a wall.
+    pub fn apply(&self, pose: &mut Pose, m: Motion) {
+        let turn = if m.turn.is_finite() { m.turn } else { 0.0 };
+        let forward = if m.forward.is_finite() {
+            m.forward
+        } else {
+            0.0
+        };
+        pose.heading = wrap_angle(pose.heading + turn);
+        let (s, c) = pose.heading.sin_cos();
+        let (dx, dy) = if forward >= 0.0 { (c, s) } else { (-c, -s) };
+        let free = self.ray(pose.x, pose.y, dx, dy);
+        let d = forward.abs().min(free);
+        pose.x = (pose.x + dx * d).clamp(0.0, self.width);
+        pose.y = (pose.y + dy * d).clamp(0.0, self.height);
+    }
+}
+
+/// Why a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Cause {
+    /// Still alive at the cap.
+    Survived,
+    /// The need with this index crossed its fail point.
+    Failed(usize),
+}
+
+/// The internal (homeostatic) variables of the robot, one per need, updated once per sensor
+/// period (DESIGN.md §4.4): `v ← clamp(v − fall + rise·[in zone], min, max)`, then the fail
+/// point is checked.
+#[derive(Debug, Clone)]
+pub struct Internals {
+    values: Vec<f64>,
+}
+
+impl Internals {
+    /// Every variable at its start value.
+    pub fn new(needs: &[Need]) -> Self {
+        Internals {
+            values: needs.iter().map(|n| n.start).collect(),
+        }
+    }
+
+    /// Current values, in need order.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// One sensor period with the robot seeing `rgb`; returns the first failed need.
+    pub fn update(&mut self, needs: &[Need], rgb: &[f64; 3]) -> Option<usize> {
+        let mut failed = None;
+        for (i, (v, n)) in self.values.iter_mut().zip(needs).enumerate() {
+            let gain = if World::in_zone(n, rgb) { n.rise } else { 0.0 };
+            *v = (*v - n.fall + gain).clamp(n.min, n.max);
+            if failed.is_none()
+                && let Some(f) = n.fail
+            {
+                let dead = if f.at_or_above {
+                    *v >= f.value
+                } else {
+                    *v < f.value
+                };
+                if dead {
+                    failed = Some(i);
+                }
+            }
+        }
+        failed
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lamp_light_matches_reference_formula() {
+        let c = Config::homeostasis();
+        let w = World::new(&c);
+        let at_red = w.light(0.0, 98.0);
+        assert!((at_red[0] - 159.6).abs() < 1e-9);
+        assert!(at_red[2] < 0.01); // the blue lamp is 227 cm away
+        // I(d) = 159.6 exp(-d^2/5000) at d = 50.
+        let r = w.light(30.0, 58.0); // d^2 = 900 + 1600 = 2500
+        assert!((r[0] - 159.6 * (-0.5f64).exp()).abs() < 1e-9);
+        // Charging zone radius: blue > 30 where d < sqrt(5000 ln(159.6/30)) ≈ 91.4 cm.
+        assert!(World::in_zone(&c.needs[1], &w.light(224.0 - 91.0, 58.0)));
+        assert!(!World::in_zone(&c.needs[1], &w.light(224.0 - 92.0, 58.0)));
+    }
+
+    #[test]
+    fn walls_stop_motion_and_proximity_sees_them() {
+        let w = World::new(&Config::conflict());
+        let mut p = Pose {
+            x: 5.0,
+            y: 50.0,
+            heading: core::f64::consts::PI,
+        };
+        let prox = w.proximity(&p);
+        assert!((prox[0] - 5.0).abs() < 1e-9); // wall ahead at 5 cm
+        assert!((prox[4] - 30.0).abs() < 1e-9); // behind: saturated
+        w.apply(
+            &mut p,
+            Motion {
+                turn: 0.0,
+                forward: 20.0,
+            },
+        );
+        assert!(p.x.abs() < 1e-9 && (p.y - 50.0).abs() < 1e-9);
+        w.apply(
+            &mut p,
+            Motion {
+                turn: f64::NAN,
+                forward: -3.0,
+            },
+        );
+        assert!((p.x - 3.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn internals_follow_table_and_fail() {
+        let c = Config::conflict();
+        let mut s = Internals::new(&c.needs);
+        let dark = [0.0; 3];
+        for _ in 0..48 {
+            assert_eq!(s.update(&c.needs, &dark), None);
+        }
+        assert!((s.values()[1] - 0.2).abs() < 1e-9);
+        assert_eq!(s.values()[0], 10.0); // clamped at the lower limit
+        assert_eq!(s.update(&c.needs, &dark), None); // 0.1 is not < 0.1
+        assert_eq!(s.update(&c.needs, &dark), Some(1));
+        // Under the lamp: charge +0.3 - 0.1, temperature +1.3 - 0.8.
+        let mut s = Internals::new(&c.needs);
+        let lit = [159.6, 0.0, 0.0];
+        s.update(&c.needs, &lit);
+        assert!((s.values()[1] - 5.2).abs() < 1e-9);
+        assert!((s.values()[0] - 10.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn wrap() {
+        use core::f64::consts::PI;
+        assert!((wrap_angle(3.0 * PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
+        assert_eq!(wrap_angle(f64::INFINITY), 0.0);
+    }
+}
