@@ -16,7 +16,7 @@ use cogsis_sim::{output, report};
 /// Simulate CogSis (Stovold, O'Keefe & Timmis 2022): a robot balancing charge and
 /// temperature with a flocking decision maker (CDM) or with fixed thresholds.
 #[derive(Debug, Parser)]
-#[command(name = "cogsis-sim", version, about, long_about = None)]
+#[command(name = "cogsis-sim", version)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -103,18 +103,34 @@ fn main() -> ExitCode {
         Ok(c) => c,
         Err(e) => {
             use clap::error::ErrorKind;
+            use clap::error::{ContextKind, ContextValue};
             return match e.kind() {
-                ErrorKind::DisplayHelp
-                | ErrorKind::DisplayVersion
-                | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
                     let _ = e.print();
-                    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
-                        ExitCode::from(2)
-                    } else {
-                        ExitCode::SUCCESS
-                    }
+                    ExitCode::SUCCESS
                 }
-                _ => fail(e.render().to_string()),
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+                    fail("a command is required: experiment or preset (see cogsis-sim --help)")
+                }
+                _ => {
+                    // clap's message up to its first blank line, folded into one line.
+                    let rendered = e.render().to_string();
+                    let mut line = rendered
+                        .lines()
+                        .take_while(|l| !l.trim().is_empty())
+                        .map(str::trim)
+                        .collect::<Vec<_>>()
+                        .join(" ");
+                    if line.is_empty() {
+                        line = "invalid arguments".into();
+                    }
+                    if let Some(ContextValue::Strings(valid)) = e.get(ContextKind::ValidValue)
+                        && !line.contains("possible values")
+                    {
+                        line = format!("{line} (expected one of: {})", valid.join(", "));
+                    }
+                    fail(format!("{line}; see --help"))
+                }
             };
         }
     };
