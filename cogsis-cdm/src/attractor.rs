@@ -1,0 +1,219 @@
+//! Attractors and the attraction (context) field.
+//!
+//! The field at a point p is `Σ_j m_j · gain · exp(−|p − μ_j|² / 2σ_j²) / (σ_j √(2π))`, with
+//! `m_j` the attractor's strength (the need's urgency), `gain` = 20 in the reference model and
+//! `|p − μ_j|` the torus distance. The context force is the field's slope as the plain
+//! difference `f(x + 1, y) − f(x − 1, y)` (and along y; not halved) times the context
+//! multiplier, sampled as chosen by [`ContextSampling`].
+
+use crate::scalar::{Real, Vec2};
+use crate::world::World;
+
+/// The largest number of attractors a flock holds: one per need plus the neutral one.
+pub const MAX_ATTRACTORS: usize = crate::decision::MAX_NEEDS + 1;
+
+/// One attractor of the flock's world: a Gaussian bump.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Attractor<T> {
+    /// Centre μ (wrapped into the world when the flock is built).
+    pub centre: Vec2<T>,
+    /// Spread σ (> 0).
+    pub sigma: T,
+    /// Strength m. For a need's attractor this is only the initial value: each decision step
+    /// sets it from the need's urgency. For the neutral attractor it is fixed.
+    pub strength: T,
+}
+
+impl<T: Real> Attractor<T> {
+    /// An attractor at `(x, y)` with spread `sigma` and strength `strength`.
+    pub fn new(x: T, y: T, sigma: T, strength: T) -> Self {
+        Attractor {
+            centre: Vec2::new(x, y),
+            sigma,
+            strength,
+        }
+    }
+}
+
+/// Where the context force samples the field.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum ContextSampling {
+    /// The published behaviour: the central difference at the agent's position rounded to the
+    /// nearest integer lattice point (the simulation's "patches"); habituation reads the field
+    /// at that lattice point too.
+    #[default]
+    Lattice,
+    /// The central difference (step ±1, not halved) at the agent's true position.
+    Position,
+    /// The analytic gradient at the true position, times 2 so its scale matches the unhalved
+    /// central difference of the other two modes.
+    Analytic,
+}
+
+/// The field, precomputed for fast evaluation: centres, `1/(2σ²)` and amplitudes.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Field<T> {
+    centre: [Vec2<T>; MAX_ATTRACTORS],
+    inv_two_var: [T; MAX_ATTRACTORS],
+    /// gain / (σ √(2π)).
+    amp: [T; MAX_ATTRACTORS],
+    /// m_j · amp_j: the peak height, refreshed when strengths change.
+    peak: [T; MAX_ATTRACTORS],
+    strength: [T; MAX_ATTRACTORS],
+    sigma: [T; MAX_ATTRACTORS],
+    len: usize,
+}
+
+impl<T: Real> Field<T> {
+    /// Built from validated attractors (at most `MAX_ATTRACTORS`; extra ones are ignored).
+    pub(crate) fn new(
+        world: &World<T>,
+        gain: T,
+        attractors: impl Iterator<Item = Attractor<T>>,
+    ) -> Self {
+        let mut f = Field {
+            centre: [Vec2::ZERO; MAX_ATTRACTORS],
+            inv_two_var: [T::ZERO; MAX_ATTRACTORS],
+            amp: [T::ZERO; MAX_ATTRACTORS],
+            peak: [T::ZERO; MAX_ATTRACTORS],
+            strength: [T::ZERO; MAX_ATTRACTORS],
+            sigma: [T::ZERO; MAX_ATTRACTORS],
+            len: 0,
+        };
+        let sqrt_2pi = T::from_f64(libm::sqrt(2.0 * core::f64::consts::PI));
+        for (k, a) in attractors.take(MAX_ATTRACTORS).enumerate() {
+            f.centre[k] = world.wrap(a.centre);
+            f.inv_two_var[k] = T::ONE / (T::from_f64(2.0) * a.sigma * a.sigma);
+            f.amp[k] = gain / (a.sigma * sqrt_2pi);
+            f.sigma[k] = a.sigma;
+            f.len = k + 1;
+            f.set_strength(k, a.strength);
+        }
+        f
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.len
+    }
+
+    pub(crate) fn centre(&self, k: usize) -> Option<Vec2<T>> {
+        self.centre.get(k).copied().filter(|_| k < self.len)
+    }
+
+    pub(crate) fn sigma(&self, k: usize) -> Option<T> {
+        self.sigma.get(k).copied().filter(|_| k < self.len)
+    }
+
+    pub(crate) fn strength(&self, k: usize) -> Option<T> {
+        self.strength.get(k).copied().filter(|_| k < self.len)
+    }
+
+    pub(crate) fn set_strength(&mut self, k: usize, m: T) {
+        if k < self.len {
+            self.strength[k] = m;
+            self.peak[k] = m * self.amp[k];
+        }
+    }
+
+    /// The field at `p` (a point anywhere; differences are taken as minimum images).
+    #[inline]
+    pub(crate) fn value(&self, world: &World<T>, p: Vec2<T>) -> T {
+        let mut f = T::ZERO;
+        for k in 0..self.len {
+            let peak = self.peak[k];
+            // An attractor of strength 0 contributes exactly 0: skip its exponential.
+            if peak != T::ZERO {
+                let d = world.delta(self.centre[k], p);
+                f += peak * (-(d.norm_sq() * self.inv_two_var[k])).exp();
+            }
+        }
+        f
+    }
+
+    /// The field and its (unhalved) central-difference slope at `p`.
+    #[inline]
+    pub(crate) fn value_and_difference(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
+        let mut f = T::ZERO;
+        let mut g = Vec2::ZERO;
+        for k in 0..self.len {
+            let peak = self.peak[k];
+            if peak != T::ZERO {
+                let w = self.inv_two_var[k];
+                let d = world.delta(self.centre[k], p);
+                let e = |dx: T, dy: T| peak * (-((dx * dx + dy * dy) * w)).exp();
+                let one = T::ONE;
+                f += e(d.x, d.y);
+                g.x += e(world.image1(d.x + one), d.y) - e(world.image1(d.x - one), d.y);
+                g.y += e(d.x, world.image1(d.y + one)) - e(d.x, world.image1(d.y - one));
+            }
+        }
+        (f, g)
+    }
+
+    /// The field and twice its analytic gradient at `p`.
+    #[inline]
+    pub(crate) fn value_and_gradient(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
+        let mut f = T::ZERO;
+        let mut g = Vec2::ZERO;
+        for k in 0..self.len {
+            let peak = self.peak[k];
+            if peak != T::ZERO {
+                let w = self.inv_two_var[k];
+                let d = world.delta(self.centre[k], p);
+                let e = peak * (-(d.norm_sq() * w)).exp();
+                f += e;
+                // d/dx exp(-|d|² w) = -2 w dx e; times 2 for the unhalved scale.
+                g -= d * (T::from_f64(4.0) * w * e);
+            }
+        }
+        (f, g)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reference_field() -> (World<f64>, Field<f64>) {
+        let w = World::new(60.0).unwrap();
+        let f = Field::new(
+            &w,
+            20.0,
+            [
+                Attractor::new(30.0, 15.0, 7.0, 1.0),
+                Attractor::new(30.0, 45.0, 7.0, 0.0),
+                Attractor::new(30.0, 30.0, 15.0, 0.5),
+            ]
+            .into_iter(),
+        );
+        (w, f)
+    }
+
+    #[test]
+    fn gaussian_values_by_hand() {
+        let (w, f) = reference_field();
+        // At (30, 15): attractor 0 peak 20/(7√(2π)) plus the neutral at distance 15.
+        let p0 = 20.0 / (7.0 * (2.0 * core::f64::consts::PI).sqrt());
+        let n = 0.5 * 20.0 / (15.0 * (2.0 * core::f64::consts::PI).sqrt())
+            * (-(225.0) / (2.0 * 225.0f64)).exp();
+        assert!((f.value(&w, Vec2::new(30.0, 15.0)) - (p0 + n)).abs() < 1e-12);
+        // Minimum image: (30, 15) seen from (30, 75) is the same point.
+        let a = f.value(&w, Vec2::new(30.0, 15.0 + 60.0));
+        assert!((a - (p0 + n)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn difference_points_uphill_and_matches_analytic_scale() {
+        let (w, f) = reference_field();
+        let p = Vec2::new(33.0, 18.0);
+        let (_, d) = f.value_and_difference(&w, p);
+        let (_, g) = f.value_and_gradient(&w, p);
+        assert!(d.x < 0.0 && d.y < 0.0, "uphill is toward (30, 15)");
+        // The central difference approximates twice the derivative.
+        assert!((d.x - g.x).abs() < 0.05 * g.x.abs());
+        assert!((d.y - g.y).abs() < 0.05 * g.y.abs());
+        assert_eq!(f.value_and_difference(&w, p).0, f.value(&w, p));
+    }
+}

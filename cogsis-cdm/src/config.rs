@@ -1,0 +1,482 @@
+//! The flock's configuration: every parameter of the reference model (DESIGN.md §4.1), with
+//! `Default` = the reference model and [`FlockConfig::validate`] naming the bad field.
+
+use core::fmt;
+
+use crate::attractor::{Attractor, ContextSampling};
+use crate::decision::MAX_NEEDS;
+use crate::habituation::Habituation;
+use crate::motive::Motive;
+use crate::neighbours::NeighbourSearch;
+use crate::scalar::{Real, Vec2};
+
+/// What is wrong with a configuration value.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum ConfigErrorKind {
+    /// NaN or infinite.
+    NotFinite,
+    /// Outside the allowed range (the error's [`ConfigError::requirement`] says which).
+    OutOfRange,
+    /// More needs than [`MAX_NEEDS`], or a flock of 0 agents / too many for its indices.
+    Capacity,
+}
+
+/// A configuration value that cannot be used: which field, what kind of problem, and the
+/// requirement it breaks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ConfigError {
+    field: &'static str,
+    kind: ConfigErrorKind,
+    requirement: &'static str,
+}
+
+impl ConfigError {
+    /// An error for `field` (a dotted path such as `"lattice.h"`).
+    pub const fn new(
+        field: &'static str,
+        kind: ConfigErrorKind,
+        requirement: &'static str,
+    ) -> Self {
+        ConfigError {
+            field,
+            kind,
+            requirement,
+        }
+    }
+
+    /// The offending field, as a dotted path into [`FlockConfig`] (`"needs[2].sigma"` is
+    /// reported as `"needs.sigma"`), or `"agents"` for the flock size.
+    pub const fn field(&self) -> &'static str {
+        self.field
+    }
+
+    /// What is wrong.
+    pub const fn kind(&self) -> ConfigErrorKind {
+        self.kind
+    }
+
+    /// The rule the value breaks, e.g. `"in [0, 1)"`.
+    pub const fn requirement(&self) -> &'static str {
+        self.requirement
+    }
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let what = match self.kind {
+            ConfigErrorKind::NotFinite => "is not finite",
+            ConfigErrorKind::OutOfRange => "is out of range",
+            ConfigErrorKind::Capacity => "exceeds a capacity",
+        };
+        write!(
+            f,
+            "flock config `{}` {what}: must be {}",
+            self.field, self.requirement
+        )
+    }
+}
+
+impl core::error::Error for ConfigError {}
+
+impl crate::decision::Error for ConfigError {
+    fn kind(&self) -> crate::decision::ErrorKind {
+        crate::decision::ErrorKind::Other
+    }
+}
+
+/// Parameters of the Olfati-Saber lattice force (see [`crate::lattice`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct LatticeConfig<T> {
+    /// σ-norm parameter ε (0.5).
+    pub epsilon: T,
+    /// φ parameter a (5), `0 < a ≤ b`.
+    pub a: T,
+    /// φ parameter b (5).
+    pub b: T,
+    /// Desired spacing d (2.5).
+    pub d: T,
+    /// Interaction range r (1.2 d = 3), `r > d`.
+    pub r: T,
+    /// Bump parameter h (0.5), in `[0, 1)`.
+    pub h: T,
+}
+
+impl<T: Real> Default for LatticeConfig<T> {
+    fn default() -> Self {
+        LatticeConfig {
+            epsilon: T::from_f64(0.5),
+            a: T::from_f64(5.0),
+            b: T::from_f64(5.0),
+            d: T::from_f64(2.5),
+            r: T::from_f64(3.0),
+            h: T::from_f64(0.5),
+        }
+    }
+}
+
+/// Kinematic (unicycle) motion parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct MotionConfig<T> {
+    /// Largest heading change per step, radians (3.5° = 0.0611), in `(0, π]`.
+    pub max_turn: T,
+    /// Step length per unit of |u| (0.005).
+    pub step_gain: T,
+    /// Shortest step of an agent with neighbours (0.05).
+    pub min_step: T,
+    /// Shortest step of an agent without neighbours (0.1).
+    pub min_step_isolated: T,
+    /// Longest step (3.0), at least both minima.
+    pub max_step: T,
+}
+
+impl<T: Real> Default for MotionConfig<T> {
+    fn default() -> Self {
+        MotionConfig {
+            max_turn: T::from_f64(3.5f64.to_radians()),
+            step_gain: T::from_f64(0.005),
+            min_step: T::from_f64(0.05),
+            min_step_isolated: T::from_f64(0.1),
+            max_step: T::from_f64(3.0),
+        }
+    }
+}
+
+/// Initial placement.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct StartConfig<T> {
+    /// Centre of the start square ((15, 30)).
+    pub centre: Vec2<T>,
+    /// Half-width of the start square (2): each coordinate uniform in `centre ± spread`.
+    pub spread: T,
+    /// Initial heading of every agent, radians (0 = east).
+    pub heading: T,
+}
+
+impl<T: Real> Default for StartConfig<T> {
+    fn default() -> Self {
+        StartConfig {
+            centre: Vec2::new(T::from_f64(15.0), T::from_f64(30.0)),
+            spread: T::from_f64(2.0),
+            heading: T::ZERO,
+        }
+    }
+}
+
+/// How the decision is read from the flock.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct DecisionConfig<T> {
+    /// Agents within this distance of a need's attractor centre count for it (7).
+    pub radius: T,
+    /// A need is active while at least `max(1, ⌊quorum · N⌋)` agents are there (0.5, so 7 of
+    /// 15), in `(0, 1]`.
+    pub quorum: T,
+}
+
+impl<T: Real> Default for DecisionConfig<T> {
+    fn default() -> Self {
+        DecisionConfig {
+            radius: T::from_f64(7.0),
+            quorum: T::from_f64(0.5),
+        }
+    }
+}
+
+/// Every parameter of the flocking CDM. `Default` is the reference model (DESIGN.md §4.1)
+/// with two needs: temperature (need 0) and charge (need 1).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FlockConfig<T> {
+    /// Side of the square periodic world (60).
+    pub world_size: T,
+    /// One attractor per need, in need order; at most [`MAX_NEEDS`]. Their `strength` is the
+    /// initial value only: [`DecisionMaker::step`](crate::DecisionMaker::step) sets it from
+    /// the urgencies.
+    pub needs: heapless::Vec<Attractor<T>, MAX_NEEDS>,
+    /// The neutral resting attractor with its fixed strength (at (30, 30), σ = 15, 0.5), or
+    /// `None` for none.
+    pub neutral: Option<Attractor<T>>,
+    /// Field gain (20): the numerator of the Gaussian amplitude `gain / (σ √(2π))`.
+    pub field_gain: T,
+    /// Context multiplier `ctx_mult` (185).
+    pub ctx_mult: T,
+    /// Where the context force samples the field (rounded lattice points).
+    pub sampling: ContextSampling,
+    /// Habituation (on by default), or `None` to switch it off.
+    pub habituation: Option<Habituation<T>>,
+    /// Lattice-force parameters.
+    pub lattice: LatticeConfig<T>,
+    /// Neighbourhood radius for the lattice force and the motive (8.4; the paper rounds it
+    /// to 8), at most half the world.
+    pub neighbour_radius: T,
+    /// Motive (virtual goal) parameters.
+    pub motive: Motive<T>,
+    /// Motion parameters.
+    pub motion: MotionConfig<T>,
+    /// Initial placement.
+    pub start: StartConfig<T>,
+    /// Decision read-out.
+    pub decision: DecisionConfig<T>,
+    /// Urgencies above this are saturated before they become attractor strengths (1e6), so
+    /// no finite urgency can overflow the field. Positive.
+    pub max_strength: T,
+    /// Neighbour search strategy (automatic).
+    pub search: NeighbourSearch,
+}
+
+impl<T: Real> Default for FlockConfig<T> {
+    fn default() -> Self {
+        Self::reference()
+    }
+}
+
+impl<T: Real> FlockConfig<T> {
+    /// The reference model: two needs, temperature at (30, 15) and charge at (30, 45), σ = 7,
+    /// and the neutral attractor at (30, 30), σ = 15, strength 0.5.
+    pub fn reference() -> Self {
+        let f = T::from_f64;
+        let mut needs = heapless::Vec::new();
+        let _ = needs.push(Attractor::new(f(30.0), f(15.0), f(7.0), T::ZERO));
+        let _ = needs.push(Attractor::new(f(30.0), f(45.0), f(7.0), T::ZERO));
+        FlockConfig {
+            world_size: f(60.0),
+            needs,
+            neutral: Some(Attractor::new(f(30.0), f(30.0), f(15.0), f(0.5))),
+            field_gain: f(20.0),
+            ctx_mult: f(185.0),
+            sampling: ContextSampling::Lattice,
+            habituation: Some(Habituation::default()),
+            lattice: LatticeConfig::default(),
+            neighbour_radius: f(8.4),
+            motive: Motive::default(),
+            motion: MotionConfig::default(),
+            start: StartConfig::default(),
+            decision: DecisionConfig::default(),
+            max_strength: f(1.0e6),
+            search: NeighbourSearch::Auto,
+        }
+    }
+
+    /// The reference model with `n` needs (`1..=MAX_NEEDS`) in the default layout: need k's
+    /// attractor (σ = 7) sits on the circle of radius `world_size / 4` around the world's
+    /// centre at angle `−90° + k · 360°/n`. For `n = 2` that is exactly the reference layout
+    /// ((30, 15) and (30, 45)); for `n = 1` a single attractor at (30, 15). With many needs
+    /// the attractors overlap (their spacing on the circle is `2π · 15 / n`).
+    pub fn with_needs(n: usize) -> Result<Self, ConfigError> {
+        if n == 0 || n > MAX_NEEDS {
+            return Err(ConfigError::new(
+                "needs",
+                ConfigErrorKind::Capacity,
+                "1..=MAX_NEEDS needs",
+            ));
+        }
+        let mut cfg = Self::reference();
+        if n == 2 {
+            return Ok(cfg);
+        }
+        cfg.needs.clear();
+        let c = 30.0;
+        for k in 0..n {
+            let (x, y) = if k == 0 {
+                (c, 15.0)
+            } else {
+                let a = -core::f64::consts::FRAC_PI_2
+                    + k as f64 * 2.0 * core::f64::consts::PI / n as f64;
+                (c + 15.0 * libm::cos(a), c + 15.0 * libm::sin(a))
+            };
+            let _ = cfg.needs.push(Attractor::new(
+                T::from_f64(x),
+                T::from_f64(y),
+                T::from_f64(7.0),
+                T::ZERO,
+            ));
+        }
+        Ok(cfg)
+    }
+
+    /// Checks every field; the first bad one is reported by name.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        use ConfigErrorKind::{NotFinite, OutOfRange};
+        fn finite<T: Real>(field: &'static str, v: T) -> Result<T, ConfigError> {
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(ConfigError::new(field, NotFinite, "finite"))
+            }
+        }
+        fn positive<T: Real>(field: &'static str, v: T) -> Result<T, ConfigError> {
+            if finite(field, v)? > T::ZERO {
+                Ok(v)
+            } else {
+                Err(ConfigError::new(field, OutOfRange, "positive"))
+            }
+        }
+        fn non_negative<T: Real>(field: &'static str, v: T) -> Result<T, ConfigError> {
+            if finite(field, v)? >= T::ZERO {
+                Ok(v)
+            } else {
+                Err(ConfigError::new(field, OutOfRange, "non-negative"))
+            }
+        }
+        let w = positive("world_size", self.world_size)?;
+        for a in &self.needs {
+            finite("needs.centre", a.centre.x)?;
+            finite("needs.centre", a.centre.y)?;
+            positive("needs.sigma", a.sigma)?;
+            non_negative("needs.strength", a.strength)?;
+        }
+        if let Some(a) = &self.neutral {
+            finite("neutral.centre", a.centre.x)?;
+            finite("neutral.centre", a.centre.y)?;
+            positive("neutral.sigma", a.sigma)?;
+            non_negative("neutral.strength", a.strength)?;
+        }
+        non_negative("field_gain", self.field_gain)?;
+        non_negative("ctx_mult", self.ctx_mult)?;
+        if let Some(h) = &self.habituation {
+            finite("habituation.threshold", h.threshold)?;
+            non_negative("habituation.rise", h.rise)?;
+            non_negative("habituation.decay", h.decay)?;
+            non_negative("habituation.max", h.max)?;
+            positive("habituation.engage", h.engage)?;
+        }
+        let l = &self.lattice;
+        positive("lattice.epsilon", l.epsilon)?;
+        let a = positive("lattice.a", l.a)?;
+        if finite("lattice.b", l.b)? < a {
+            return Err(ConfigError::new(
+                "lattice.b",
+                OutOfRange,
+                "at least lattice.a",
+            ));
+        }
+        let d = positive("lattice.d", l.d)?;
+        if finite("lattice.r", l.r)? <= d {
+            return Err(ConfigError::new(
+                "lattice.r",
+                OutOfRange,
+                "greater than lattice.d",
+            ));
+        }
+        let h = finite("lattice.h", l.h)?;
+        if !(h >= T::ZERO && h < T::ONE) {
+            return Err(ConfigError::new("lattice.h", OutOfRange, "in [0, 1)"));
+        }
+        let r = positive("neighbour_radius", self.neighbour_radius)?;
+        if r > w * T::from_f64(0.5) {
+            return Err(ConfigError::new(
+                "neighbour_radius",
+                OutOfRange,
+                "at most half the world size",
+            ));
+        }
+        finite("motive.distance", self.motive.distance)?;
+        finite("motive.c1", self.motive.c1)?;
+        if self.motive.update_every == 0 {
+            return Err(ConfigError::new(
+                "motive.update_every",
+                OutOfRange,
+                "at least 1",
+            ));
+        }
+        let m = &self.motion;
+        let turn = positive("motion.max_turn", m.max_turn)?;
+        if turn > T::from_f64(core::f64::consts::PI) {
+            return Err(ConfigError::new("motion.max_turn", OutOfRange, "in (0, π]"));
+        }
+        non_negative("motion.step_gain", m.step_gain)?;
+        let lo = non_negative("motion.min_step", m.min_step)?;
+        let lo_iso = non_negative("motion.min_step_isolated", m.min_step_isolated)?;
+        let hi = finite("motion.max_step", m.max_step)?;
+        if hi < lo || hi < lo_iso {
+            return Err(ConfigError::new(
+                "motion.max_step",
+                OutOfRange,
+                "at least motion.min_step and motion.min_step_isolated",
+            ));
+        }
+        finite("start.centre", self.start.centre.x)?;
+        finite("start.centre", self.start.centre.y)?;
+        let s = non_negative("start.spread", self.start.spread)?;
+        if s > w {
+            return Err(ConfigError::new(
+                "start.spread",
+                OutOfRange,
+                "at most the world size",
+            ));
+        }
+        finite("start.heading", self.start.heading)?;
+        positive("decision.radius", self.decision.radius)?;
+        let q = positive("decision.quorum", self.decision.quorum)?;
+        if q > T::ONE {
+            return Err(ConfigError::new("decision.quorum", OutOfRange, "in (0, 1]"));
+        }
+        positive("max_strength", self.max_strength)?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reference_is_valid_and_bad_fields_are_named() {
+        let c = FlockConfig::<f32>::default();
+        assert_eq!(c.validate(), Ok(()));
+        let mut bad = c.clone();
+        bad.lattice.h = 1.0;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(
+            (e.field(), e.kind()),
+            ("lattice.h", ConfigErrorKind::OutOfRange)
+        );
+        let mut bad = c.clone();
+        bad.world_size = f32::NAN;
+        assert_eq!(bad.validate().unwrap_err().field(), "world_size");
+        let mut bad = c.clone();
+        bad.needs[1].sigma = 0.0;
+        assert_eq!(bad.validate().unwrap_err().field(), "needs.sigma");
+        let mut bad = c.clone();
+        bad.neighbour_radius = 31.0;
+        assert_eq!(bad.validate().unwrap_err().field(), "neighbour_radius");
+        let mut bad = c.clone();
+        bad.motive.update_every = 0;
+        assert_eq!(bad.validate().unwrap_err().field(), "motive.update_every");
+        let mut bad = c.clone();
+        bad.decision.quorum = 1.5;
+        assert_eq!(bad.validate().unwrap_err().field(), "decision.quorum");
+        let mut bad = c;
+        bad.motion.max_step = 0.01;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(e.field(), "motion.max_step");
+        assert!(std::format!("{e}").contains("motion.max_step"));
+    }
+
+    #[test]
+    fn default_layouts() {
+        let two = FlockConfig::<f64>::with_needs(2).unwrap();
+        assert_eq!(two, FlockConfig::reference());
+        assert_eq!(two.needs[0].centre, Vec2::new(30.0, 15.0));
+        assert_eq!(two.needs[1].centre, Vec2::new(30.0, 45.0));
+        let four = FlockConfig::<f64>::with_needs(4).unwrap();
+        assert_eq!(four.needs.len(), 4);
+        assert!((four.needs[1].centre.x - 45.0).abs() < 1e-12);
+        assert!((four.needs[2].centre.y - 45.0).abs() < 1e-12);
+        assert!(four.validate().is_ok());
+        assert!(FlockConfig::<f32>::with_needs(0).is_err());
+        assert!(FlockConfig::<f32>::with_needs(MAX_NEEDS + 1).is_err());
+        assert_eq!(
+            FlockConfig::<f32>::with_needs(MAX_NEEDS)
+                .unwrap()
+                .needs
+                .len(),
+            MAX_NEEDS
+        );
+    }
+}

@@ -1,0 +1,163 @@
+//! The Olfati-Saber (2006) lattice force, algorithm 1 without the velocity-consensus term:
+//! `f_g = Σ_{j∈N_i} φ_α(‖q_j − q_i‖_σ) n_ij`.
+//!
+//! - σ-norm `‖z‖_σ = (√(1 + ε‖z‖²) − 1)/ε` and `n_ij = (q_j − q_i)/√(1 + ε‖q_j − q_i‖²)`
+//!   (the two share one square root);
+//! - bump `ρ_h(z)` = 1 on `[0, h)`, `½[1 + cos(π (z − h)/(1 − h))]` on `[h, 1]`, 0 beyond (the
+//!   cosine is evaluated only inside the band);
+//! - `φ(z) = ½[(a + b) σ₁(z + c) + (a − b)]`, `σ₁(z) = z/√(1 + z²)`, `c = |a − b|/√(4ab)`;
+//! - `φ_α(z) = ρ_h(z / r_α) φ(z − d_α)`, `r_α = ‖r‖_σ`, `d_α = ‖d‖_σ`.
+
+use crate::scalar::{Real, Vec2};
+
+/// σ-norm of a vector whose squared length is `z_sq`.
+#[inline]
+pub fn sigma_norm<T: Real>(z_sq: T, epsilon: T) -> T {
+    ((T::ONE + epsilon * z_sq).sqrt() - T::ONE) / epsilon
+}
+
+/// The bump function ρ_h.
+#[inline]
+pub fn bump<T: Real>(z: T, h: T) -> T {
+    if z < T::ZERO {
+        // Not reached by σ-norms; defined for completeness as the [0, h) branch.
+        T::ONE
+    } else if z < h {
+        T::ONE
+    } else if z <= T::ONE {
+        let pi = T::from_f64(core::f64::consts::PI);
+        T::from_f64(0.5) * (T::ONE + (pi * (z - h) / (T::ONE - h)).cos())
+    } else {
+        T::ZERO
+    }
+}
+
+/// The uneven sigmoid φ with parameters `a`, `b` (`0 < a ≤ b`) and `c = |a − b|/√(4ab)`.
+#[inline]
+pub fn phi<T: Real>(z: T, a: T, b: T, c: T) -> T {
+    let s = z + c;
+    let sigma1 = s / (T::ONE + s * s).sqrt();
+    T::from_f64(0.5) * ((a + b) * sigma1 + (a - b))
+}
+
+/// Precomputed lattice-force parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct LatticeForce<T> {
+    epsilon: T,
+    a: T,
+    b: T,
+    c: T,
+    h: T,
+    r_alpha: T,
+    d_alpha: T,
+    inv_r_alpha: T,
+    /// `r²`: pairs farther than the interaction range `r` contribute nothing.
+    r_sq: T,
+}
+
+impl<T: Real> LatticeForce<T> {
+    /// From the model parameters ε, a, b, d (desired spacing), r (interaction range), h.
+    /// The caller validates them (see [`LatticeConfig`](crate::config::LatticeConfig)).
+    pub fn new(epsilon: T, a: T, b: T, d: T, r: T, h: T) -> Self {
+        let c = (a - b).abs() / (T::from_f64(4.0) * a * b).sqrt();
+        let r_alpha = sigma_norm(r * r, epsilon);
+        LatticeForce {
+            epsilon,
+            a,
+            b,
+            c,
+            h,
+            r_alpha,
+            d_alpha: sigma_norm(d * d, epsilon),
+            inv_r_alpha: T::ONE / r_alpha,
+            r_sq: r * r,
+        }
+    }
+
+    /// `r_α = ‖r‖_σ`.
+    pub fn r_alpha(&self) -> T {
+        self.r_alpha
+    }
+
+    /// `d_α = ‖d‖_σ`.
+    pub fn d_alpha(&self) -> T {
+        self.d_alpha
+    }
+
+    /// The action function φ_α at σ-distance `z`.
+    #[inline]
+    pub fn phi_alpha(&self, z: T) -> T {
+        bump(z * self.inv_r_alpha, self.h) * phi(z - self.d_alpha, self.a, self.b, self.c)
+    }
+
+    /// The force on agent i from a neighbour at offset `z = q_j − q_i`:
+    /// `φ_α(‖z‖_σ) n_ij`. Zero (without evaluating anything) beyond the range r.
+    #[inline]
+    pub fn pair_force(&self, z: Vec2<T>) -> Vec2<T> {
+        let z_sq = z.norm_sq();
+        if z_sq > self.r_sq {
+            return Vec2::ZERO;
+        }
+        let s = (T::ONE + self.epsilon * z_sq).sqrt();
+        let zs = (s - T::ONE) / self.epsilon;
+        z * (self.phi_alpha(zs) / s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reference() -> LatticeForce<f64> {
+        LatticeForce::new(0.5, 5.0, 5.0, 2.5, 3.0, 0.5)
+    }
+
+    #[test]
+    fn sigma_norm_by_hand() {
+        // ε = 0.5, |z| = 2: (√(1 + 0.5·4) − 1)/0.5 = 2(√3 − 1).
+        assert!((sigma_norm(4.0, 0.5) - 2.0 * (3.0f64.sqrt() - 1.0)).abs() < 1e-15);
+        assert_eq!(sigma_norm(0.0, 0.5), 0.0);
+        let l = reference();
+        assert!((l.r_alpha() - 2.0 * (5.5f64.sqrt() - 1.0)).abs() < 1e-15);
+        assert!((l.d_alpha() - 2.0 * (4.125f64.sqrt() - 1.0)).abs() < 1e-15);
+        assert!((sigma_norm(4.0f32, 0.5) - 1.464_101_6).abs() < 1e-6);
+    }
+
+    #[test]
+    fn bump_by_hand() {
+        assert_eq!(bump(0.0, 0.5), 1.0);
+        assert_eq!(bump(0.49, 0.5), 1.0);
+        assert!((bump(0.5, 0.5) - 1.0).abs() < 1e-15);
+        // Halfway through the band: ½(1 + cos(π/2)) = ½.
+        assert!((bump(0.75, 0.5) - 0.5).abs() < 1e-15);
+        assert!(bump(1.0, 0.5).abs() < 1e-15);
+        assert_eq!(bump(1.01, 0.5), 0.0);
+        // cos(π/4) at a quarter.
+        let q = 0.5 * (1.0 + (core::f64::consts::FRAC_PI_4).cos());
+        assert!((bump(0.625, 0.5) - q).abs() < 1e-15);
+    }
+
+    #[test]
+    fn phi_alpha_shape() {
+        let l = reference();
+        // a = b: c = 0 and φ(z) = 5 z/√(1+z²).
+        assert_eq!(phi(0.0, 5.0, 5.0, 0.0), 0.0);
+        assert!((phi(1.0, 5.0, 5.0, 0.0) - 5.0 / 2.0f64.sqrt()).abs() < 1e-15);
+        assert_eq!(l.phi_alpha(l.d_alpha()), 0.0);
+        assert!(l.phi_alpha(0.5 * l.d_alpha()) < 0.0, "repulsive below d_α");
+        assert!(l.phi_alpha(1.1 * l.d_alpha()) > 0.0, "attractive above d_α");
+        assert_eq!(l.phi_alpha(l.r_alpha() * 1.0001), 0.0, "zero past r_α");
+        // By hand at z = 1 (< h r_α, so ρ = 1): 5 (1 − d_α)/√(1 + (1 − d_α)²).
+        let x = 1.0 - l.d_alpha();
+        assert!((l.phi_alpha(1.0) - 5.0 * x / (1.0 + x * x).sqrt()).abs() < 1e-14);
+        // Pair force: a neighbour 1 unit east is pushed away (force on i points west).
+        let f = l.pair_force(Vec2::new(1.0, 0.0));
+        assert!(f.x < 0.0 && f.y == 0.0);
+        let far = l.pair_force(Vec2::new(2.9, 0.0));
+        assert!(far.x > 0.0, "attractive between d and r");
+        assert_eq!(l.pair_force(Vec2::new(3.01, 0.0)), Vec2::ZERO);
+        // The spacing d = 2.5 is the equilibrium.
+        assert!(l.pair_force(Vec2::new(0.0, 2.5)).norm() < 1e-12);
+    }
+}

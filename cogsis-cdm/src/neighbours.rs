@@ -1,0 +1,185 @@
+//! Neighbour search on the torus: every other agent within the neighbourhood radius.
+//!
+//! Two strategies find the same neighbour sets; the flock accumulates neighbour sums exactly
+//! (order-independent), so its state is bit-identical whichever is used:
+//! - [`NeighbourSearch::AllPairs`]: test every pair, O(N²), fastest for small flocks;
+//! - [`NeighbourSearch::Grid`]: a uniform grid (cell list) on the torus with cells at least
+//!   as wide as the radius, rebuilt each step by a counting sort, O(N) at fixed density. Each
+//!   agent scans its 3 × 3 block of cells.
+//!
+//! [`NeighbourSearch::Auto`] (the default) takes the grid from
+//! [`AUTO_GRID_MIN_AGENTS`] agents on, when the world is at least 3 cells wide.
+
+use crate::scalar::{Real, Vec2};
+use crate::world::World;
+
+/// How the flock finds each agent's neighbours.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum NeighbourSearch {
+    /// All pairs below [`AUTO_GRID_MIN_AGENTS`] agents, the grid from there on.
+    #[default]
+    Auto,
+    /// Test every pair.
+    AllPairs,
+    /// Uniform grid; falls back to all pairs (same results) when the world is narrower than
+    /// three cells of the radius or the flock has no room for the cell table.
+    Grid,
+}
+
+/// Flock size from which [`NeighbourSearch::Auto`] uses the grid. Measured with
+/// `cargo bench -p cogsis-benches --bench flock` (group `flock/search`): at the reference
+/// density the two strategies cost about the same near this size.
+pub const AUTO_GRID_MIN_AGENTS: usize = 64;
+
+/// A grid planned for one world and radius.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Grid<T> {
+    k: usize,
+    scale: T,
+}
+
+impl<T: Real> Grid<T> {
+    /// The grid for `world` and neighbourhood `radius` using at most `capacity` cells, or
+    /// `None` when fewer than 3 × 3 cells fit.
+    pub(crate) fn plan(world: &World<T>, radius: T, capacity: usize) -> Option<Self> {
+        // A hair wider than the radius so rounding can never put a neighbour two cells away.
+        let per_side = (world.size().to_f64() / radius.to_f64() * (1.0 - 1e-6)).floor();
+        let by_capacity = isqrt(capacity);
+        let k = if per_side >= by_capacity as f64 {
+            by_capacity
+        } else {
+            per_side as usize
+        };
+        if k < 3 {
+            return None;
+        }
+        Some(Grid {
+            k,
+            scale: T::from_f64(k as f64 / world.size().to_f64()),
+        })
+    }
+
+    /// Cells the grid uses.
+    pub(crate) fn cells(&self) -> usize {
+        self.k * self.k
+    }
+
+    #[inline]
+    fn axis(&self, x: T) -> usize {
+        let c = (x * self.scale).to_f64();
+        // Saturating casts: negative/NaN → 0; clamp the top edge.
+        let c = c as usize;
+        if c >= self.k { self.k - 1 } else { c }
+    }
+
+    #[inline]
+    fn cell(&self, p: Vec2<T>) -> (usize, usize) {
+        (self.axis(p.x), self.axis(p.y))
+    }
+
+    /// Counting sort of the agents into cells. Afterwards `items` lists agent indices cell
+    /// by cell and `cells[c]` is the end of cell c in `items`. `items` holds at least
+    /// `pos.len()` entries, `cells` at least `self.cells()`.
+    pub(crate) fn build(&self, pos: &[Vec2<T>], items: &mut [u32], cells: &mut [u32]) {
+        let cells = &mut cells[..self.cells()];
+        cells.fill(0);
+        for p in pos {
+            cells[self.index(*p)] += 1;
+        }
+        let mut running = 0u32;
+        for c in cells.iter_mut() {
+            let n = *c;
+            *c = running;
+            running += n;
+        }
+        for (i, p) in pos.iter().enumerate() {
+            let slot = &mut cells[self.index(*p)];
+            items[*slot as usize] = i as u32;
+            *slot += 1;
+        }
+    }
+
+    #[inline]
+    fn index(&self, p: Vec2<T>) -> usize {
+        let (cx, cy) = self.cell(p);
+        cy * self.k + cx
+    }
+
+    /// Calls `visit(j)` for every agent j in the 3 × 3 block of cells around `q` (a superset
+    /// of the agents within the radius of `q`, including the agent at `q` itself).
+    #[inline]
+    pub(crate) fn for_each_candidate(
+        &self,
+        q: Vec2<T>,
+        items: &[u32],
+        cells: &[u32],
+        mut visit: impl FnMut(usize),
+    ) {
+        let (cx, cy) = self.cell(q);
+        let k = self.k;
+        for dy in [k - 1, 0, 1] {
+            let row = ((cy + dy) % k) * k;
+            for dx in [k - 1, 0, 1] {
+                let c = row + (cx + dx) % k;
+                let start = if c == 0 { 0 } else { cells[c - 1] as usize };
+                let end = cells[c] as usize;
+                for &j in &items[start..end] {
+                    visit(j as usize);
+                }
+            }
+        }
+    }
+}
+
+fn isqrt(n: usize) -> usize {
+    let mut r = libm::sqrt(n as f64) as usize;
+    while r * r > n {
+        r -= 1;
+    }
+    while (r + 1) * (r + 1) <= n {
+        r += 1;
+    }
+    r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_finds_the_same_neighbours_as_all_pairs() {
+        let w = World::new(60.0f32).unwrap();
+        let mut pos = [Vec2::ZERO; 200];
+        let mut s = 12345u32;
+        for p in pos.iter_mut() {
+            s = s.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let x = (s >> 8) as f32 / (1u32 << 24) as f32 * 60.0;
+            s = s.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let y = (s >> 8) as f32 / (1u32 << 24) as f32 * 60.0;
+            *p = Vec2::new(x, y);
+        }
+        let g = Grid::plan(&w, 8.4, 1000).unwrap();
+        assert_eq!(g.cells(), 49);
+        let (mut items, mut cells) = ([0u32; 200], [0u32; 49]);
+        g.build(&pos, &mut items, &mut cells);
+        let r_sq = 8.4f32 * 8.4;
+        for (i, &qi) in pos.iter().enumerate() {
+            let near = |j: &usize| *j != i && w.distance_sq(qi, pos[*j]) <= r_sq;
+            let a: std::vec::Vec<usize> = (0..pos.len()).filter(near).collect();
+            let mut b = std::vec::Vec::new();
+            g.for_each_candidate(qi, &items, &cells, |j| b.push(j));
+            let total = b.len();
+            b.sort_unstable();
+            b.dedup();
+            assert_eq!(total, b.len(), "no agent visited twice");
+            b.retain(near);
+            assert_eq!(a, b, "agent {i}");
+        }
+        assert!(Grid::plan(&w, 25.0, 1000).is_none(), "2 cells per side");
+        assert_eq!(Grid::plan(&w, 1.0, 8).map(|g| g.cells()), None);
+        assert_eq!(Grid::plan(&w, 1.0, 10).map(|g| g.cells()), Some(9));
+        assert_eq!(isqrt(48), 6);
+        assert_eq!(isqrt(49), 7);
+    }
+}
