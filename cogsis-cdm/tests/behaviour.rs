@@ -1,0 +1,243 @@
+//! Seeded end-to-end behaviour of the flocking CDM (DESIGN.md §4.1): quorum, switching,
+//! habituation, grid vs all-pairs, bad input.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use core::time::Duration;
+
+use cogsis_cdm::{
+    ConfigErrorKind, DecisionMaker, DynFlock, Error, ErrorKind, Flock, FlockConfig,
+    NeighbourSearch, Real,
+};
+use rand_core::SeedableRng;
+
+const DT: Duration = Duration::from_millis(225);
+
+fn rng(seed: u64) -> rand_pcg::Pcg32 {
+    rand_pcg::Pcg32::seed_from_u64(seed)
+}
+
+/// Steps with fixed urgencies until `need` is active; the number of steps, or `None`.
+fn steps_to_quorum<D: DecisionMaker>(dm: &mut D, u: &[f32], need: usize, max: u32) -> Option<u32> {
+    (1..=max).find(|_| dm.step(u, DT).ok().unwrap().contains(need))
+}
+
+fn quorum_and_switch<T: Real>() {
+    for seed in 0..4 {
+        let cfg = FlockConfig::<T>::default();
+        let mut f = Flock::<T, 15>::new(&cfg, &mut rng(seed)).unwrap();
+        assert_eq!(f.quorum(), 7);
+        // One strong attractor (charge): quorum there, and only there, within 200 steps
+        // (measured: 36-40 steps from the reference start).
+        let t = steps_to_quorum(&mut f, &[0.0, 5.0], 1, 200);
+        assert!(t.is_some(), "seed {seed}: no quorum at charge in 200 steps");
+        assert!(!f.decision().contains(0));
+        assert!(f.support(1).unwrap() >= 7.0 / 15.0);
+        // Swap the urgencies: the decision switches to temperature within 1,000 steps
+        // (measured: 200-460).
+        let s = steps_to_quorum(&mut f, &[5.0, 0.0], 0, 1_000);
+        assert!(s.is_some(), "seed {seed}: no switch in 1,000 steps");
+        assert!(f.decision().contains(0) && !f.decision().contains(1));
+    }
+}
+
+#[test]
+fn strong_attractor_reaches_quorum_and_swapped_urgencies_switch_f32() {
+    quorum_and_switch::<f32>();
+}
+
+#[test]
+fn strong_attractor_reaches_quorum_and_swapped_urgencies_switch_f64() {
+    quorum_and_switch::<f64>();
+}
+
+/// With urgency 1 on charge and habituation off, the flock settles on the attractor and holds
+/// the quorum; with habituation on it leaves after dwelling there (the divisor builds up).
+#[test]
+fn habituation_makes_the_flock_leave_after_dwelling() {
+    for seed in 0..3 {
+        let mut off = FlockConfig::<f32>::default();
+        off.habituation = None;
+        let mut f = Flock::<f32, 15>::new(&off, &mut rng(seed)).unwrap();
+        for _ in 0..500 {
+            f.step(&[0.0, 1.0], DT).unwrap();
+        }
+        for t in 500..3_000 {
+            assert!(
+                f.step(&[0.0, 1.0], DT).unwrap().contains(1),
+                "seed {seed}: without habituation the flock stays (left at {t})"
+            );
+        }
+
+        let on = FlockConfig::<f32>::default();
+        let mut f = Flock::<f32, 15>::new(&on, &mut rng(seed)).unwrap();
+        let mut dwelt = 0u32;
+        let mut left_after = None;
+        for t in 0..3_000 {
+            let active = f.step(&[0.0, 1.0], DT).unwrap().contains(1);
+            if active {
+                dwelt += 1;
+            } else if dwelt >= 300 {
+                left_after = Some(t);
+                break;
+            }
+        }
+        assert!(
+            left_after.is_some(),
+            "seed {seed}: habituated flock never left"
+        );
+        let d = f
+            .agents()
+            .iter()
+            .map(|a| a.divisor())
+            .fold(0.0f32, f32::max);
+        assert!(d >= 1.0, "the divisor engaged (max D = {d})");
+    }
+}
+
+fn spread_config(search: NeighbourSearch) -> FlockConfig<f32> {
+    let mut cfg = FlockConfig::<f32>::default();
+    cfg.start.centre = cogsis_cdm::Vec2::new(30.0, 30.0);
+    cfg.start.spread = 30.0; // the whole world
+    cfg.search = search;
+    cfg
+}
+
+#[test]
+fn grid_and_all_pairs_agree_step_for_step() {
+    // A run-time flock of 300 agents over the whole world, crossing the seams.
+    let mut a = DynFlock::new(&spread_config(NeighbourSearch::AllPairs), 300, &mut rng(9)).unwrap();
+    let mut g = DynFlock::new(&spread_config(NeighbourSearch::Grid), 300, &mut rng(9)).unwrap();
+    assert!(!a.uses_grid() && g.uses_grid());
+    for t in 0..300u32 {
+        let u = [(t % 97) as f32 / 20.0, ((t * 7) % 61) as f32 / 10.0];
+        assert_eq!(a.step(&u, DT), g.step(&u, DT));
+        assert_eq!(a.agents(), g.agents(), "step {t}");
+        assert_eq!(a.neighbour_pairs(), g.neighbour_pairs());
+        assert_eq!(a.occupancies(), g.occupancies());
+    }
+    assert!(a.neighbour_pairs() > 0);
+
+    // The fixed-capacity reference flock with a 7 × 7 grid against all pairs.
+    let mut cfg = FlockConfig::<f32>::default();
+    cfg.search = NeighbourSearch::Grid;
+    let mut fg = Flock::<f32, 15, 64>::new(&cfg, &mut rng(3)).unwrap();
+    cfg.search = NeighbourSearch::AllPairs;
+    let mut fa = Flock::<f32, 15, 64>::new(&cfg, &mut rng(3)).unwrap();
+    assert!(fg.uses_grid() && !fa.uses_grid());
+    for t in 0..2_000u32 {
+        let u = [0.0, if t < 1_000 { 3.0 } else { 0.0 }];
+        fg.step(&u, DT).unwrap();
+        fa.step(&u, DT).unwrap();
+        assert_eq!(fg.agents(), fa.agents(), "step {t}");
+    }
+}
+
+#[test]
+fn auto_search_switches_at_the_documented_size() {
+    let cfg = spread_config(NeighbourSearch::Auto);
+    let small = DynFlock::new(&cfg, cogsis_cdm::AUTO_GRID_MIN_AGENTS - 1, &mut rng(1)).unwrap();
+    let large = DynFlock::new(&cfg, cogsis_cdm::AUTO_GRID_MIN_AGENTS, &mut rng(1)).unwrap();
+    assert!(!small.uses_grid() && large.uses_grid());
+    // No cell table in a default fixed flock: all pairs, whatever the setting.
+    let mut grid = cfg.clone();
+    grid.search = NeighbourSearch::Grid;
+    assert!(
+        !Flock::<f32, 100>::new(&grid, &mut rng(1))
+            .unwrap()
+            .uses_grid()
+    );
+}
+
+#[test]
+fn bad_input_is_an_error_and_changes_nothing() {
+    let mut f = Flock::<f64, 15>::new(&FlockConfig::default(), &mut rng(5)).unwrap();
+    f.step(&[0.5, 0.5], DT).unwrap();
+    let before = f.clone();
+    for (u, kind) in [
+        (&[0.0, f32::NAN][..], ErrorKind::NonFiniteUrgency),
+        (&[f32::INFINITY, 0.0][..], ErrorKind::NonFiniteUrgency),
+        (&[-1.0, 0.0][..], ErrorKind::NegativeUrgency),
+        (&[0.0][..], ErrorKind::WrongNeedCount),
+        (&[0.0, 0.0, 0.0][..], ErrorKind::WrongNeedCount),
+    ] {
+        assert_eq!(f.step(u, DT).unwrap_err().kind(), kind);
+    }
+    assert_eq!(f.agents(), before.agents());
+    assert_eq!(f.steps(), before.steps());
+    assert_eq!(f.attractor(0), before.attractor(0));
+    assert_eq!(
+        f.set_strength(2, 1.0).unwrap_err().kind(),
+        ErrorKind::WrongNeedCount
+    );
+    assert_eq!(
+        f.set_strength(0, f64::NAN).unwrap_err().kind(),
+        ErrorKind::NonFiniteUrgency
+    );
+    assert!(f.support(2).is_none());
+
+    // Invalid configurations name the field; a flock of no agents is refused.
+    let mut cfg = FlockConfig::<f32>::default();
+    cfg.motion.max_turn = -1.0;
+    let e = Flock::<f32, 15>::new(&cfg, &mut rng(0)).unwrap_err();
+    assert_eq!(
+        (e.field(), e.kind()),
+        ("motion.max_turn", ConfigErrorKind::OutOfRange)
+    );
+    let e = Flock::<f32, 0>::new(&FlockConfig::default(), &mut rng(0)).unwrap_err();
+    assert_eq!((e.field(), e.kind()), ("agents", ConfigErrorKind::Capacity));
+    assert_eq!(
+        DynFlock::<f32>::new(&FlockConfig::default(), 0, &mut rng(0))
+            .unwrap_err()
+            .field(),
+        "agents"
+    );
+}
+
+#[test]
+fn many_needs_and_no_neutral() {
+    let mut cfg = FlockConfig::<f32>::with_needs(5).unwrap();
+    cfg.neutral = None;
+    let mut f = Flock::<f32, 15>::new(&cfg, &mut rng(4)).unwrap();
+    assert_eq!((f.needs(), f.attractor_count()), (5, 5));
+    let mut u = [0.0; 5];
+    u[0] = 5.0;
+    assert!(steps_to_quorum(&mut f, &u, 0, 1_000).is_some());
+    assert_eq!(f.decision().len(), 1);
+}
+
+#[test]
+fn observability_and_snapshot_round_trip() {
+    let mut f = Flock::<f32, 15>::new(&FlockConfig::default(), &mut rng(8)).unwrap();
+    for _ in 0..30 {
+        f.step(&[0.2, 2.0], DT).unwrap();
+    }
+    let s = f.snapshot();
+    assert_eq!(s.agents.len(), 15);
+    assert_eq!(s.attractors.len(), 3);
+    assert_eq!(s.attractors[2].need, None);
+    assert_eq!(s.attractors[1].attractor.strength, 2.0);
+    assert_eq!(s.step, 30);
+    for (i, a) in s.agents.iter().enumerate() {
+        assert_eq!(Some(a.virtual_goal), f.virtual_goal(i));
+        assert!((a.heading.norm() - 1.0).abs() < 1e-5);
+    }
+    let occ: u32 = s.attractors.iter().map(|a| a.occupancy).sum();
+    assert_eq!(occ, f.occupancies().iter().sum::<u32>());
+    assert!(
+        f.field_at(cogsis_cdm::Vec2::new(30.0, 45.0)) > f.field_at(cogsis_cdm::Vec2::new(0.0, 0.0))
+    );
+    #[cfg(feature = "serde")]
+    {
+        let json = serde_json::to_string(&s).unwrap();
+        let back: cogsis_cdm::FlockSnapshot<f32> = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, s);
+        let cfg_json = serde_json::to_string(&FlockConfig::<f64>::default()).unwrap();
+        let cfg: FlockConfig<f64> = serde_json::from_str(&cfg_json).unwrap();
+        assert_eq!(cfg, FlockConfig::default());
+    }
+    // Forwarding impls.
+    let mut boxed: Box<dyn DecisionMaker<Error = cogsis_cdm::DecisionError>> = Box::new(f.clone());
+    assert!(boxed.step(&[0.0, 0.0], DT).is_ok());
+    let r = &mut f;
+    assert_eq!(DecisionMaker::needs(&r), 2);
+}
