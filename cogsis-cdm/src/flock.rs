@@ -312,7 +312,7 @@ impl<T: Real> Core<T> {
         if let Some(g) = &grid {
             g.build(pos, items, cells);
         }
-        let recompute = self.steps % u64::from(self.motive.update_every) == 0;
+        let recompute = self.steps.is_multiple_of(u64::from(self.motive.update_every));
         let world = self.world;
         let r_sq = self.r_sq;
         let lattice = self.lattice;
@@ -396,7 +396,7 @@ impl<T: Real> Core<T> {
             m.min_step
         };
         let mut len = m.step_gain * un;
-        if !(len >= lo) {
+        if len < lo {
             len = lo;
         }
         if len > m.max_step {

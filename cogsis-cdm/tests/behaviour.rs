@@ -55,7 +55,7 @@ fn strong_attractor_reaches_quorum_and_swapped_urgencies_switch_f64() {
 #[test]
 fn habituation_makes_the_flock_leave_after_dwelling() {
     for seed in 0..3 {
-        let mut off = FlockConfig::<f32>::default();
+        let mut off = FlockConfig::<f32>::reference();
         off.habituation = None;
         let mut f = Flock::<f32, 15>::new(&off, &mut rng(seed)).unwrap();
         for _ in 0..500 {
@@ -68,7 +68,7 @@ fn habituation_makes_the_flock_leave_after_dwelling() {
             );
         }
 
-        let on = FlockConfig::<f32>::default();
+        let on = FlockConfig::<f32>::reference();
         let mut f = Flock::<f32, 15>::new(&on, &mut rng(seed)).unwrap();
         let mut dwelt = 0u32;
         let mut left_after = None;
@@ -95,7 +95,7 @@ fn habituation_makes_the_flock_leave_after_dwelling() {
 }
 
 fn spread_config(search: NeighbourSearch) -> FlockConfig<f32> {
-    let mut cfg = FlockConfig::<f32>::default();
+    let mut cfg = FlockConfig::<f32>::reference();
     cfg.start.centre = cogsis_cdm::Vec2::new(30.0, 30.0);
     cfg.start.spread = 30.0; // the whole world
     cfg.search = search;
@@ -118,7 +118,7 @@ fn grid_and_all_pairs_agree_step_for_step() {
     assert!(a.neighbour_pairs() > 0);
 
     // The fixed-capacity reference flock with a 7 × 7 grid against all pairs.
-    let mut cfg = FlockConfig::<f32>::default();
+    let mut cfg = FlockConfig::<f32>::reference();
     cfg.search = NeighbourSearch::Grid;
     let mut fg = Flock::<f32, 15, 64>::new(&cfg, &mut rng(3)).unwrap();
     cfg.search = NeighbourSearch::AllPairs;
@@ -176,7 +176,7 @@ fn bad_input_is_an_error_and_changes_nothing() {
     assert!(f.support(2).is_none());
 
     // Invalid configurations name the field; a flock of no agents is refused.
-    let mut cfg = FlockConfig::<f32>::default();
+    let mut cfg = FlockConfig::<f32>::reference();
     cfg.motion.max_turn = -1.0;
     let e = Flock::<f32, 15>::new(&cfg, &mut rng(0)).unwrap_err();
     assert_eq!(

@@ -64,7 +64,7 @@ proptest! {
         perm_seed in any::<u64>(),
         u in (0.0f32..6.0, 0.0f32..6.0),
     ) {
-        let mut cfg = FlockConfig::<f32>::default();
+        let mut cfg = FlockConfig::<f32>::reference();
         cfg.start.spread = 6.0;
         let base = DynFlock::new(&cfg, 40, &mut rand_pcg::Pcg32::seed_from_u64(seed)).unwrap();
         let agents = base.agents().to_vec();

@@ -5,6 +5,11 @@ use core::panic::PanicInfo;
 
 // Keep one item of each crate reachable so nothing is optimised out before linking.
 pub use cogsis_cdm::NeedSet;
+
+/// Instantiates the flocking CDM step so it is compiled and linked without std.
+pub fn cdm_step(flock: &mut cogsis_cdm::Flock<f32, 15>) -> u32 {
+    flock.advance().bits()
+}
 pub use cogsis_cmm::ErrorKind as CmmErrorKind;
 
 #[panic_handler]
