@@ -24,7 +24,7 @@
 //! Neighbour sums are accumulated exactly, in 32.32 fixed point (`i64`), so they do not
 //! depend on the order neighbours are visited: the grid and all-pairs searches give
 //! bit-identical states, and permuting the agents' storage permutes the result. Each term is
-//! truncated to a multiple of 2⁻³² (≈ 2.3 × 10⁻¹⁰) before summing.
+//! rounded to a multiple of 2⁻³² (≈ 2.3 × 10⁻¹⁰) before summing.
 //!
 //! `step` allocates nothing and evaluates no trigonometric function except the bump's
 //! cosine for the pairs in its `[h, 1]` band.
@@ -106,19 +106,22 @@ struct Acc {
 
 const FIX: f64 = 4_294_967_296.0; // 2^32
 const UNFIX: f64 = 1.0 / FIX;
+/// 1.5 · 2^52: adding it to an f64 below 2^51 in magnitude leaves the value rounded to an
+/// integer in the low mantissa bits (branch-free round-to-nearest-even conversion).
+const MAGIC: f64 = 6_755_399_441_055_744.0;
 
 #[inline]
 fn fix<T: Real>(v: T) -> i64 {
-    // Saturating, NaN → 0; terms are bounded (|φ_α| ≤ a + b, headings ≤ 2).
-    (v.to_f64() * FIX) as i64
+    // Terms are bounded (|φ_α| ≤ a + b, heading sums ≤ 2), far below the 2^19 this
+    // conversion is exact for; the clamp keeps even absurd inputs finite and in range.
+    let x = v.to_f64() * FIX;
+    let x = if x > 1.0e15 { 1.0e15 } else if x < -1.0e15 { -1.0e15 } else { x };
+    ((x + MAGIC).to_bits() as i64) - (MAGIC.to_bits() as i64)
 }
 
 #[inline]
 fn unfix<T: Real>(v: [i64; 2]) -> Vec2<T> {
-    Vec2::new(
-        T::from_f64(v[0] as f64 * UNFIX),
-        T::from_f64(v[1] as f64 * UNFIX),
-    )
+    Vec2::new(T::from_f64(v[0] as f64 * UNFIX), T::from_f64(v[1] as f64 * UNFIX))
 }
 
 /// Everything but the agents: derived parameters and the decision state. No heap.
