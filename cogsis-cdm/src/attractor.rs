@@ -52,6 +52,16 @@ pub enum ContextSampling {
     Analytic,
 }
 
+/// `e^x`, flushed to zero below the smallest normal (see [`Real::EXP_MIN_NORMAL`]).
+#[inline]
+fn gauss<T: Real>(x: T) -> T {
+    if x < T::EXP_MIN_NORMAL {
+        T::ZERO
+    } else {
+        x.exp()
+    }
+}
+
 /// The field, precomputed for fast evaluation: centres, `1/(2σ²)` and amplitudes.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Field<T> {
@@ -63,6 +73,8 @@ pub(crate) struct Field<T> {
     peak: [T; MAX_ATTRACTORS],
     strength: [T; MAX_ATTRACTORS],
     sigma: [T; MAX_ATTRACTORS],
+    /// e^{−w}, w = 1/(2σ²).
+    exp_neg_w: [T; MAX_ATTRACTORS],
     len: usize,
 }
 
@@ -80,6 +92,7 @@ impl<T: Real> Field<T> {
             peak: [T::ZERO; MAX_ATTRACTORS],
             strength: [T::ZERO; MAX_ATTRACTORS],
             sigma: [T::ZERO; MAX_ATTRACTORS],
+            exp_neg_w: [T::ZERO; MAX_ATTRACTORS],
             len: 0,
         };
         let sqrt_2pi = T::from_f64(libm::sqrt(2.0 * core::f64::consts::PI));
@@ -88,6 +101,7 @@ impl<T: Real> Field<T> {
             f.inv_two_var[k] = T::ONE / (T::from_f64(2.0) * a.sigma * a.sigma);
             f.amp[k] = gain / (a.sigma * sqrt_2pi);
             f.sigma[k] = a.sigma;
+            f.exp_neg_w[k] = (-f.inv_two_var[k]).exp();
             f.len = k + 1;
             f.set_strength(k, a.strength);
         }
@@ -126,28 +140,67 @@ impl<T: Real> Field<T> {
             // An attractor of strength 0 contributes exactly 0: skip its exponential.
             if peak != T::ZERO {
                 let d = world.delta(self.centre[k], p);
-                f += peak * (-(d.norm_sq() * self.inv_two_var[k])).exp();
+                f += peak * gauss(-(d.norm_sq() * self.inv_two_var[k]));
             }
         }
         f
     }
 
     /// The field and its (unhalved) central-difference slope at `p`.
+    ///
+    /// Five samples per attractor, but three exponentials: with `d = p − μ` and
+    /// `w = 1/(2σ²)`, `g(d ± e_x) = g(d) · e^{−w} · A^{±1}` with `A = e^{−2 d_x w}` (and the
+    /// same along y), so `g(d + e_x) − g(d − e_x) = g(d) e^{−w} (A − 1/A)`. Where a sample
+    /// would wrap across the seam, or A could leave the normal range, the five samples are
+    /// evaluated directly.
     #[inline]
     pub(crate) fn value_and_difference(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
         let mut f = T::ZERO;
         let mut g = Vec2::ZERO;
+        let one = T::ONE;
+        let limit = T::from_f64(40.0);
+        let edge = world.size() * T::from_f64(0.5) - one;
         for k in 0..self.len {
             let peak = self.peak[k];
-            if peak != T::ZERO {
-                let w = self.inv_two_var[k];
-                let d = world.delta(self.centre[k], p);
-                let e = |dx: T, dy: T| peak * (-((dx * dx + dy * dy) * w)).exp();
-                let one = T::ONE;
+            if peak == T::ZERO {
+                continue;
+            }
+            let w = self.inv_two_var[k];
+            let d = world.delta(self.centre[k], p);
+            let two_w = w + w;
+            let (ax, ay) = (d.x * two_w, d.y * two_w);
+            if ax.abs() < limit && ay.abs() < limit && d.x.abs() <= edge && d.y.abs() <= edge {
+                let e0 = peak * gauss(-(d.norm_sq() * w));
+                let ec = e0 * self.exp_neg_w[k];
+                let a = (-ax).exp();
+                let b = (-ay).exp();
+                f += e0;
+                g.x += ec * (a - one / a);
+                g.y += ec * (b - one / b);
+            } else {
+                let e = |dx: T, dy: T| peak * gauss(-((dx * dx + dy * dy) * w));
                 f += e(d.x, d.y);
                 g.x += e(world.image1(d.x + one), d.y) - e(world.image1(d.x - one), d.y);
                 g.y += e(d.x, world.image1(d.y + one)) - e(d.x, world.image1(d.y - one));
             }
+        }
+        (f, g)
+    }
+
+    /// The five samples evaluated directly (reference for the tests).
+    #[cfg(test)]
+    pub(crate) fn value_and_difference_direct(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
+        let mut f = T::ZERO;
+        let mut g = Vec2::ZERO;
+        let one = T::ONE;
+        for k in 0..self.len {
+            let peak = self.peak[k];
+            let w = self.inv_two_var[k];
+            let d = world.delta(self.centre[k], p);
+            let e = |dx: T, dy: T| peak * gauss(-((dx * dx + dy * dy) * w));
+            f += e(d.x, d.y);
+            g.x += e(world.image1(d.x + one), d.y) - e(world.image1(d.x - one), d.y);
+            g.y += e(d.x, world.image1(d.y + one)) - e(d.x, world.image1(d.y - one));
         }
         (f, g)
     }
@@ -162,7 +215,7 @@ impl<T: Real> Field<T> {
             if peak != T::ZERO {
                 let w = self.inv_two_var[k];
                 let d = world.delta(self.centre[k], p);
-                let e = peak * (-(d.norm_sq() * w)).exp();
+                let e = peak * gauss(-(d.norm_sq() * w));
                 f += e;
                 // d/dx exp(-|d|² w) = -2 w dx e; times 2 for the unhalved scale.
                 g -= d * (T::from_f64(4.0) * w * e);
@@ -215,5 +268,33 @@ mod tests {
         assert!((d.x - g.x).abs() < 0.05 * g.x.abs());
         assert!((d.y - g.y).abs() < 0.05 * g.y.abs());
         assert_eq!(f.value_and_difference(&w, p).0, f.value(&w, p));
+    }
+
+    #[test]
+    fn three_exponential_difference_matches_five_samples() {
+        let (w, f) = reference_field();
+        for x in 0..60 {
+            for y in 0..60 {
+                let p = Vec2::new(x as f64, y as f64);
+                let (v, d) = f.value_and_difference(&w, p);
+                let (v0, d0) = f.value_and_difference_direct(&w, p);
+                assert_eq!(v, v0);
+                let scale = v0.abs().max(1e-300);
+                assert!(
+                    (d.x - d0.x).abs() <= 1e-12 * scale,
+                    "{p:?}: {d:?} vs {d0:?}"
+                );
+                assert!((d.y - d0.y).abs() <= 1e-12 * scale, "{p:?}");
+            }
+        }
+        // Across the seam (the far side of the torus from (30, 15) is y = 45 ± 1).
+        for y in [44.6, 45.0, 45.4] {
+            let p = Vec2::new(30.0, y);
+            let (d, d0) = (
+                f.value_and_difference(&w, p).1,
+                f.value_and_difference_direct(&w, p).1,
+            );
+            assert!((d - d0).norm() <= 1e-12 * d0.norm().max(1e-300), "{p:?}");
+        }
     }
 }

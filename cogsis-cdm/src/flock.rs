@@ -115,13 +115,22 @@ fn fix<T: Real>(v: T) -> i64 {
     // Terms are bounded (|φ_α| ≤ a + b, heading sums ≤ 2), far below the 2^19 this
     // conversion is exact for; the clamp keeps even absurd inputs finite and in range.
     let x = v.to_f64() * FIX;
-    let x = if x > 1.0e15 { 1.0e15 } else if x < -1.0e15 { -1.0e15 } else { x };
+    let x = if x > 1.0e15 {
+        1.0e15
+    } else if x < -1.0e15 {
+        -1.0e15
+    } else {
+        x
+    };
     ((x + MAGIC).to_bits() as i64) - (MAGIC.to_bits() as i64)
 }
 
 #[inline]
 fn unfix<T: Real>(v: [i64; 2]) -> Vec2<T> {
-    Vec2::new(T::from_f64(v[0] as f64 * UNFIX), T::from_f64(v[1] as f64 * UNFIX))
+    Vec2::new(
+        T::from_f64(v[0] as f64 * UNFIX),
+        T::from_f64(v[1] as f64 * UNFIX),
+    )
 }
 
 /// Everything but the agents: derived parameters and the decision state. No heap.
@@ -315,7 +324,9 @@ impl<T: Real> Core<T> {
         if let Some(g) = &grid {
             g.build(pos, items, cells);
         }
-        let recompute = self.steps.is_multiple_of(u64::from(self.motive.update_every));
+        let recompute = self
+            .steps
+            .is_multiple_of(u64::from(self.motive.update_every));
         let world = self.world;
         let r_sq = self.r_sq;
         let lattice = self.lattice;

@@ -35,6 +35,11 @@ pub trait Real:
     const ZERO: Self;
     /// 1.
     const ONE: Self;
+    /// The most negative argument whose exponential is still a normal number of this type
+    /// (about −87.3 for `f32`, −708.4 for `f64`). Gaussian terms with a more negative exponent
+    /// are flushed to zero: they are below `1.2e-38` (f32) times the attractor's peak, and
+    /// subnormal arithmetic would make far-away agents hundreds of times slower.
+    const EXP_MIN_NORMAL: Self;
     /// The nearest value to `v` (rounds for `f32`).
     fn from_f64(v: f64) -> Self;
     /// `v`, widened or kept.
@@ -62,10 +67,11 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $sqrt:path, $exp:path, $cos:path, $sin:path, $floor:path, $round:path) => {
+    ($t:ty, $min:expr, $sqrt:path, $exp:path, $cos:path, $sin:path, $floor:path, $round:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
+            const EXP_MIN_NORMAL: Self = $min;
             #[inline]
             fn from_f64(v: f64) -> Self {
                 v as $t
@@ -120,6 +126,7 @@ macro_rules! impl_real {
 
 impl_real!(
     f32,
+    -87.33,
     libm::sqrtf,
     libm::expf,
     libm::cosf,
@@ -129,6 +136,7 @@ impl_real!(
 );
 impl_real!(
     f64,
+    -708.39,
     libm::sqrt,
     libm::exp,
     libm::cos,
@@ -284,5 +292,9 @@ mod tests {
         assert_eq!(Vec2::from(v), a);
         assert_eq!(f32::from_f64(0.5).round(), 1.0);
         assert_eq!((-0.5f64).round(), -1.0);
+        assert!(f32::EXP_MIN_NORMAL.exp() >= f32::MIN_POSITIVE);
+        assert!((f32::EXP_MIN_NORMAL - 0.1).exp() < f32::MIN_POSITIVE);
+        assert!(f64::EXP_MIN_NORMAL.exp() >= f64::MIN_POSITIVE);
+        assert!((f64::EXP_MIN_NORMAL - 0.1).exp() < f64::MIN_POSITIVE);
     }
 }
