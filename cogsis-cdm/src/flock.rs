@@ -112,16 +112,10 @@ const MAGIC: f64 = 6_755_399_441_055_744.0;
 
 #[inline]
 fn fix<T: Real>(v: T) -> i64 {
-    // Terms are bounded (|φ_α| ≤ a + b, heading sums ≤ 2), far below the 2^19 this
-    // conversion is exact for; the clamp keeps even absurd inputs finite and in range.
-    let x = v.to_f64() * FIX;
-    let x = if x > 1.0e15 {
-        1.0e15
-    } else if x < -1.0e15 {
-        -1.0e15
-    } else {
-        x
-    };
+    // Terms are bounded (|φ_α n_ij| ≤ b · min(r, 1/√ε), heading sums ≤ 2) and in practice
+    // far below the 2^19 this conversion is exact for; the branch-free clamp (min/max
+    // instructions, NaN → the lower bound) keeps even absurd configurations in range.
+    let x = (v.to_f64() * FIX).max(-1.0e15).min(1.0e15);
     ((x + MAGIC).to_bits() as i64) - (MAGIC.to_bits() as i64)
 }
 
@@ -131,6 +125,29 @@ fn unfix<T: Real>(v: [i64; 2]) -> Vec2<T> {
         T::from_f64(v[0] as f64 * UNFIX),
         T::from_f64(v[1] as f64 * UNFIX),
     )
+}
+
+/// Adds neighbour j (at `qj`, heading sum `dj`) to agent i's sums if it is within the
+/// neighbourhood radius.
+#[inline(always)]
+fn accumulate<T: Real>(
+    world: &World<T>,
+    lattice: &LatticeForce<T>,
+    r_sq: T,
+    qi: Vec2<T>,
+    qj: Vec2<T>,
+    dj: Vec2<T>,
+    acc: &mut Acc,
+) {
+    let z = world.delta(qi, qj);
+    if z.norm_sq() <= r_sq {
+        let f = lattice.pair_force(z);
+        acc.fg[0] += fix(f.x);
+        acc.fg[1] += fix(f.y);
+        acc.dir[0] += fix(dj.x);
+        acc.dir[1] += fix(dj.y);
+        acc.count += 1;
+    }
 }
 
 /// Everything but the agents: derived parameters and the decision state. No heap.
@@ -334,23 +351,25 @@ impl<T: Real> Core<T> {
         for (i, a) in agents.iter_mut().enumerate() {
             let qi = pos[i];
             let mut acc = Acc::default();
-            let mut visit = |j: usize| {
-                if j != i {
-                    let z = world.delta(qi, pos[j]);
-                    if z.norm_sq() <= r_sq {
-                        let f = lattice.pair_force(z);
-                        let d = dir[j];
-                        acc.fg[0] += fix(f.x);
-                        acc.fg[1] += fix(f.y);
-                        acc.dir[0] += fix(d.x);
-                        acc.dir[1] += fix(d.y);
-                        acc.count += 1;
+            match &grid {
+                Some(g) => {
+                    let (ranges, m) = g.block(qi, cells);
+                    for &(lo, hi) in &ranges[..m] {
+                        for &j in &items[lo..hi] {
+                            let j = j as usize;
+                            if j != i {
+                                accumulate(&world, &lattice, r_sq, qi, pos[j], dir[j], &mut acc);
+                            }
+                        }
                     }
                 }
-            };
-            match &grid {
-                Some(g) => g.for_each_candidate(qi, items, cells, &mut visit),
-                None => (0..n).for_each(&mut visit),
+                None => {
+                    for (j, (&qj, &dj)) in pos.iter().zip(dir.iter()).enumerate() {
+                        if j != i {
+                            accumulate(&world, &lattice, r_sq, qi, qj, dj, &mut acc);
+                        }
+                    }
+                }
             }
             pairs += u64::from(acc.count);
             self.update_agent(a, qi, &acc, recompute);

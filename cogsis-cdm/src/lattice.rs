@@ -17,19 +17,48 @@ pub fn sigma_norm<T: Real>(z_sq: T, epsilon: T) -> T {
 }
 
 /// The bump function ρ_h.
+///
+/// Inside the band `[h, 1]`, `½[1 + cos(π t)]` with `t = (z − h)/(1 − h)` is evaluated as
+/// `½[1 − sin(u)]`, `u = π (t − ½) ∈ [−π/2, π/2]`, with the Taylor series of the sine to
+/// degree 21 in `f64` (truncation error below 1.2 × 10⁻¹⁸, so the result is the correctly
+/// rounded value up to an ulp or two of `f64` rounding): no range reduction, no libm call, in
+/// the one place the step needs a trigonometric function.
 #[inline]
 pub fn bump<T: Real>(z: T, h: T) -> T {
-    if z < T::ZERO {
-        // Not reached by σ-norms; defined for completeness as the [0, h) branch.
-        T::ONE
-    } else if z < h {
+    // Negative z (never a σ-norm) takes the [0, h) branch.
+    if z < h {
         T::ONE
     } else if z <= T::ONE {
-        let pi = T::from_f64(core::f64::consts::PI);
-        T::from_f64(0.5) * (T::ONE + (pi * (z - h) / (T::ONE - h)).cos())
+        let t = ((z - h) / (T::ONE - h)).to_f64();
+        let u = core::f64::consts::PI * (t - 0.5);
+        T::from_f64(0.5 * (1.0 - sin_half_pi(u)))
     } else {
         T::ZERO
     }
+}
+
+/// sin(u) for `|u| ≤ π/2` (Taylor series to u²¹, Horner form).
+#[inline]
+fn sin_half_pi(u: f64) -> f64 {
+    // 1/(2k+1)! for k = 1..=10, alternating signs.
+    const C: [f64; 10] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5_040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+        -1.0 / 121_645_100_408_832_000.0,
+        1.0 / 51_090_942_171_709_440_000.0,
+    ];
+    let u2 = u * u;
+    let mut p = C[9];
+    for &c in C[..9].iter().rev() {
+        p = p * u2 + c;
+    }
+    u + u * u2 * p
 }
 
 /// The uneven sigmoid φ with parameters `a`, `b` (`0 < a ≤ b`) and `c = |a − b|/√(4ab)`.
@@ -136,6 +165,20 @@ mod tests {
         // cos(π/4) at a quarter.
         let q = 0.5 * (1.0 + (core::f64::consts::FRAC_PI_4).cos());
         assert!((bump(0.625, 0.5) - q).abs() < 1e-15);
+    }
+
+    #[test]
+    fn band_sine_matches_libm() {
+        for k in 0..=1000 {
+            let u = -core::f64::consts::FRAC_PI_2 + core::f64::consts::PI * k as f64 / 1000.0;
+            assert!((sin_half_pi(u) - u.sin()).abs() < 4e-16, "u = {u}");
+        }
+        for k in 0..=100 {
+            let z = 0.5 + 0.5 * k as f64 / 100.0;
+            let want = 0.5 * (1.0 + (core::f64::consts::PI * (z - 0.5) / 0.5).cos());
+            assert!((bump(z, 0.5) - want).abs() < 4e-16);
+            assert!((bump(z as f32, 0.5) - want as f32).abs() <= f32::EPSILON);
+        }
     }
 
     #[test]
