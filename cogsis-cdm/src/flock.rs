@@ -115,6 +115,7 @@ fn fix<T: Real>(v: T) -> i64 {
     // Terms are bounded (|φ_α n_ij| ≤ b · min(r, 1/√ε), heading sums ≤ 2) and in practice
     // far below the 2^19 this conversion is exact for; the branch-free clamp (min/max
     // instructions, NaN → the lower bound) keeps even absurd configurations in range.
+    #[allow(clippy::manual_clamp)] // max/min map NaN to a bound; clamp would keep the NaN
     let x = (v.to_f64() * FIX).max(-1.0e15).min(1.0e15);
     ((x + MAGIC).to_bits() as i64) - (MAGIC.to_bits() as i64)
 }
