@@ -26,7 +26,9 @@ use core::time::Duration;
 
 use cogsis_cdm::{DecisionMaker, DynFlock, Flock, FlockConfig, NeighbourSearch, Real, Vec2};
 use criterion::measurement::WallTime;
-use criterion::{BatchSize, BenchmarkGroup, BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{
+    BatchSize, BenchmarkGroup, BenchmarkId, Criterion, criterion_group, criterion_main,
+};
 use rand_core::SeedableRng;
 
 const DT: Duration = Duration::from_millis(225);
@@ -46,7 +48,8 @@ fn dense_side(n: usize) -> f64 {
 fn scaled_config<T: Real>(side: f64, search: NeighbourSearch) -> FlockConfig<T> {
     let k = side / 60.0;
     let mut cfg = FlockConfig::<T>::reference();
-    let scale = |v: Vec2<T>| Vec2::new(T::from_f64(v.x.to_f64() * k), T::from_f64(v.y.to_f64() * k));
+    let scale =
+        |v: Vec2<T>| Vec2::new(T::from_f64(v.x.to_f64() * k), T::from_f64(v.y.to_f64() * k));
     cfg.world_size = T::from_f64(side);
     for a in cfg.needs.iter_mut() {
         a.centre = scale(a.centre);
@@ -74,7 +77,11 @@ fn dyn_flock(n: usize, side: f64, search: NeighbourSearch) -> DynFlock<f32> {
 }
 
 /// Benchmarks one step from `state` (cloned per iteration, clone not timed).
-fn bench_step<D: DecisionMaker + Clone>(g: &mut BenchmarkGroup<'_, WallTime>, id: BenchmarkId, state: &D) {
+fn bench_step<D: DecisionMaker + Clone>(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    id: BenchmarkId,
+    state: &D,
+) {
     g.bench_function(id, |b| {
         b.iter_batched_ref(
             || state.clone(),
@@ -93,26 +100,55 @@ fn report(name: &str, world: f32, grid: bool, pairs: u64, n: usize) {
 
 fn step(c: &mut Criterion) {
     let mut g = c.benchmark_group("flock/step");
-    let mut f = Flock::<f32, 15>::new(&FlockConfig::default(), &mut rand_pcg::Pcg32::seed_from_u64(1)).unwrap();
-    let mut d = Flock::<f64, 15>::new(&FlockConfig::default(), &mut rand_pcg::Pcg32::seed_from_u64(1)).unwrap();
+    let mut f = Flock::<f32, 15>::new(
+        &FlockConfig::default(),
+        &mut rand_pcg::Pcg32::seed_from_u64(1),
+    )
+    .unwrap();
+    let mut d = Flock::<f64, 15>::new(
+        &FlockConfig::default(),
+        &mut rand_pcg::Pcg32::seed_from_u64(1),
+    )
+    .unwrap();
     for _ in 0..25 {
         f.step(&URGENCIES, DT).unwrap();
         d.step(&URGENCIES, DT).unwrap();
     }
-    report("flock/step/f32/15", 60.0, f.uses_grid(), f.neighbour_pairs(), 15);
-    eprintln!("size_of::<Flock<f32, 15>>() = {} B", core::mem::size_of::<Flock<f32, 15>>());
+    report(
+        "flock/step/f32/15",
+        60.0,
+        f.uses_grid(),
+        f.neighbour_pairs(),
+        15,
+    );
+    eprintln!(
+        "size_of::<Flock<f32, 15>>() = {} B",
+        core::mem::size_of::<Flock<f32, 15>>()
+    );
     bench_step(&mut g, BenchmarkId::new("f32", 15), &f);
     bench_step(&mut g, BenchmarkId::new("f64", 15), &d);
     for n in [100usize, 1_000, 10_000] {
         let f = dyn_flock(n, reference_side(n), NeighbourSearch::Auto);
-        report(&format!("flock/step/f32/{n}"), f.world().size(), f.uses_grid(), f.neighbour_pairs(), n);
+        report(
+            &format!("flock/step/f32/{n}"),
+            f.world().size(),
+            f.uses_grid(),
+            f.neighbour_pairs(),
+            n,
+        );
         bench_step(&mut g, BenchmarkId::new("f32", n), &f);
     }
     g.finish();
     let mut g = c.benchmark_group("flock/dense");
     for n in [1_000usize, 10_000] {
         let f = dyn_flock(n, dense_side(n), NeighbourSearch::Auto);
-        report(&format!("flock/dense/f32/{n}"), f.world().size(), f.uses_grid(), f.neighbour_pairs(), n);
+        report(
+            &format!("flock/dense/f32/{n}"),
+            f.world().size(),
+            f.uses_grid(),
+            f.neighbour_pairs(),
+            n,
+        );
         bench_step(&mut g, BenchmarkId::new("f32", n), &f);
     }
     g.finish();
@@ -120,15 +156,47 @@ fn step(c: &mut Criterion) {
 
 fn search(c: &mut Criterion) {
     let mut g = c.benchmark_group("flock/search");
-    for (density, side) in [("reference", reference_side as fn(usize) -> f64), ("dense", dense_side)] {
+    // The reference flock itself (15 agents, 60 × 60, compact): a 7 × 7 grid against all pairs.
+    for (name, s) in [
+        ("all-pairs", NeighbourSearch::AllPairs),
+        ("grid", NeighbourSearch::Grid),
+    ] {
+        let cfg = FlockConfig::<f32> {
+            search: s,
+            ..FlockConfig::reference()
+        };
+        let mut f =
+            Flock::<f32, 15, 64>::new(&cfg, &mut rand_pcg::Pcg32::seed_from_u64(1)).unwrap();
+        for _ in 0..25 {
+            f.step(&URGENCIES, DT).unwrap();
+        }
+        bench_step(
+            &mut g,
+            BenchmarkId::new(format!("reference-flock/{name}"), 15),
+            &f,
+        );
+    }
+    for (density, side) in [
+        ("reference", reference_side as fn(usize) -> f64),
+        ("dense", dense_side),
+    ] {
         for n in [25usize, 50, 100, 200, 1_000] {
-            for (name, s) in [("all-pairs", NeighbourSearch::AllPairs), ("grid", NeighbourSearch::Grid)] {
+            for (name, s) in [
+                ("all-pairs", NeighbourSearch::AllPairs),
+                ("grid", NeighbourSearch::Grid),
+            ] {
                 let f = dyn_flock(n, side(n), s);
                 if name == "grid" && !f.uses_grid() {
                     continue; // world narrower than 3 cells
                 }
                 if name == "grid" {
-                    report(&format!("flock/search/{density}/{n}"), f.world().size(), true, f.neighbour_pairs(), n);
+                    report(
+                        &format!("flock/search/{density}/{n}"),
+                        f.world().size(),
+                        true,
+                        f.neighbour_pairs(),
+                        n,
+                    );
                 }
                 bench_step(&mut g, BenchmarkId::new(format!("{density}/{name}"), n), &f);
             }

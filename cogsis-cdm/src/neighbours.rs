@@ -28,9 +28,12 @@ pub enum NeighbourSearch {
 }
 
 /// Flock size from which [`NeighbourSearch::Auto`] uses the grid. Measured with
-/// `cargo bench -p cogsis-benches --bench flock` (group `flock/search`): at the reference
-/// density the two strategies cost about the same near this size.
-pub const AUTO_GRID_MIN_AGENTS: usize = 64;
+/// `cargo bench -p cogsis-benches --bench flock` (group `flock/search`, f32, one step): the
+/// compact 15-agent reference flock is faster with all pairs (4.5 µs against 5.2 µs with a
+/// 7 × 7 grid), while 25 agents spread at the reference world's density are already faster
+/// with the grid (4.1 µs against 4.7 µs; 50 agents: 8.6 against 12.9 µs; 1,000 agents:
+/// 0.23 ms against 9.8 ms). The crossover lies between, so the grid starts at 32.
+pub const AUTO_GRID_MIN_AGENTS: usize = 32;
 
 /// A grid planned for one world and radius.
 #[derive(Clone, Copy, Debug)]
