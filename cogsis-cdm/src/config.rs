@@ -416,7 +416,37 @@ impl<T: Real> FlockConfig<T> {
         if q > T::ONE {
             return Err(ConfigError::new("decision.quorum", OutOfRange, "in (0, 1]"));
         }
-        positive("max_strength", self.max_strength)?;
+        let max_m = positive("max_strength", self.max_strength)?;
+        // Derived values must stay finite for every allowed strength: the precision
+        // 1/(2σ²) and the context force's bound 2 · m · gain / (σ √(2π)) · ctx_mult summed
+        // over all attractors.
+        let sqrt_2pi = T::from_f64(2.506_628_274_631_000_2);
+        let count = T::from_f64((self.needs.len() + 1) as f64);
+        let bound = |a: &Attractor<T>, m: T| {
+            let precision = T::ONE / (T::from_f64(2.0) * a.sigma * a.sigma);
+            let force = T::from_f64(2.0) * m * self.field_gain / (a.sigma * sqrt_2pi)
+                * self.ctx_mult
+                * count;
+            precision.is_finite() && force.is_finite()
+        };
+        for a in &self.needs {
+            if !bound(a, max_m) {
+                return Err(ConfigError::new(
+                    "needs.sigma",
+                    OutOfRange,
+                    "large enough that the field and its force at max_strength stay finite",
+                ));
+            }
+        }
+        if let Some(a) = &self.neutral {
+            if !bound(a, a.strength) {
+                return Err(ConfigError::new(
+                    "neutral.sigma",
+                    OutOfRange,
+                    "large enough that the field and its force stay finite",
+                ));
+            }
+        }
         Ok(())
     }
 }
@@ -451,6 +481,12 @@ mod tests {
         let mut bad = c.clone();
         bad.decision.quorum = 1.5;
         assert_eq!(bad.validate().unwrap_err().field(), "decision.quorum");
+        let mut bad = c.clone();
+        bad.needs[0].sigma = 1e-30;
+        assert_eq!(bad.validate().unwrap_err().field(), "needs.sigma");
+        let mut bad = c.clone();
+        bad.neutral = Some(Attractor::new(30.0, 30.0, 1e-20, 1e30));
+        assert_eq!(bad.validate().unwrap_err().field(), "neutral.sigma");
         let mut bad = c;
         bad.motion.max_step = 0.01;
         let e = bad.validate().unwrap_err();

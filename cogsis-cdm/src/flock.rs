@@ -406,13 +406,21 @@ impl<T: Real> Core<T> {
         }
         let m = &self.motion;
         let h = a.heading;
-        let uu = u.norm_sq();
-        let (heading, un) = if uu > T::ZERO && uu.is_finite() {
-            let un = uu.sqrt();
-            if h.dot(u) >= un * self.cos_turn {
-                (u * (T::ONE / un), un)
+        // Scale u by its largest component first, so neither tiny nor huge forces lose the
+        // unit length of the heading to underflow or overflow of |u|².
+        let big = if u.x.abs() > u.y.abs() {
+            u.x.abs()
+        } else {
+            u.y.abs()
+        };
+        let (heading, un) = if big > T::ZERO && big.is_finite() {
+            let v = u * (T::ONE / big);
+            let vn = v.norm();
+            let un = big * vn;
+            if h.dot(v) >= vn * self.cos_turn {
+                (v * (T::ONE / vn), un)
             } else {
-                let s = if h.cross(u) >= T::ZERO {
+                let s = if h.cross(v) >= T::ZERO {
                     self.sin_turn
                 } else {
                     -self.sin_turn

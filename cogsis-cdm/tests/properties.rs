@@ -59,6 +59,37 @@ proptest! {
     }
 
     #[test]
+    fn any_valid_configuration_keeps_the_state_finite(
+        seed in any::<u64>(),
+        world in 10.0f32..1e4,
+        sigma in prop_oneof![1e-3f32..1.0, 1.0f32..1e3],
+        ctx_mult in 0.0f32..1e6,
+        gain in 0.0f32..1e3,
+        distance in 0.0f32..1e4,
+        epsilon in 1e-3f32..10.0,
+        spread_frac in 0.0f32..1.0,
+        u in (urgency(), urgency()),
+    ) {
+        let mut cfg = FlockConfig::<f32>::reference();
+        cfg.world_size = world;
+        cfg.neighbour_radius = cfg.neighbour_radius.min(world / 2.0);
+        for a in cfg.needs.iter_mut() {
+            a.sigma = sigma;
+        }
+        cfg.ctx_mult = ctx_mult;
+        cfg.field_gain = gain;
+        cfg.motive.distance = distance;
+        cfg.lattice.epsilon = epsilon;
+        cfg.start.spread = spread_frac * world;
+        prop_assert_eq!(cfg.validate(), Ok(()));
+        let mut f = Flock::<f32, 15>::new(&cfg, &mut rand_pcg::Pcg32::seed_from_u64(seed)).unwrap();
+        for _ in 0..60 {
+            f.step(&[u.0, u.1], DT).unwrap();
+            sane(f.agents(), world);
+        }
+    }
+
+    #[test]
     fn permuting_storage_permutes_the_result(
         seed in any::<u64>(),
         perm_seed in any::<u64>(),
