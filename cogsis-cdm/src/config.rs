@@ -438,14 +438,14 @@ impl<T: Real> FlockConfig<T> {
                 ));
             }
         }
-        if let Some(a) = &self.neutral {
-            if !bound(a, a.strength) {
-                return Err(ConfigError::new(
-                    "neutral.sigma",
-                    OutOfRange,
-                    "large enough that the field and its force stay finite",
-                ));
-            }
+        if let Some(a) = &self.neutral
+            && !bound(a, a.strength)
+        {
+            return Err(ConfigError::new(
+                "neutral.sigma",
+                OutOfRange,
+                "large enough that the field and its force stay finite",
+            ));
         }
         Ok(())
     }
