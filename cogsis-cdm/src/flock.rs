@@ -128,7 +128,7 @@ fn unfix<T: Real>(v: [i64; 2]) -> Vec2<T> {
     )
 }
 
-/// Adds neighbour j (at `qj`, heading sum `dj`) to agent i's sums if it is within the
+/// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is within the
 /// neighbourhood radius.
 #[inline(always)]
 fn accumulate<T: Real>(
@@ -137,7 +137,7 @@ fn accumulate<T: Real>(
     r_sq: T,
     qi: Vec2<T>,
     qj: Vec2<T>,
-    dj: Vec2<T>,
+    dj: [i64; 2],
     acc: &mut Acc,
 ) {
     let z = world.delta(qi, qj);
@@ -145,8 +145,8 @@ fn accumulate<T: Real>(
         let f = lattice.pair_force(z);
         acc.fg[0] += fix(f.x);
         acc.fg[1] += fix(f.y);
-        acc.dir[0] += fix(dj.x);
-        acc.dir[1] += fix(dj.y);
+        acc.dir[0] += dj[0];
+        acc.dir[1] += dj[1];
         acc.count += 1;
     }
 }
@@ -325,7 +325,7 @@ impl<T: Real> Core<T> {
         &mut self,
         agents: &mut [Agent<T>],
         pos: &mut [Vec2<T>],
-        dir: &mut [Vec2<T>],
+        dir: &mut [[i64; 2]],
         items: &mut [u32],
         cells: &mut [u32],
     ) {
@@ -334,10 +334,11 @@ impl<T: Real> Core<T> {
         let dir = &mut dir[..n];
         for ((a, p), d) in agents.iter().zip(pos.iter_mut()).zip(dir.iter_mut()) {
             *p = a.position;
-            *d = a.heading + a.average_heading;
+            let h = a.heading + a.average_heading;
+            *d = [fix(h.x), fix(h.y)];
         }
         let pos: &[Vec2<T>] = pos;
-        let dir: &[Vec2<T>] = dir;
+        let dir: &[[i64; 2]] = dir;
         let grid = self.grid;
         if let Some(g) = &grid {
             g.build(pos, items, cells);
@@ -621,7 +622,7 @@ pub struct Flock<T: Real, const N: usize, const CELLS: usize = 0> {
     core: Core<T>,
     agents: [Agent<T>; N],
     pos: [Vec2<T>; N],
-    dir: [Vec2<T>; N],
+    dir: [[i64; 2]; N],
     items: [u32; N],
     cells: [u32; CELLS],
 }
@@ -648,7 +649,7 @@ impl<T: Real, const N: usize, const CELLS: usize> Flock<T, N, CELLS> {
             core: Core::new(cfg, N, CELLS)?,
             agents: [Agent::default(); N],
             pos: [Vec2::ZERO; N],
-            dir: [Vec2::ZERO; N],
+            dir: [[0; 2]; N],
             items: [0; N],
             cells: [0; CELLS],
         })
@@ -677,7 +678,7 @@ pub struct DynFlock<T: Real> {
     core: Core<T>,
     agents: alloc::vec::Vec<Agent<T>>,
     pos: alloc::vec::Vec<Vec2<T>>,
-    dir: alloc::vec::Vec<Vec2<T>>,
+    dir: alloc::vec::Vec<[i64; 2]>,
     items: alloc::vec::Vec<u32>,
     cells: alloc::vec::Vec<u32>,
 }
@@ -718,7 +719,7 @@ impl<T: Real> DynFlock<T> {
             core,
             agents: alloc::vec![Agent::default(); n],
             pos: alloc::vec![Vec2::ZERO; n],
-            dir: alloc::vec![Vec2::ZERO; n],
+            dir: alloc::vec![[0; 2]; n],
             items: alloc::vec![0; n],
             cells: alloc::vec![0; cells],
         })
