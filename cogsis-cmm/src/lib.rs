@@ -7,6 +7,18 @@ extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
 
+mod cmm;
+mod error;
 pub mod image;
+pub mod pattern;
+#[cfg(feature = "serde")]
+mod serde_impl;
+mod storage;
 
+#[cfg(feature = "alloc")]
+pub use cmm::Cmm;
+pub use cmm::{Associations, CmmBase, CmmView, CmmViewMut, FixedCmm, Threshold, words_for};
+pub use error::CmmError;
 pub use image::{Error, ErrorKind, ErrorType, InternalImage};
+pub use pattern::{Pattern, PatternMut};
+pub use storage::{Storage, StorageMut};
