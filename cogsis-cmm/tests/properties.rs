@@ -7,6 +7,9 @@ use proptest::prelude::*;
 use rand_core::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 
+/// Stored (input, output) pairs.
+type Pairs = Vec<(Vec<bool>, Vec<bool>)>;
+
 fn ones(p: &[bool]) -> Vec<usize> {
     p.iter()
         .enumerate()
@@ -16,9 +19,7 @@ fn ones(p: &[bool]) -> Vec<usize> {
 }
 
 /// A shape and up to `max_pairs` random (input, output) pairs of that shape.
-fn shape_and_pairs(
-    max_pairs: usize,
-) -> impl Strategy<Value = (usize, usize, Vec<(Vec<bool>, Vec<bool>)>)> {
+fn shape_and_pairs(max_pairs: usize) -> impl Strategy<Value = (usize, usize, Pairs)> {
     (1usize..80, 1usize..150).prop_flat_map(move |(n, m)| {
         let pair = (
             prop::collection::vec(prop::bool::weighted(0.2), n),
@@ -202,17 +203,12 @@ fn fixed_weight(rng: &mut Pcg64Mcg, len: usize, k: usize, words: &mut [u64]) {
     }
 }
 
+/// (n, m, k, l, N): inputs, outputs, input weight, output weight, stored pairs.
+type Regime = (usize, usize, usize, usize, usize);
+
 /// Mean and standard error of the per-trial mean false-positive count.
-fn measure_fp(
-    seed: u64,
-    n: usize,
-    m: usize,
-    k: usize,
-    l: usize,
-    pairs: usize,
-    trials: usize,
-    probes: usize,
-) -> (f64, f64) {
+fn measure_fp(seed: u64, regime: Regime, trials: usize, probes: usize) -> (f64, f64) {
+    let (n, m, k, l, pairs) = regime;
     let mut rng = Pcg64Mcg::seed_from_u64(seed);
     let mut cmm = Cmm::new(n, m).unwrap();
     let (wi, wo) = (n.div_ceil(64), m.div_ceil(64));
@@ -290,7 +286,7 @@ fn fp_exact(n: usize, m: usize, k: usize, l: usize, pairs: usize) -> f64 {
 /// Regimes (n, m, k, l, N) where the independence approximation is within 3 % of the exact
 /// expectation (checked in the test): many pairs per output column keep the column loads
 /// concentrated, which is what the approximation neglects.
-const REGIMES: [(usize, usize, usize, usize, usize); 3] = [
+const REGIMES: [Regime; 3] = [
     (256, 64, 3, 2, 2000),
     (512, 64, 4, 2, 3000),
     (256, 256, 2, 2, 8000),
@@ -317,7 +313,7 @@ proptest! {
         let e_indep = fp_independence(n, m, k, l, pairs);
         let e_exact = fp_exact(n, m, k, l, pairs);
         prop_assert!((e_indep - e_exact).abs() <= 0.03 * e_indep, "approximation off: {e_indep} vs {e_exact}");
-        let (mean, se) = measure_fp(seed, n, m, k, l, pairs, 200, 20);
+        let (mean, se) = measure_fp(seed, REGIMES[regime], 200, 20);
         prop_assert!(se > 0.0);
         prop_assert!((mean - e_exact).abs() <= 6.0 * se, "measured {mean} ± {se}, exact {e_exact}");
         prop_assert!((mean - e_indep).abs() <= 6.0 * se + 0.03 * e_indep,
