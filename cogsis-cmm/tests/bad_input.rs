@@ -274,7 +274,9 @@ fn trait_forwarding_through_mut_and_box() {
         learn_and_recall(&mut boxed, &[true], &[true, false, true]),
         Err(ErrorKind::DimensionMismatch)
     );
-    assert_eq!((&mut &mut a).motive_len(), 2);
+    let forwarded: &mut FixedCmm<2> = &mut a;
+    assert_eq!(InternalImage::motive_len(&forwarded), 2);
+    assert_eq!(InternalImage::context_len(&forwarded), 3);
 }
 
 #[derive(Debug, Clone)]
