@@ -468,14 +468,7 @@ impl<S: Storage> CmmBase<S> {
         self.check_output(out)?;
         match threshold {
             Threshold::Willshaw => Ok(self.willshaw(input, out)),
-            Threshold::Fixed(theta) => {
-                let theta = theta.max(1);
-                let mut n = 0;
-                self.binary_sum_blocks(input, |w0, sums| {
-                    n += write_block(out, w0, self.outputs, sums, |s| s >= theta);
-                });
-                Ok(n)
-            }
+            Threshold::Fixed(theta) => Ok(self.fixed(input, theta.max(1), out)),
             Threshold::LMax(l) => Ok(self.lmax(input, l, out)),
         }
     }
@@ -500,11 +493,12 @@ impl<S: Storage> CmmBase<S> {
         self.check_cue(cue)?;
         self.check_output(seek)?;
         self.check_output(flee)?;
-        let theta = i64::from(theta.max(1));
         let (mut ns, mut nf) = (0, 0);
-        self.signed_sum_blocks(cue, |w0, sums| {
-            ns += write_block(seek, w0, self.outputs, sums, |s| i64::from(s) >= theta);
-            nf += write_block(flee, w0, self.outputs, sums, |s| i64::from(s) <= -theta);
+        self.signed(cue, theta.max(1), |w, s, f| {
+            ns += s.count_ones() as usize;
+            nf += f.count_ones() as usize;
+            seek.set_word(w, self.outputs, s);
+            flee.set_word(w, self.outputs, f);
         });
         Ok((ns, nf))
     }
@@ -527,18 +521,13 @@ impl<S: Storage> CmmBase<S> {
                 found: out.len(),
             });
         }
-        let theta = i64::from(theta.max(1));
-        self.signed_sum_blocks(cue, |w0, sums| {
-            let start = w0 * 64;
-            for (o, &s) in out.iter_mut().skip(start).zip(sums) {
-                let s = i64::from(s);
-                *o = if s >= theta {
-                    1
-                } else if s <= -theta {
-                    -1
-                } else {
-                    0
-                };
+        self.signed(cue, theta.max(1), |w, seek, flee| {
+            let start = w * 64;
+            let end = (start + 64).min(out.len());
+            if let Some(chunk) = out.get_mut(start..end) {
+                for (b, o) in chunk.iter_mut().enumerate() {
+                    *o = ((seek >> b) & 1) as i8 - ((flee >> b) & 1) as i8;
+                }
             }
         });
         Ok(())
@@ -629,11 +618,133 @@ impl<S: Storage> CmmBase<S> {
         }
     }
 
+    /// Fixed threshold `theta ≥ 1` with bit-sliced counters: per block of 256 outputs, each
+    /// active row is added into the counters' bit planes (a ripple-carry increment, amortized
+    /// two word operations per row word), then `count − θ` is formed bit-serially and its sign
+    /// plane gives the outputs below θ. No per-output work at all.
+    fn fixed<P, O>(&self, input: &P, theta: u32, out: &mut O) -> usize
+    where
+        P: Pattern + ?Sized,
+        O: PatternMut + ?Sized,
+    {
+        let Some(used) = planes_for(self.inputs) else {
+            let mut n = 0;
+            self.binary_sum_blocks(input, |w0, sums| {
+                n += write_block(out, w0, self.outputs, sums, |s| s >= theta);
+            });
+            return n;
+        };
+        if theta as usize > self.inputs {
+            // No sum can reach θ (and −θ would not fit the planes).
+            for w in 0..self.wpr {
+                out.set_word(w, self.outputs, 0);
+            }
+            return 0;
+        }
+        let mut n = 0;
+        let mut w0 = 0;
+        while w0 < self.wpr {
+            let bw = PLANE_BLOCK_WORDS.min(self.wpr - w0);
+            let mut planes = Planes::new(used);
+            for_each_one(input, self.inputs, |i| {
+                let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
+                for (w, &x) in row.iter().enumerate() {
+                    planes.inc(w, x);
+                }
+            });
+            for w in 0..bw {
+                let bits = !planes.negative_after_add(w, -i64::from(theta))
+                    & word_mask(w0 + w, self.outputs);
+                n += bits.count_ones() as usize;
+                out.set_word(w0 + w, self.outputs, bits);
+            }
+            w0 += bw;
+        }
+        n
+    }
+
+    /// Signed recall with bit-sliced two's-complement counters; calls `f(word, seek, flee)`
+    /// for every output word. `theta ≥ 1`.
+    fn signed(&self, cue: &[i8], theta: u32, mut f: impl FnMut(usize, u64, u64)) {
+        let Some(used) = planes_for(self.inputs) else {
+            let theta = i64::from(theta);
+            self.signed_sum_blocks(cue, |w0, sums| {
+                for (k, chunk) in sums.chunks(64).enumerate() {
+                    let (mut seek, mut flee) = (0u64, 0u64);
+                    for (b, &s) in chunk.iter().enumerate() {
+                        seek |= u64::from(i64::from(s) >= theta) << b;
+                        flee |= u64::from(i64::from(s) <= -theta) << b;
+                    }
+                    f(w0 + k, seek, flee);
+                }
+            });
+            return;
+        };
+        if theta as usize > self.inputs {
+            // |sum| ≤ inputs < θ: neither seek nor flee anywhere.
+            for w in 0..self.wpr {
+                f(w, 0, 0);
+            }
+            return;
+        }
+        let mut w0 = 0;
+        while w0 < self.wpr {
+            let bw = PLANE_BLOCK_WORDS.min(self.wpr - w0);
+            let mut planes = Planes::new(used);
+            for_each_nonzero(cue, |i, c| {
+                let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
+                for (w, &x) in row.iter().enumerate() {
+                    if c > 0 {
+                        planes.inc(w, x);
+                    } else {
+                        planes.dec(w, x);
+                    }
+                }
+            });
+            for w in 0..bw {
+                let mask = word_mask(w0 + w, self.outputs);
+                let t = i64::from(theta);
+                // seek: s − θ ≥ 0; flee: s ≤ −θ ⇔ s + θ − 1 < 0.
+                let seek = !planes.negative_after_add(w, -t) & mask;
+                let flee = planes.negative_after_add(w, t - 1) & mask;
+                f(w0 + w, seek, flee);
+            }
+            w0 += bw;
+        }
+    }
+
     fn lmax<P, O>(&self, input: &P, l: usize, out: &mut O) -> usize
     where
         P: Pattern + ?Sized,
         O: PatternMut + ?Sized,
     {
+        if l == 0 {
+            return self.fixed(input, u32::MAX, out);
+        }
+        // One pass: a histogram of the sums (exact while they stay below HIST).
+        const HIST: usize = 64;
+        let mut hist = [0usize; HIST];
+        let max = self.binary_sum_blocks(input, |_, sums| {
+            for &s in sums {
+                if let Some(h) = hist.get_mut((s as usize).min(HIST - 1)) {
+                    *h += 1;
+                }
+            }
+        });
+        if (max as usize) < HIST {
+            // Largest t ≥ 1 with #(sum ≥ t) ≥ l, else t = 1 (all positive sums).
+            let mut above = 0;
+            let mut theta = 1;
+            for t in (1..=max as usize).rev() {
+                above += hist.get(t).copied().unwrap_or(0);
+                if above >= l {
+                    theta = t;
+                    break;
+                }
+            }
+            // max = 0 (all sums zero): θ = 1 recalls nothing.
+            return self.fixed(input, theta as u32, out);
+        }
         let count_at = |t: u32| {
             let mut c = 0usize;
             let max = self.binary_sum_blocks(input, |_, sums| {
@@ -659,11 +770,105 @@ impl<S: Storage> CmmBase<S> {
             }
             lo
         };
-        let mut n = 0;
-        self.binary_sum_blocks(input, |w0, sums| {
-            n += write_block(out, w0, self.outputs, sums, |s| s >= theta);
-        });
-        n
+        self.fixed(input, theta, out)
+    }
+}
+
+/// Output words per block of bit-sliced counters.
+const PLANE_BLOCK_WORDS: usize = 4;
+/// Bit planes of the counters (1088 bytes of stack): enough for any memory with fewer than
+/// 2³² inputs; larger ones fall back to integer sums.
+const MAX_PLANES: usize = 34;
+
+/// Planes needed for counts and signed sums of `inputs` rows, shifted by a θ ≤ `inputs`:
+/// values in [−2n, 2n] need bits(n) + 2 planes in two's complement.
+fn planes_for(inputs: usize) -> Option<usize> {
+    let used = (usize::BITS - inputs.leading_zeros()) as usize + 2;
+    (used <= MAX_PLANES).then_some(used)
+}
+
+/// Bit-sliced counters for a block of outputs: plane `p`, word `w` holds bit `p` (two's
+/// complement) of the counters of outputs `64 w .. 64 w + 63` of the block.
+struct Planes {
+    p: [[u64; PLANE_BLOCK_WORDS]; MAX_PLANES],
+    used: usize,
+}
+
+impl Planes {
+    #[inline]
+    fn new(used: usize) -> Self {
+        Self {
+            p: [[0; PLANE_BLOCK_WORDS]; MAX_PLANES],
+            used: used.min(MAX_PLANES),
+        }
+    }
+
+    /// Adds 1 to the counters of the lanes set in `x`.
+    #[inline]
+    fn inc(&mut self, w: usize, x: u64) {
+        let mut carry = x;
+        for plane in self.p.iter_mut().take(self.used) {
+            if carry == 0 {
+                break;
+            }
+            if let Some(a) = plane.get_mut(w) {
+                let t = *a & carry;
+                *a ^= carry;
+                carry = t;
+            }
+        }
+    }
+
+    /// Subtracts 1 from the counters of the lanes set in `x`.
+    #[inline]
+    fn dec(&mut self, w: usize, x: u64) {
+        let mut borrow = x;
+        for plane in self.p.iter_mut().take(self.used) {
+            if borrow == 0 {
+                break;
+            }
+            if let Some(a) = plane.get_mut(w) {
+                let t = !*a & borrow;
+                *a ^= borrow;
+                borrow = t;
+            }
+        }
+    }
+
+    /// The lanes of word `w` whose counter + `c` is negative (the sign plane of a bit-serial
+    /// add of the constant), without changing the counters.
+    #[inline]
+    fn negative_after_add(&self, w: usize, c: i64) -> u64 {
+        let (mut carry, mut sum) = (0u64, 0u64);
+        for (p, plane) in self.p.iter().take(self.used).enumerate() {
+            let a = plane.get(w).copied().unwrap_or(0);
+            let cb = if (c >> p.min(63)) & 1 == 1 { !0 } else { 0 };
+            sum = a ^ cb ^ carry;
+            carry = (a & cb) | (carry & (a ^ cb));
+        }
+        sum
+    }
+}
+
+/// Calls `f(i, cue[i])` for every non-zero entry, skipping zero runs eight at a time.
+#[inline]
+fn for_each_nonzero(cue: &[i8], mut f: impl FnMut(usize, i8)) {
+    let mut chunks = cue.chunks_exact(8);
+    let mut base = 0;
+    for ch in chunks.by_ref() {
+        if ch.iter().fold(0u8, |acc, &c| acc | c as u8) != 0 {
+            for (k, &c) in ch.iter().enumerate() {
+                if c != 0 {
+                    f(base + k, c);
+                }
+            }
+        }
+        base += 8;
+    }
+    for (k, &c) in chunks.remainder().iter().enumerate() {
+        if c != 0 {
+            f(base + k, c);
+        }
     }
 }
 
@@ -742,24 +947,38 @@ impl<S: StorageMut> CmmBase<S> {
         }
         let (inputs, outputs, wpr) = (self.inputs, self.outputs, self.wpr);
         let words = self.used_mut();
+        let last_mask = word_mask(wpr - 1, outputs);
         if let Some(ow) = output.as_words() {
             for_each_one(input, inputs, |i| {
                 if let Some(row) = words.get_mut(i * wpr..(i + 1) * wpr) {
-                    for (w, (r, &o)) in row.iter_mut().zip(ow).enumerate() {
-                        *r |= o & word_mask(w, outputs);
+                    for (r, &o) in row.iter_mut().zip(ow) {
+                        *r |= o;
+                    }
+                    if let Some(last) = row.last_mut() {
+                        *last &= last_mask; // padding bits stay zero
                     }
                 }
             });
         } else {
-            for w in 0..wpr {
-                let mask = output.word(w, outputs);
-                if mask != 0 {
+            // Pack the output 1024 bits at a time, then OR the block into every active row.
+            let mut w0 = 0;
+            while w0 < wpr {
+                let bw = AND_BLOCK_WORDS.min(wpr - w0);
+                let mut buf = [0u64; AND_BLOCK_WORDS];
+                for (k, b) in buf.iter_mut().take(bw).enumerate() {
+                    *b = output.word(w0 + k, outputs);
+                }
+                if buf.iter().any(|&b| b != 0) {
                     for_each_one(input, inputs, |i| {
-                        if let Some(r) = words.get_mut(i * wpr + w) {
-                            *r |= mask;
+                        let at = i * wpr + w0;
+                        if let Some(row) = words.get_mut(at..at + bw) {
+                            for (r, &b) in row.iter_mut().zip(&buf) {
+                                *r |= b;
+                            }
                         }
                     });
                 }
+                w0 += bw;
             }
         }
         Ok(())
@@ -905,5 +1124,122 @@ impl<S: StorageMut> InternalImage for CmmBase<S> {
 
     fn recall_signed(&self, motive: &[i8], context: &mut [i8]) -> Result<(), CmmError> {
         self.recall_signed_into(motive, 1, context)
+    }
+}
+
+#[cfg(all(test, feature = "alloc"))]
+mod tests {
+    use super::*;
+    use alloc::vec;
+    use alloc::vec::Vec;
+
+    /// A deterministic dense memory (xorshift), `inputs × outputs`.
+    fn dense(inputs: usize, outputs: usize, seed: u64) -> Cmm {
+        let mut x = seed | 1;
+        let mut m = Cmm::new(inputs, outputs).unwrap();
+        for i in 0..inputs {
+            for j in 0..outputs {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                m.set(i, j, x % 3 != 0).unwrap();
+            }
+        }
+        m
+    }
+
+    fn ones(p: &[bool]) -> Vec<usize> {
+        p.iter()
+            .enumerate()
+            .filter(|(_, b)| **b)
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    #[test]
+    fn bit_sliced_fixed_matches_integer_sums() {
+        let m = dense(150, 300, 7);
+        let cue: Vec<bool> = (0..150).map(|i| i % 2 == 0).collect(); // 75 active: sums ≥ 64
+        let mut sums = vec![0u32; 300];
+        m.sums(&cue[..], &mut sums).unwrap();
+        for theta in [1, 2, 30, 49, 50, 51, 75, 76, 150, 151, u32::MAX] {
+            let mut a = vec![false; 300];
+            let mut b = vec![false; 300];
+            m.fixed(&cue[..], theta, &mut a[..]);
+            m.binary_sum_blocks(&cue[..], |w0, s| {
+                write_block(&mut b[..], w0, 300, s, |v| v >= theta);
+            });
+            assert_eq!(a, b, "θ = {theta}");
+            let want: Vec<usize> = (0..300).filter(|&j| sums[j] >= theta).collect();
+            assert_eq!(ones(&a), want);
+        }
+    }
+
+    #[test]
+    fn bit_sliced_signed_matches_integer_sums() {
+        let m = dense(150, 130, 11);
+        let cue: Vec<i8> = (0..150).map(|i| [1, -1, 0, 1, 1][i % 5]).collect();
+        let mut sums = vec![0i32; 130];
+        m.signed_sums(&cue, &mut sums).unwrap();
+        for theta in [1u32, 2, 10, 30, 60, 150, 151, u32::MAX] {
+            let (mut seek, mut flee) = ([0u64; 3], [0u64; 3]);
+            m.signed(&cue, theta, |w, s, f| {
+                seek[w] = s;
+                flee[w] = f;
+            });
+            let (mut seek2, mut flee2) = ([0u64; 3], [0u64; 3]);
+            m.signed_sum_blocks(&cue, |w0, s| {
+                write_block(&mut seek2[..], w0, 130, s, |v| {
+                    i64::from(v) >= i64::from(theta)
+                });
+                write_block(&mut flee2[..], w0, 130, s, |v| {
+                    i64::from(v) <= -i64::from(theta)
+                });
+            });
+            assert_eq!((seek, flee), (seek2, flee2), "θ = {theta}");
+            for (j, &s) in sums.iter().enumerate() {
+                assert_eq!(
+                    (seek[j / 64] >> (j % 64)) & 1 == 1,
+                    i64::from(s) >= i64::from(theta)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn lmax_with_large_sums_uses_binary_search() {
+        let m = dense(200, 100, 3);
+        let cue = [true; 200]; // sums ≈ 133, beyond the histogram
+        let mut sums = vec![0u32; 100];
+        m.sums(&cue, &mut sums).unwrap();
+        let mut sorted = sums.clone();
+        sorted.sort_unstable_by(|a, b| b.cmp(a));
+        for l in [1, 5, 50, 100, 150] {
+            let t = sorted[l.min(100) - 1];
+            let mut out = [false; 100];
+            let n = m.recall_with(&cue, Threshold::LMax(l), &mut out).unwrap();
+            let want: Vec<usize> = (0..100).filter(|&j| sums[j] >= t && sums[j] > 0).collect();
+            assert_eq!(ones(&out), want, "L = {l}");
+            assert_eq!(n, want.len());
+        }
+    }
+
+    #[test]
+    fn planes_cover_every_practical_shape() {
+        assert_eq!(planes_for(1), Some(3));
+        assert_eq!(planes_for(4096), Some(15));
+        assert_eq!(planes_for((1 << 32) - 1), Some(34));
+        assert_eq!(planes_for(1 << 32), None);
+    }
+
+    #[test]
+    fn nonzero_scan_finds_every_entry() {
+        let mut cue = [0i8; 21];
+        cue[0] = 1;
+        cue[9] = -1;
+        cue[20] = 1;
+        let mut seen = Vec::new();
+        for_each_nonzero(&cue, |i, c| seen.push((i, c)));
+        assert_eq!(seen, [(0, 1), (9, -1), (20, 1)]);
     }
 }

@@ -15,6 +15,8 @@ pub mod pattern;
 mod serde_impl;
 mod storage;
 
+/// The `bitvec` crate this one is built with, so bit patterns come from the same version.
+pub use bitvec;
 #[cfg(feature = "alloc")]
 pub use cmm::Cmm;
 pub use cmm::{Associations, CmmBase, CmmView, CmmViewMut, FixedCmm, Threshold, words_for};
