@@ -1127,7 +1127,8 @@ impl<S: StorageMut> InternalImage for CmmBase<S> {
     }
 }
 
-#[cfg(all(test, feature = "alloc"))]
+#[cfg(test)]
+#[cfg(feature = "alloc")]
 mod tests {
     use super::*;
     use alloc::vec;
@@ -1142,7 +1143,7 @@ mod tests {
                 x ^= x << 13;
                 x ^= x >> 7;
                 x ^= x << 17;
-                m.set(i, j, x % 3 != 0).unwrap();
+                m.set(i, j, !x.is_multiple_of(3)).unwrap();
             }
         }
         m
