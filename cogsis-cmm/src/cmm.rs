@@ -552,13 +552,14 @@ impl<S: Storage> CmmBase<S> {
             }
             return ow.iter().map(|x| x.count_ones() as usize).sum();
         }
+        let active = Active::binary(input, self.inputs);
         let mut n = 0;
         let mut w0 = 0;
         while w0 < self.wpr {
             let bw = AND_BLOCK_WORDS.min(self.wpr - w0);
             let mut buf = [!0u64; AND_BLOCK_WORDS];
             let mut any = false;
-            for_each_one(input, self.inputs, |i| {
+            active.for_each_binary(input, self.inputs, |i| {
                 any = true;
                 let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
                 for (o, &r) in buf.iter_mut().zip(row) {
@@ -582,12 +583,13 @@ impl<S: Storage> CmmBase<S> {
         input: &P,
         mut f: impl FnMut(usize, &[u32]),
     ) -> u32 {
+        let active = Active::binary(input, self.inputs);
         let mut max = 0;
         let mut w0 = 0;
         while w0 < self.wpr {
             let bw = SUM_BLOCK_WORDS.min(self.wpr - w0);
             let mut sums = [0u32; SUM_BLOCK];
-            for_each_one(input, self.inputs, |i| {
+            active.for_each_binary(input, self.inputs, |i| {
                 let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
                 add_row_bits(row, &mut sums, 1u32, u32::wrapping_add);
             });
@@ -641,12 +643,14 @@ impl<S: Storage> CmmBase<S> {
             }
             return 0;
         }
+        let active = Active::binary(input, self.inputs);
+        let mut planes = Planes::new(used);
         let mut n = 0;
         let mut w0 = 0;
         while w0 < self.wpr {
             let bw = PLANE_BLOCK_WORDS.min(self.wpr - w0);
-            let mut planes = Planes::new(used);
-            for_each_one(input, self.inputs, |i| {
+            planes.zero();
+            active.for_each_binary(input, self.inputs, |i| {
                 let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
                 for (w, &x) in row.iter().enumerate() {
                     planes.inc(w, x);
@@ -687,11 +691,13 @@ impl<S: Storage> CmmBase<S> {
             }
             return;
         }
+        let active = Active::signed(cue);
+        let mut planes = Planes::new(used);
         let mut w0 = 0;
         while w0 < self.wpr {
             let bw = PLANE_BLOCK_WORDS.min(self.wpr - w0);
-            let mut planes = Planes::new(used);
-            for_each_nonzero(cue, |i, c| {
+            planes.zero();
+            active.for_each_signed(cue, |i, c| {
                 let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
                 for (w, &x) in row.iter().enumerate() {
                     if c > 0 {
@@ -803,6 +809,14 @@ impl Planes {
         }
     }
 
+    /// Zeroes the planes in use (the others are never touched).
+    #[inline]
+    fn zero(&mut self) {
+        for plane in self.p.iter_mut().take(self.used) {
+            *plane = [0; PLANE_BLOCK_WORDS];
+        }
+    }
+
     /// Adds 1 to the counters of the lanes set in `x`.
     #[inline]
     fn inc(&mut self, w: usize, x: u64) {
@@ -847,6 +861,80 @@ impl Planes {
             carry = (a & cb) | (carry & (a ^ cb));
         }
         sum
+    }
+}
+
+/// Active inputs remembered once per recall, so the blocks of outputs need not rescan the
+/// cue; cues with more than this many active inputs are rescanned per block instead.
+const ACTIVE_CAP: usize = 64;
+
+/// The active inputs of a cue, if there are at most [`ACTIVE_CAP`] of them.
+struct Active {
+    idx: [usize; ACTIVE_CAP],
+    sign: [i8; ACTIVE_CAP],
+    len: usize,
+    overflow: bool,
+}
+
+impl Active {
+    fn empty() -> Self {
+        Self {
+            idx: [0; ACTIVE_CAP],
+            sign: [0; ACTIVE_CAP],
+            len: 0,
+            overflow: false,
+        }
+    }
+
+    #[inline]
+    fn push(&mut self, i: usize, c: i8) {
+        match (self.idx.get_mut(self.len), self.sign.get_mut(self.len)) {
+            (Some(slot), Some(sg)) => {
+                *slot = i;
+                *sg = c;
+                self.len += 1;
+            }
+            _ => self.overflow = true,
+        }
+    }
+
+    fn binary<P: Pattern + ?Sized>(input: &P, len: usize) -> Self {
+        let mut a = Self::empty();
+        for_each_one(input, len, |i| a.push(i, 1));
+        a
+    }
+
+    fn signed(cue: &[i8]) -> Self {
+        let mut a = Self::empty();
+        for_each_nonzero(cue, |i, c| a.push(i, c));
+        a
+    }
+
+    #[inline]
+    fn for_each_binary<P: Pattern + ?Sized>(
+        &self,
+        input: &P,
+        len: usize,
+        mut f: impl FnMut(usize),
+    ) {
+        if self.overflow {
+            for_each_one(input, len, f);
+        } else {
+            for &i in self.idx.iter().take(self.len) {
+                f(i);
+            }
+        }
+    }
+
+    #[inline]
+    fn for_each_signed(&self, cue: &[i8], mut f: impl FnMut(usize, i8)) {
+        if self.overflow {
+            for_each_nonzero(cue, f);
+        } else {
+            for (&i, &c) in self.idx.iter().zip(&self.sign).take(self.len) {
+                f(i, c);
+            }
+        }
     }
 }
 
