@@ -629,21 +629,21 @@ impl<S: Storage> CmmBase<S> {
         P: Pattern + ?Sized,
         O: PatternMut + ?Sized,
     {
-        let Some(used) = planes_for(self.inputs) else {
+        let active = Active::binary(input, self.inputs);
+        if theta as usize > active.count {
+            // No sum can reach θ (and −θ might not fit the planes).
+            for w in 0..self.wpr {
+                out.set_word(w, self.outputs, 0);
+            }
+            return 0;
+        }
+        let Some(used) = planes_for(active.count) else {
             let mut n = 0;
             self.binary_sum_blocks(input, |w0, sums| {
                 n += write_block(out, w0, self.outputs, sums, |s| s >= theta);
             });
             return n;
         };
-        if theta as usize > self.inputs {
-            // No sum can reach θ (and −θ would not fit the planes).
-            for w in 0..self.wpr {
-                out.set_word(w, self.outputs, 0);
-            }
-            return 0;
-        }
-        let active = Active::binary(input, self.inputs);
         let mut planes = Planes::new(used);
         let mut n = 0;
         let mut w0 = 0;
@@ -651,16 +651,13 @@ impl<S: Storage> CmmBase<S> {
             let bw = PLANE_BLOCK_WORDS.min(self.wpr - w0);
             planes.zero();
             active.for_each_binary(input, self.inputs, |i| {
-                let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
-                for (w, &x) in row.iter().enumerate() {
-                    planes.inc(w, x);
-                }
+                planes.inc(self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]));
             });
-            for w in 0..bw {
-                let bits = !planes.negative_after_add(w, -i64::from(theta))
-                    & word_mask(w0 + w, self.outputs);
+            let below = planes.negative_after_add(-i64::from(theta));
+            for (k, &x) in below.iter().take(bw).enumerate() {
+                let bits = !x & word_mask(w0 + k, self.outputs);
                 n += bits.count_ones() as usize;
-                out.set_word(w0 + w, self.outputs, bits);
+                out.set_word(w0 + k, self.outputs, bits);
             }
             w0 += bw;
         }
@@ -670,7 +667,15 @@ impl<S: Storage> CmmBase<S> {
     /// Signed recall with bit-sliced two's-complement counters; calls `f(word, seek, flee)`
     /// for every output word. `theta ≥ 1`.
     fn signed(&self, cue: &[i8], theta: u32, mut f: impl FnMut(usize, u64, u64)) {
-        let Some(used) = planes_for(self.inputs) else {
+        let active = Active::signed(cue);
+        if theta as usize > active.count {
+            // |sum| ≤ active inputs < θ: neither seek nor flee anywhere.
+            for w in 0..self.wpr {
+                f(w, 0, 0);
+            }
+            return;
+        }
+        let Some(used) = planes_for(active.count) else {
             let theta = i64::from(theta);
             self.signed_sum_blocks(cue, |w0, sums| {
                 for (k, chunk) in sums.chunks(64).enumerate() {
@@ -684,14 +689,7 @@ impl<S: Storage> CmmBase<S> {
             });
             return;
         };
-        if theta as usize > self.inputs {
-            // |sum| ≤ inputs < θ: neither seek nor flee anywhere.
-            for w in 0..self.wpr {
-                f(w, 0, 0);
-            }
-            return;
-        }
-        let active = Active::signed(cue);
+        let t = i64::from(theta);
         let mut planes = Planes::new(used);
         let mut w0 = 0;
         while w0 < self.wpr {
@@ -699,21 +697,18 @@ impl<S: Storage> CmmBase<S> {
             planes.zero();
             active.for_each_signed(cue, |i, c| {
                 let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
-                for (w, &x) in row.iter().enumerate() {
-                    if c > 0 {
-                        planes.inc(w, x);
-                    } else {
-                        planes.dec(w, x);
-                    }
+                if c > 0 {
+                    planes.inc(row);
+                } else {
+                    planes.dec(row);
                 }
             });
-            for w in 0..bw {
-                let mask = word_mask(w0 + w, self.outputs);
-                let t = i64::from(theta);
-                // seek: s − θ ≥ 0; flee: s ≤ −θ ⇔ s + θ − 1 < 0.
-                let seek = !planes.negative_after_add(w, -t) & mask;
-                let flee = planes.negative_after_add(w, t - 1) & mask;
-                f(w0 + w, seek, flee);
+            // seek: s − θ ≥ 0; flee: s ≤ −θ ⇔ s + θ − 1 < 0.
+            let below = planes.negative_after_add(-t);
+            let flee = planes.negative_after_add(t - 1);
+            for (k, (&b, &fl)) in below.iter().zip(&flee).take(bw).enumerate() {
+                let mask = word_mask(w0 + k, self.outputs);
+                f(w0 + k, !b & mask, fl & mask);
             }
             w0 += bw;
         }
@@ -786,10 +781,10 @@ const PLANE_BLOCK_WORDS: usize = 4;
 /// 2³² inputs; larger ones fall back to integer sums.
 const MAX_PLANES: usize = 34;
 
-/// Planes needed for counts and signed sums of `inputs` rows, shifted by a θ ≤ `inputs`:
-/// values in [−2n, 2n] need bits(n) + 2 planes in two's complement.
-fn planes_for(inputs: usize) -> Option<usize> {
-    let used = (usize::BITS - inputs.leading_zeros()) as usize + 2;
+/// Planes needed for counts and signed sums of `active` rows, shifted by a θ ≤ `active`:
+/// values in [−2k, 2k] need bits(k) + 2 planes in two's complement.
+fn planes_for(active: usize) -> Option<usize> {
+    let used = (usize::BITS - active.leading_zeros()) as usize + 2;
     (used <= MAX_PLANES).then_some(used)
 }
 
@@ -817,48 +812,60 @@ impl Planes {
         }
     }
 
-    /// Adds 1 to the counters of the lanes set in `x`.
+    /// Adds 1 to the counters of the lanes set in `row` (up to one block of words).
     #[inline]
-    fn inc(&mut self, w: usize, x: u64) {
-        let mut carry = x;
+    fn inc(&mut self, row: &[u64]) {
+        let mut carry = [0u64; PLANE_BLOCK_WORDS];
+        for (c, &x) in carry.iter_mut().zip(row) {
+            *c = x;
+        }
         for plane in self.p.iter_mut().take(self.used) {
-            if carry == 0 {
-                break;
+            let mut any = 0;
+            for (a, c) in plane.iter_mut().zip(carry.iter_mut()) {
+                let t = *a & *c;
+                *a ^= *c;
+                *c = t;
+                any |= t;
             }
-            if let Some(a) = plane.get_mut(w) {
-                let t = *a & carry;
-                *a ^= carry;
-                carry = t;
+            if any == 0 {
+                break;
             }
         }
     }
 
-    /// Subtracts 1 from the counters of the lanes set in `x`.
+    /// Subtracts 1 from the counters of the lanes set in `row`.
     #[inline]
-    fn dec(&mut self, w: usize, x: u64) {
-        let mut borrow = x;
+    fn dec(&mut self, row: &[u64]) {
+        let mut borrow = [0u64; PLANE_BLOCK_WORDS];
+        for (c, &x) in borrow.iter_mut().zip(row) {
+            *c = x;
+        }
         for plane in self.p.iter_mut().take(self.used) {
-            if borrow == 0 {
-                break;
+            let mut any = 0;
+            for (a, b) in plane.iter_mut().zip(borrow.iter_mut()) {
+                let t = !*a & *b;
+                *a ^= *b;
+                *b = t;
+                any |= t;
             }
-            if let Some(a) = plane.get_mut(w) {
-                let t = !*a & borrow;
-                *a ^= borrow;
-                borrow = t;
+            if any == 0 {
+                break;
             }
         }
     }
 
-    /// The lanes of word `w` whose counter + `c` is negative (the sign plane of a bit-serial
-    /// add of the constant), without changing the counters.
+    /// The lanes whose counter + `c` is negative (the sign plane of a bit-serial add of the
+    /// constant), without changing the counters.
     #[inline]
-    fn negative_after_add(&self, w: usize, c: i64) -> u64 {
-        let (mut carry, mut sum) = (0u64, 0u64);
+    fn negative_after_add(&self, c: i64) -> [u64; PLANE_BLOCK_WORDS] {
+        let mut carry = [0u64; PLANE_BLOCK_WORDS];
+        let mut sum = [0u64; PLANE_BLOCK_WORDS];
         for (p, plane) in self.p.iter().take(self.used).enumerate() {
-            let a = plane.get(w).copied().unwrap_or(0);
             let cb = if (c >> p.min(63)) & 1 == 1 { !0 } else { 0 };
-            sum = a ^ cb ^ carry;
-            carry = (a & cb) | (carry & (a ^ cb));
+            for ((s, k), &a) in sum.iter_mut().zip(carry.iter_mut()).zip(plane) {
+                *s = a ^ cb ^ *k;
+                *k = (a & cb) | (*k & (a ^ cb));
+            }
         }
         sum
     }
@@ -873,6 +880,8 @@ struct Active {
     idx: [usize; ACTIVE_CAP],
     sign: [i8; ACTIVE_CAP],
     len: usize,
+    /// Active inputs in all, also past the cap.
+    count: usize,
     overflow: bool,
 }
 
@@ -882,12 +891,14 @@ impl Active {
             idx: [0; ACTIVE_CAP],
             sign: [0; ACTIVE_CAP],
             len: 0,
+            count: 0,
             overflow: false,
         }
     }
 
     #[inline]
     fn push(&mut self, i: usize, c: i8) {
+        self.count += 1;
         match (self.idx.get_mut(self.len), self.sign.get_mut(self.len)) {
             (Some(slot), Some(sg)) => {
                 *slot = i;
