@@ -525,8 +525,12 @@ impl<S: Storage> CmmBase<S> {
             let start = w * 64;
             let end = (start + 64).min(out.len());
             if let Some(chunk) = out.get_mut(start..end) {
-                for (b, o) in chunk.iter_mut().enumerate() {
-                    *o = ((seek >> b) & 1) as i8 - ((flee >> b) & 1) as i8;
+                if seek | flee == 0 {
+                    chunk.fill(0);
+                } else {
+                    for (b, o) in chunk.iter_mut().enumerate() {
+                        *o = ((seek >> b) & 1) as i8 - ((flee >> b) & 1) as i8;
+                    }
                 }
             }
         });
@@ -690,22 +694,26 @@ impl<S: Storage> CmmBase<S> {
             return;
         };
         let t = i64::from(theta);
-        let mut planes = Planes::new(used);
+        // Two increment-only counters (a mixed-sign ripple would carry through every plane).
+        let mut pos = Planes::new(used);
+        let mut neg = Planes::new(used);
         let mut w0 = 0;
         while w0 < self.wpr {
             let bw = PLANE_BLOCK_WORDS.min(self.wpr - w0);
-            planes.zero();
+            pos.zero();
+            neg.zero();
             active.for_each_signed(cue, |i, c| {
                 let row = self.row_words(i).get(w0..w0 + bw).unwrap_or(&[]);
                 if c > 0 {
-                    planes.inc(row);
+                    pos.inc(row);
                 } else {
-                    planes.dec(row);
+                    neg.inc(row);
                 }
             });
+            pos.sub_assign(&neg); // s = pos − neg
             // seek: s − θ ≥ 0; flee: s ≤ −θ ⇔ s + θ − 1 < 0.
-            let below = planes.negative_after_add(-t);
-            let flee = planes.negative_after_add(t - 1);
+            let below = pos.negative_after_add(-t);
+            let flee = pos.negative_after_add(t - 1);
             for (k, (&b, &fl)) in below.iter().zip(&flee).take(bw).enumerate() {
                 let mask = word_mask(w0 + k, self.outputs);
                 f(w0 + k, !b & mask, fl & mask);
@@ -777,9 +785,9 @@ impl<S: Storage> CmmBase<S> {
 
 /// Output words per block of bit-sliced counters.
 const PLANE_BLOCK_WORDS: usize = 4;
-/// Bit planes of the counters (1088 bytes of stack): enough for any memory with fewer than
-/// 2³² inputs; larger ones fall back to integer sums.
-const MAX_PLANES: usize = 34;
+/// Bit planes of the counters (576 bytes of stack per counter): enough for cues with fewer
+/// than 2¹⁶ active inputs; larger cues fall back to integer sums.
+const MAX_PLANES: usize = 18;
 
 /// Planes needed for counts and signed sums of `active` rows, shifted by a θ ≤ `active`:
 /// values in [−2k, 2k] need bits(k) + 2 planes in two's complement.
@@ -833,23 +841,15 @@ impl Planes {
         }
     }
 
-    /// Subtracts 1 from the counters of the lanes set in `row`.
+    /// `self −= other`, lane by lane (bit-serial two's-complement subtraction).
     #[inline]
-    fn dec(&mut self, row: &[u64]) {
+    fn sub_assign(&mut self, other: &Planes) {
         let mut borrow = [0u64; PLANE_BLOCK_WORDS];
-        for (c, &x) in borrow.iter_mut().zip(row) {
-            *c = x;
-        }
-        for plane in self.p.iter_mut().take(self.used) {
-            let mut any = 0;
-            for (a, b) in plane.iter_mut().zip(borrow.iter_mut()) {
-                let t = !*a & *b;
-                *a ^= *b;
-                *b = t;
-                any |= t;
-            }
-            if any == 0 {
-                break;
+        for (plane, sub) in self.p.iter_mut().zip(&other.p).take(self.used) {
+            for ((a, &b), br) in plane.iter_mut().zip(sub).zip(borrow.iter_mut()) {
+                let d = *a ^ b ^ *br;
+                *br = (!*a & b) | (!(*a ^ b) & *br);
+                *a = d;
             }
         }
     }
@@ -1325,11 +1325,38 @@ mod tests {
     }
 
     #[test]
+    fn cues_beyond_the_planes_fall_back_to_integer_sums() {
+        let n = 1 << 16; // 65 536 active inputs need 19 planes
+        let mut m = Cmm::new(n, 2).unwrap();
+        for i in 0..n {
+            m.set(i, 0, true).unwrap();
+            m.set(i, 1, i < n / 4).unwrap();
+        }
+        let cue = vec![true; n];
+        let mut out = [false; 2];
+        assert_eq!(
+            m.recall_with(&cue[..], Threshold::Fixed(40_000), &mut out)
+                .unwrap(),
+            1
+        );
+        assert_eq!(out, [true, false]);
+        assert_eq!(
+            m.recall_with(&cue[..], Threshold::Willshaw, &mut out)
+                .unwrap(),
+            1
+        );
+        let signed: Vec<i8> = (0..n).map(|i| if i < n / 2 { 1 } else { -1 }).collect();
+        let mut s = [0i8; 2];
+        m.recall_signed_into(&signed, 1, &mut s).unwrap();
+        assert_eq!(s, [0, 1]); // sums: n/2 − n/2 = 0 and n/4
+    }
+
+    #[test]
     fn planes_cover_every_practical_shape() {
         assert_eq!(planes_for(1), Some(3));
         assert_eq!(planes_for(4096), Some(15));
-        assert_eq!(planes_for((1 << 32) - 1), Some(34));
-        assert_eq!(planes_for(1 << 32), None);
+        assert_eq!(planes_for((1 << 16) - 1), Some(18));
+        assert_eq!(planes_for(1 << 16), None);
     }
 
     #[test]
