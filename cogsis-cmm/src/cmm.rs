@@ -734,7 +734,8 @@ impl<S: Storage> CmmBase<S> {
         const HIST: usize = 64;
         let mut hist = [0usize; HIST];
         let max = self.binary_sum_blocks(input, |_, sums| {
-            for &s in sums {
+            // Zero sums (most of them) are skipped: hist[0] is never read.
+            for &s in sums.iter().filter(|&&s| s > 0) {
                 if let Some(h) = hist.get_mut((s as usize).min(HIST - 1)) {
                     *h += 1;
                 }

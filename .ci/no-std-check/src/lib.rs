@@ -6,6 +6,7 @@ use core::panic::PanicInfo;
 // Keep one item of each crate reachable so nothing is optimised out before linking.
 pub use cogsis_cdm::NeedSet;
 pub use cogsis_cmm::ErrorKind as CmmErrorKind;
+pub type CmmFixed2x3 = cogsis_cmm::FixedCmm<2>;
 
 #[panic_handler]
 fn panic(_: &PanicInfo<'_>) -> ! {
