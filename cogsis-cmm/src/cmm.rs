@@ -448,9 +448,14 @@ impl<S: Storage> CmmBase<S> {
     }
 
     /// Recalls from a binary cue under `threshold` into `out`; returns the number of outputs
-    /// recalled. Needs no buffer: sums are formed 256 outputs at a time on the stack, and the
-    /// Willshaw threshold is the AND of the active rows (straight into `out` when it is a word
-    /// pattern). A cue with no active input recalls nothing.
+    /// recalled. A cue with no active input recalls nothing. Needs no buffer and no heap:
+    ///
+    /// * Willshaw is the AND of the active rows (straight into `out` when it is a word pattern);
+    /// * a fixed θ counts with bit-sliced counters, 128 outputs at a time on the stack;
+    /// * L-max takes one pass of integer sums for a histogram (exact while sums are below 64,
+    ///   else a binary search over θ with more passes), then the fixed-θ path.
+    ///
+    /// Word patterns (`[u64]`) are the fastest; `[bool]` and `BitSlice` are packed on the fly.
     ///
     /// # Errors
     /// [`CmmError::InputLength`], [`CmmError::OutputLength`].
@@ -624,7 +629,7 @@ impl<S: Storage> CmmBase<S> {
         }
     }
 
-    /// Fixed threshold `theta ≥ 1` with bit-sliced counters: per block of 256 outputs, each
+    /// Fixed threshold `theta ≥ 1` with bit-sliced counters: per block of 128 outputs, each
     /// active row is added into the counters' bit planes (a ripple-carry increment, amortized
     /// two word operations per row word), then `count − θ` is formed bit-serially and its sign
     /// plane gives the outputs below θ. No per-output work at all.
@@ -785,8 +790,8 @@ impl<S: Storage> CmmBase<S> {
 }
 
 /// Output words per block of bit-sliced counters.
-const PLANE_BLOCK_WORDS: usize = 4;
-/// Bit planes of the counters (576 bytes of stack per counter): enough for cues with fewer
+const PLANE_BLOCK_WORDS: usize = 2;
+/// Bit planes of the counters (288 bytes of stack per counter): enough for cues with fewer
 /// than 2¹⁶ active inputs; larger cues fall back to integer sums.
 const MAX_PLANES: usize = 18;
 
@@ -878,7 +883,7 @@ const ACTIVE_CAP: usize = 64;
 
 /// The active inputs of a cue, if there are at most [`ACTIVE_CAP`] of them.
 struct Active {
-    idx: [usize; ACTIVE_CAP],
+    idx: [u32; ACTIVE_CAP],
     sign: [i8; ACTIVE_CAP],
     len: usize,
     /// Active inputs in all, also past the cap.
@@ -900,8 +905,12 @@ impl Active {
     #[inline]
     fn push(&mut self, i: usize, c: i8) {
         self.count += 1;
-        match (self.idx.get_mut(self.len), self.sign.get_mut(self.len)) {
-            (Some(slot), Some(sg)) => {
+        match (
+            u32::try_from(i),
+            self.idx.get_mut(self.len),
+            self.sign.get_mut(self.len),
+        ) {
+            (Ok(i), Some(slot), Some(sg)) => {
                 *slot = i;
                 *sg = c;
                 self.len += 1;
@@ -933,7 +942,7 @@ impl Active {
             for_each_one(input, len, f);
         } else {
             for &i in self.idx.iter().take(self.len) {
-                f(i);
+                f(i as usize);
             }
         }
     }
@@ -944,7 +953,7 @@ impl Active {
             for_each_nonzero(cue, f);
         } else {
             for (&i, &c) in self.idx.iter().zip(&self.sign).take(self.len) {
-                f(i, c);
+                f(i as usize, c);
             }
         }
     }
