@@ -11,7 +11,7 @@ use std::hint::black_box;
 
 use cogsis_cmm::bitvec::prelude::*;
 use cogsis_cmm::{Cmm, InternalImage, Threshold};
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group, criterion_main};
 use rand_pcg::Pcg64Mcg;
 use rand_pcg::rand_core::{Rng, SeedableRng};
 
@@ -95,8 +95,6 @@ impl BitvecCmm {
 }
 
 struct Fixture {
-    n: usize,
-    m: usize,
     cmm: Cmm,
     naive: NaiveCmm,
     bitvec: BitvecCmm,
@@ -144,8 +142,6 @@ fn fixture(n: usize, m: usize, pairs: usize) -> Fixture {
         })
         .collect();
     Fixture {
-        n,
-        m,
         naive,
         bitvec: BitvecCmm { bits, outputs: m },
         cue_bools: cue.iter().by_vals().collect(),
@@ -295,7 +291,6 @@ fn bench_cmm(c: &mut Criterion) {
         assert_eq!(bits.as_raw_slice(), &words[..]);
         f.naive.recall_willshaw(&f.cue_bools, &mut sums, &mut bools);
         assert_eq!(bools.iter().by_val_collect(), bits);
-        let _ = BenchmarkId::new("n", f.n * f.m);
     }
 }
 
