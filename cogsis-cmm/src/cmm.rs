@@ -542,6 +542,12 @@ impl<S: Storage> CmmBase<S> {
         Ok(())
     }
 
+    /// At most 64 inputs and 64 outputs: one word per row and sums that fit a byte.
+    #[inline]
+    fn is_small(&self) -> bool {
+        self.inputs <= 64 && self.outputs <= 64
+    }
+
     fn willshaw<P, O>(&self, input: &P, out: &mut O) -> usize
     where
         P: Pattern + ?Sized,
@@ -638,6 +644,23 @@ impl<S: Storage> CmmBase<S> {
         P: Pattern + ?Sized,
         O: PatternMut + ?Sized,
     {
+        if self.is_small() {
+            // Up to 64 × 64 (CogSis' 2 × 3): byte sums beat setting up bit planes.
+            let mut sums = [0u8; 64];
+            for_each_one(input, self.inputs, |i| {
+                add_row_bits(self.row_words(i), &mut sums, 1u8, u8::wrapping_add);
+            });
+            let t = u8::try_from(theta).unwrap_or(u8::MAX);
+            let bits = sums
+                .iter()
+                .take(self.outputs)
+                .enumerate()
+                .fold(0u64, |acc, (j, &s)| {
+                    acc | (u64::from(theta <= 64 && s >= t) << j)
+                });
+            out.set_word(0, self.outputs, bits);
+            return bits.count_ones() as usize;
+        }
         let active = Active::binary(input, self.inputs);
         if theta as usize > active.count {
             // No sum can reach θ (and −θ might not fit the planes).
@@ -676,6 +699,22 @@ impl<S: Storage> CmmBase<S> {
     /// Signed recall with bit-sliced two's-complement counters; calls `f(word, seek, flee)`
     /// for every output word. `theta ≥ 1`.
     fn signed(&self, cue: &[i8], theta: u32, mut f: impl FnMut(usize, u64, u64)) {
+        if self.is_small() {
+            let mut sums = [0i8; 64];
+            for (i, &c) in cue.iter().enumerate() {
+                if c != 0 {
+                    add_row_bits(self.row_words(i), &mut sums, c, i8::wrapping_add);
+                }
+            }
+            let t = i64::from(theta);
+            let (mut seek, mut flee) = (0u64, 0u64);
+            for (j, &s) in sums.iter().take(self.outputs).enumerate() {
+                seek |= u64::from(i64::from(s) >= t) << j;
+                flee |= u64::from(i64::from(s) <= -t) << j;
+            }
+            f(0, seek, flee);
+            return;
+        }
         let active = Active::signed(cue);
         if theta as usize > active.count {
             // |sum| ≤ active inputs < θ: neither seek nor flee anywhere.

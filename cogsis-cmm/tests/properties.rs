@@ -121,6 +121,12 @@ proptest! {
         for j in 0..m {
             prop_assert_eq!(out[j], t.is_some_and(|t| sums[j] >= t), "output {}", j);
         }
+        // The fixed threshold against the same sums (θ = 0 acts as θ = 1).
+        let theta = l as u32;
+        cmm.recall_with(&cue[..], Threshold::Fixed(theta), &mut out[..]).unwrap();
+        for j in 0..m {
+            prop_assert_eq!(out[j], sums[j] >= theta.max(1), "fixed θ = {}, output {}", theta, j);
+        }
     }
 
     /// Property 5: a signed recall equals the difference of the two unsigned recalls of its
