@@ -548,6 +548,15 @@ impl<S: Storage> CmmBase<S> {
         self.inputs <= 64 && self.outputs <= 64
     }
 
+    /// Set bits in row `i`.
+    #[inline]
+    fn row_ones(&self, i: usize) -> usize {
+        self.row_words(i)
+            .iter()
+            .map(|x| x.count_ones() as usize)
+            .sum()
+    }
+
     fn willshaw<P, O>(&self, input: &P, out: &mut O) -> usize
     where
         P: Pattern + ?Sized,
@@ -644,8 +653,13 @@ impl<S: Storage> CmmBase<S> {
         P: Pattern + ?Sized,
         O: PatternMut + ?Sized,
     {
-        if self.is_small() {
-            // Up to 64 × 64 (CogSis' 2 × 3): byte sums beat setting up bit planes.
+        if self.is_small() && {
+            let mut work = 0;
+            for_each_one(input, self.inputs, |i| work += self.row_ones(i));
+            work <= SMALL_WORK
+        } {
+            // A few set bits in a memory up to 64 × 64 (CogSis' 2 × 3): byte sums beat
+            // setting up bit planes.
             let mut sums = [0u8; 64];
             for_each_one(input, self.inputs, |i| {
                 add_row_bits(self.row_words(i), &mut sums, 1u8, u8::wrapping_add);
@@ -699,7 +713,11 @@ impl<S: Storage> CmmBase<S> {
     /// Signed recall with bit-sliced two's-complement counters; calls `f(word, seek, flee)`
     /// for every output word. `theta ≥ 1`.
     fn signed(&self, cue: &[i8], theta: u32, mut f: impl FnMut(usize, u64, u64)) {
-        if self.is_small() {
+        if self.is_small() && {
+            let mut work = 0;
+            for_each_nonzero(cue, |i, _| work += self.row_ones(i));
+            work <= SMALL_WORK
+        } {
             let mut sums = [0i8; 64];
             for (i, &c) in cue.iter().enumerate() {
                 if c != 0 {
@@ -827,6 +845,10 @@ impl<S: Storage> CmmBase<S> {
         self.fixed(input, theta, out)
     }
 }
+
+/// Most set bits (over the active rows) for which a small memory uses per-bit byte sums
+/// instead of bit-sliced counters.
+const SMALL_WORK: usize = 64;
 
 /// Output words per block of bit-sliced counters.
 const PLANE_BLOCK_WORDS: usize = 2;
