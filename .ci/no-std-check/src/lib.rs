@@ -11,6 +11,7 @@ pub fn cdm_step(flock: &mut cogsis_cdm::Flock<f32, 15>) -> u32 {
     flock.advance().bits()
 }
 pub use cogsis_cmm::ErrorKind as CmmErrorKind;
+pub type CmmFixed2x3 = cogsis_cmm::FixedCmm<2>;
 
 #[panic_handler]
 fn panic(_: &PanicInfo<'_>) -> ! {
