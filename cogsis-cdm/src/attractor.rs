@@ -9,8 +9,15 @@
 use crate::scalar::{Real, Vec2};
 use crate::world::World;
 
-/// The largest number of attractors a flock holds: one per need plus the neutral one.
+/// The largest number of attractors a flock holds: one per need plus the neutral one. This is
+/// the capacity of [`DynFlock`](crate::DynFlock); a fixed-size [`Flock`](crate::Flock) has its
+/// own capacity parameter (default [`DEFAULT_ATTRACTORS`]).
 pub const MAX_ATTRACTORS: usize = crate::decision::MAX_NEEDS + 1;
+
+/// The default attractor capacity of a fixed-size [`Flock`](crate::Flock): 3, the reference
+/// model's two needs plus the neutral attractor. A flock with more needs names its capacity,
+/// e.g. `Flock<f32, 15, 0, 6>` for five needs and the neutral attractor.
+pub const DEFAULT_ATTRACTORS: usize = 3;
 
 /// One attractor of the flock's world: a Gaussian bump.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,41 +69,42 @@ fn gauss<T: Real>(x: T) -> T {
     }
 }
 
-/// The field, precomputed for fast evaluation: centres, `1/(2σ²)` and amplitudes.
+/// The field, precomputed for fast evaluation: centres, `1/(2σ²)` and amplitudes, for up to
+/// `A` attractors.
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct Field<T> {
-    centre: [Vec2<T>; MAX_ATTRACTORS],
-    inv_two_var: [T; MAX_ATTRACTORS],
+pub(crate) struct Field<T, const A: usize> {
+    centre: [Vec2<T>; A],
+    inv_two_var: [T; A],
     /// gain / (σ √(2π)).
-    amp: [T; MAX_ATTRACTORS],
+    amp: [T; A],
     /// m_j · amp_j: the peak height, refreshed when strengths change.
-    peak: [T; MAX_ATTRACTORS],
-    strength: [T; MAX_ATTRACTORS],
-    sigma: [T; MAX_ATTRACTORS],
+    peak: [T; A],
+    strength: [T; A],
+    sigma: [T; A],
     /// e^{−w}, w = 1/(2σ²).
-    exp_neg_w: [T; MAX_ATTRACTORS],
+    exp_neg_w: [T; A],
     len: usize,
 }
 
-impl<T: Real> Field<T> {
-    /// Built from validated attractors (at most `MAX_ATTRACTORS`; extra ones are ignored).
+impl<T: Real, const A: usize> Field<T, A> {
+    /// Built from validated attractors (at most `A`; extra ones are ignored).
     pub(crate) fn new(
         world: &World<T>,
         gain: T,
         attractors: impl Iterator<Item = Attractor<T>>,
     ) -> Self {
         let mut f = Field {
-            centre: [Vec2::ZERO; MAX_ATTRACTORS],
-            inv_two_var: [T::ZERO; MAX_ATTRACTORS],
-            amp: [T::ZERO; MAX_ATTRACTORS],
-            peak: [T::ZERO; MAX_ATTRACTORS],
-            strength: [T::ZERO; MAX_ATTRACTORS],
-            sigma: [T::ZERO; MAX_ATTRACTORS],
-            exp_neg_w: [T::ZERO; MAX_ATTRACTORS],
+            centre: [Vec2::ZERO; A],
+            inv_two_var: [T::ZERO; A],
+            amp: [T::ZERO; A],
+            peak: [T::ZERO; A],
+            strength: [T::ZERO; A],
+            sigma: [T::ZERO; A],
+            exp_neg_w: [T::ZERO; A],
             len: 0,
         };
         let sqrt_2pi = T::from_f64(libm::sqrt(2.0 * core::f64::consts::PI));
-        for (k, a) in attractors.take(MAX_ATTRACTORS).enumerate() {
+        for (k, a) in attractors.take(A).enumerate() {
             f.centre[k] = world.wrap(a.centre);
             f.inv_two_var[k] = T::ONE / (T::from_f64(2.0) * a.sigma * a.sigma);
             f.amp[k] = gain / (a.sigma * sqrt_2pi);
@@ -229,7 +237,7 @@ impl<T: Real> Field<T> {
 mod tests {
     use super::*;
 
-    fn reference_field() -> (World<f64>, Field<f64>) {
+    fn reference_field() -> (World<f64>, Field<f64, 3>) {
         let w = World::new(60.0).unwrap();
         let f = Field::new(
             &w,

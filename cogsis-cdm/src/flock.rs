@@ -33,7 +33,9 @@ use core::time::Duration;
 
 use rand_core::Rng;
 
-use crate::attractor::{Attractor, ContextSampling, Field, MAX_ATTRACTORS};
+#[cfg(feature = "alloc")]
+use crate::attractor::MAX_ATTRACTORS;
+use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, Field};
 use crate::config::{ConfigError, ConfigErrorKind, FlockConfig, MotionConfig};
 use crate::decision::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
 use crate::habituation::Habituation;
@@ -151,11 +153,12 @@ fn accumulate<T: Real>(
     }
 }
 
-/// Everything but the agents: derived parameters and the decision state. No heap.
+/// Everything but the agents: derived parameters and the decision state, for up to `A`
+/// attractors. No heap.
 #[derive(Clone, Debug)]
-pub(crate) struct Core<T> {
+pub(crate) struct Core<T, const A: usize> {
     world: World<T>,
-    field: Field<T>,
+    field: Field<T, A>,
     needs: usize,
     lattice: LatticeForce<T>,
     habituation: Option<Habituation<T>>,
@@ -171,12 +174,12 @@ pub(crate) struct Core<T> {
     max_strength: T,
     grid: Option<Grid<T>>,
     steps: u64,
-    occupancy: [u32; MAX_ATTRACTORS],
+    occupancy: [u32; A],
     active: NeedSet,
     pairs: u64,
 }
 
-impl<T: Real> Core<T> {
+impl<T: Real, const A: usize> Core<T, A> {
     /// Validates `cfg` for a flock of `agents` agents whose grid may use `cell_capacity`
     /// cells.
     fn new(cfg: &FlockConfig<T>, agents: usize, cell_capacity: usize) -> Result<Self, ConfigError> {
@@ -186,6 +189,13 @@ impl<T: Real> Core<T> {
                 "agents",
                 ConfigErrorKind::Capacity,
                 "between 1 and u32::MAX agents",
+            ));
+        }
+        if cfg.needs.len() + usize::from(cfg.neutral.is_some()) > A {
+            return Err(ConfigError::new(
+                "needs",
+                ConfigErrorKind::Capacity,
+                "at most the flock's attractor capacity A (needs + neutral)",
             ));
         }
         let world = World::new(cfg.world_size).ok_or(ConfigError::new(
@@ -229,7 +239,7 @@ impl<T: Real> Core<T> {
             max_strength: cfg.max_strength,
             grid,
             steps: 0,
-            occupancy: [0; MAX_ATTRACTORS],
+            occupancy: [0; A],
             active: NeedSet::new(),
             pairs: 0,
         };
@@ -605,6 +615,14 @@ macro_rules! common_methods {
 /// the grid's cell table (0 by default: all-pairs search, right for robot-sized flocks; give
 /// e.g. 64 to allow the reference world's 7 × 7 grid). A grid that needs more cells than
 /// `CELLS` uses coarser cells; fewer than 3 × 3 cells fall back to all pairs (same results).
+/// `ATTRACTORS` is the attractor capacity, needs plus the neutral attractor
+/// ([`DEFAULT_ATTRACTORS`] = 3 by default: the reference model's two needs and the neutral
+/// one); a configuration with more attractors is rejected with a
+/// [`ConfigErrorKind::Capacity`] error on field `"needs"`. For five needs and the neutral
+/// attractor write `Flock<f32, 15, 0, 6>`.
+///
+/// The reference configuration `Flock<f32, 15>` takes 1,264 bytes (`size_of`, checked by a
+/// unit test).
 ///
 /// ```
 /// use cogsis_cdm::{DecisionMaker, Flock, FlockConfig};
@@ -618,8 +636,13 @@ macro_rules! common_methods {
 /// # Ok::<(), cogsis_cdm::ConfigError>(())
 /// ```
 #[derive(Clone, Debug)]
-pub struct Flock<T: Real, const N: usize, const CELLS: usize = 0> {
-    core: Core<T>,
+pub struct Flock<
+    T: Real,
+    const N: usize,
+    const CELLS: usize = 0,
+    const ATTRACTORS: usize = DEFAULT_ATTRACTORS,
+> {
+    core: Core<T, ATTRACTORS>,
     agents: [Agent<T>; N],
     pos: [Vec2<T>; N],
     dir: [[i64; 2]; N],
@@ -627,7 +650,9 @@ pub struct Flock<T: Real, const N: usize, const CELLS: usize = 0> {
     cells: [u32; CELLS],
 }
 
-impl<T: Real, const N: usize, const CELLS: usize> Flock<T, N, CELLS> {
+impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
+    Flock<T, N, CELLS, ATTRACTORS>
+{
     /// A flock placed by `rng` in the configured start square. Fails (naming the field) on an
     /// invalid configuration, or with field `"agents"` when `N == 0`.
     pub fn new<R: Rng + ?Sized>(cfg: &FlockConfig<T>, rng: &mut R) -> Result<Self, ConfigError> {
@@ -675,7 +700,7 @@ impl<T: Real, const N: usize, const CELLS: usize> Flock<T, N, CELLS> {
 #[cfg(feature = "alloc")]
 #[derive(Clone, Debug)]
 pub struct DynFlock<T: Real> {
-    core: Core<T>,
+    core: Core<T, MAX_ATTRACTORS>,
     agents: alloc::vec::Vec<Agent<T>>,
     pos: alloc::vec::Vec<Vec2<T>>,
     dir: alloc::vec::Vec<[i64; 2]>,
@@ -772,7 +797,10 @@ macro_rules! decision_impl {
     };
 }
 
-decision_impl!(Flock<T, N, CELLS>, T: Real, const N: usize, const CELLS: usize);
+decision_impl!(
+    Flock<T, N, CELLS, ATTRACTORS>,
+    T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize
+);
 #[cfg(feature = "alloc")]
 decision_impl!(DynFlock<T>, T: Real);
 
@@ -823,4 +851,42 @@ pub struct FlockSnapshot<T> {
     pub attractors: alloc::vec::Vec<AttractorState<T>>,
     /// Agents in storage order.
     pub agents: alloc::vec::Vec<AgentView<T>>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand_core::SeedableRng;
+
+    #[test]
+    fn reference_flock_fits_the_controller_budget() {
+        // The reference configuration: 15 agents, all pairs, 2 needs + neutral (DESIGN.md §5:
+        // the whole controller embedding it must stay within 2 KiB).
+        let size = core::mem::size_of::<Flock<f32, 15>>();
+        std::println!("size_of::<Flock<f32, 15>>() = {size} B");
+        assert!(size <= 1264, "{size} B");
+        assert_eq!(
+            size,
+            core::mem::size_of::<Flock<f32, 15, 0, DEFAULT_ATTRACTORS>>()
+        );
+    }
+
+    #[test]
+    fn attractor_capacity_is_checked() {
+        let mut rng = rand_pcg::Pcg32::seed_from_u64(1);
+        let five = FlockConfig::<f32>::with_needs(5).unwrap();
+        let e = Flock::<f32, 15>::new(&five, &mut rng).unwrap_err();
+        assert_eq!((e.field(), e.kind()), ("needs", ConfigErrorKind::Capacity));
+        assert!(
+            Flock::<f32, 15, 0, 5>::new(&five, &mut rng).is_err(),
+            "5 needs + neutral"
+        );
+        let f = Flock::<f32, 15, 0, 6>::new(&five, &mut rng).unwrap();
+        assert_eq!(f.attractor_count(), 6);
+        let two = FlockConfig::<f32> {
+            neutral: None,
+            ..FlockConfig::default()
+        };
+        assert!(Flock::<f32, 15, 0, 2>::new(&two, &mut rng).is_ok());
+    }
 }

@@ -18,7 +18,7 @@ pub mod neighbours;
 pub mod scalar;
 pub mod world;
 
-pub use attractor::{Attractor, ContextSampling, MAX_ATTRACTORS};
+pub use attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, MAX_ATTRACTORS};
 pub use config::{
     ConfigError, ConfigErrorKind, DecisionConfig, FlockConfig, LatticeConfig, MotionConfig,
     StartConfig,

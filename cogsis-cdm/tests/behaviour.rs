@@ -197,7 +197,7 @@ fn bad_input_is_an_error_and_changes_nothing() {
 fn many_needs_and_no_neutral() {
     let mut cfg = FlockConfig::<f32>::with_needs(5).unwrap();
     cfg.neutral = None;
-    let mut f = Flock::<f32, 15>::new(&cfg, &mut rng(4)).unwrap();
+    let mut f = Flock::<f32, 15, 0, 5>::new(&cfg, &mut rng(4)).unwrap();
     assert_eq!((f.needs(), f.attractor_count()), (5, 5));
     let mut u = [0.0; 5];
     u[0] = 5.0;
