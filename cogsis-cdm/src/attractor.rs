@@ -69,6 +69,56 @@ fn gauss<T: Real>(x: T) -> T {
     }
 }
 
+/// Attractors whose central-difference factors [`DiffCache`] holds (the rest are computed).
+const CACHED_ATTRACTORS: usize = 4;
+/// Slots per attractor in [`DiffCache`] (direct mapped by the integer part of the offset).
+const CACHE_SLOTS: usize = 16;
+
+/// A per-step cache of the central-difference factors `A − 1/A`, `A = e^{−2 d w}`, keyed by
+/// attractor and coordinate offset `d`. With lattice sampling and integer attractor centres
+/// the offsets are integers and a compact flock shares a handful of them, so most agents need
+/// one exponential per attractor instead of three. Lives on the stack for one step
+/// (`2 · 4 · 16` scalars); valid only while the attractors' centres and spreads are unchanged.
+pub(crate) struct DiffCache<T> {
+    key: [[T; CACHE_SLOTS]; CACHED_ATTRACTORS],
+    value: [[T; CACHE_SLOTS]; CACHED_ATTRACTORS],
+}
+
+impl<T: Real> DiffCache<T> {
+    /// An empty cache (NaN keys never match).
+    #[inline]
+    pub(crate) fn new() -> Self {
+        DiffCache {
+            key: [[T::from_f64(f64::NAN); CACHE_SLOTS]; CACHED_ATTRACTORS],
+            value: [[T::ZERO; CACHE_SLOTS]; CACHED_ATTRACTORS],
+        }
+    }
+
+    /// `A − 1/A` for attractor `k`, offset `d` and `ax = 2 d w`.
+    #[inline(always)]
+    fn get(&mut self, k: usize, d: T, ax: T) -> T {
+        let compute = || {
+            let a = (-ax).exp();
+            a - T::ONE / a
+        };
+        // Saturating cast (NaN → 0); only the low bits choose the slot.
+        let slot = (d.to_f64() as i64 as usize) % CACHE_SLOTS;
+        match (self.key.get_mut(k), self.value.get_mut(k)) {
+            (Some(keys), Some(values)) => {
+                if keys[slot] == d {
+                    values[slot]
+                } else {
+                    let v = compute();
+                    keys[slot] = d;
+                    values[slot] = v;
+                    v
+                }
+            }
+            _ => compute(),
+        }
+    }
+}
+
 /// The field, precomputed for fast evaluation: centres, `1/(2σ²)` and amplitudes, for up to
 /// `A` attractors.
 #[derive(Clone, Copy, Debug)]
@@ -160,9 +210,36 @@ impl<T: Real, const A: usize> Field<T, A> {
     /// `w = 1/(2σ²)`, `g(d ± e_x) = g(d) · e^{−w} · A^{±1}` with `A = e^{−2 d_x w}` (and the
     /// same along y), so `g(d + e_x) − g(d − e_x) = g(d) e^{−w} (A − 1/A)`. Where a sample
     /// would wrap across the seam, or A could leave the normal range, the five samples are
-    /// evaluated directly.
+    /// evaluated directly. An attractor whose centre sample `g(d)` is 0 (flushed or of
+    /// strength 0) contributes exactly 0 and is skipped.
     #[inline]
     pub(crate) fn value_and_difference(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
+        self.value_and_difference_with(world, p, |_, _, ax| {
+            let a = (-ax).exp();
+            a - T::ONE / a
+        })
+    }
+
+    /// [`value_and_difference`](Self::value_and_difference) with the factors `A − 1/A`
+    /// looked up in `cache` (bit-identical: the factor depends only on the attractor and the
+    /// coordinate difference, and is computed by the same expression on a miss).
+    #[inline]
+    pub(crate) fn value_and_difference_cached(
+        &self,
+        world: &World<T>,
+        p: Vec2<T>,
+        cache: &mut DiffCache<T>,
+    ) -> (T, Vec2<T>) {
+        self.value_and_difference_with(world, p, |k, d, ax| cache.get(k, d, ax))
+    }
+
+    #[inline(always)]
+    fn value_and_difference_with<F: FnMut(usize, T, T) -> T>(
+        &self,
+        world: &World<T>,
+        p: Vec2<T>,
+        mut factor: F,
+    ) -> (T, Vec2<T>) {
         let mut f = T::ZERO;
         let mut g = Vec2::ZERO;
         let one = T::ONE;
@@ -179,12 +256,13 @@ impl<T: Real, const A: usize> Field<T, A> {
             let (ax, ay) = (d.x * two_w, d.y * two_w);
             if ax.abs() < limit && ay.abs() < limit && d.x.abs() <= edge && d.y.abs() <= edge {
                 let e0 = peak * gauss(-(d.norm_sq() * w));
+                if e0 == T::ZERO {
+                    continue;
+                }
                 let ec = e0 * self.exp_neg_w[k];
-                let a = (-ax).exp();
-                let b = (-ay).exp();
                 f += e0;
-                g.x += ec * (a - one / a);
-                g.y += ec * (b - one / b);
+                g.x += ec * factor(k, d.x, ax);
+                g.y += ec * factor(k, d.y, ay);
             } else {
                 let e = |dx: T, dy: T| peak * gauss(-((dx * dx + dy * dy) * w));
                 f += e(d.x, d.y);
@@ -276,6 +354,41 @@ mod tests {
         assert!((d.x - g.x).abs() < 0.05 * g.x.abs());
         assert!((d.y - g.y).abs() < 0.05 * g.y.abs());
         assert_eq!(f.value_and_difference(&w, p).0, f.value(&w, p));
+    }
+
+    #[test]
+    fn cached_difference_is_bit_identical() {
+        let (w, f) = reference_field();
+        let mut cache = DiffCache::new();
+        for x in -3..63 {
+            for y in 0..60 {
+                for p in [
+                    Vec2::new(x as f64, y as f64),
+                    Vec2::new(x as f64 + 0.37, 59.0 - y as f64 * 0.99),
+                ] {
+                    let p = w.wrap(p);
+                    let a = f.value_and_difference(&w, p);
+                    let b = f.value_and_difference_cached(&w, p, &mut cache);
+                    assert_eq!(a.0.to_bits(), b.0.to_bits(), "{p:?}");
+                    assert_eq!(a.1.x.to_bits(), b.1.x.to_bits(), "{p:?}");
+                    assert_eq!(a.1.y.to_bits(), b.1.y.to_bits(), "{p:?}");
+                }
+            }
+        }
+        // More attractors than the cache holds: the rest are computed. (A cache is only valid
+        // for one field: a fresh one here.)
+        let mut cache = DiffCache::new();
+        let many: Field<f64, 6> = Field::new(
+            &w,
+            20.0,
+            (0..6).map(|k| Attractor::new(5.0 + 9.0 * k as f64, 30.0, 7.0, 1.0)),
+        );
+        for x in 0..60 {
+            let p = Vec2::new(x as f64, 28.0);
+            let a = many.value_and_difference(&w, p);
+            let b = many.value_and_difference_cached(&w, p, &mut cache);
+            assert_eq!((a.0.to_bits(), a.1.x.to_bits()), (b.0.to_bits(), b.1.x.to_bits()));
+        }
     }
 
     #[test]

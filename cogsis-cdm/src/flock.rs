@@ -35,7 +35,7 @@ use rand_core::Rng;
 
 #[cfg(feature = "alloc")]
 use crate::attractor::MAX_ATTRACTORS;
-use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, Field};
+use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, DiffCache, Field};
 use crate::config::{ConfigError, ConfigErrorKind, FlockConfig, MotionConfig};
 use crate::decision::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
 use crate::habituation::Habituation;
@@ -319,11 +319,13 @@ impl<T: Real, const A: usize> Core<T, A> {
 
     /// The context sample: field value (for habituation) and slope (unscaled).
     #[inline]
-    fn context(&self, q: Vec2<T>) -> (T, Vec2<T>) {
+    fn context(&self, q: Vec2<T>, cache: &mut DiffCache<T>) -> (T, Vec2<T>) {
         match self.sampling {
-            ContextSampling::Lattice => self
-                .field
-                .value_and_difference(&self.world, Vec2::new(q.x.round(), q.y.round())),
+            ContextSampling::Lattice => self.field.value_and_difference_cached(
+                &self.world,
+                Vec2::new(q.x.round(), q.y.round()),
+                cache,
+            ),
             ContextSampling::Position => self.field.value_and_difference(&self.world, q),
             ContextSampling::Analytic => self.field.value_and_gradient(&self.world, q),
         }
@@ -360,6 +362,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let r_sq = self.r_sq;
         let lattice = self.lattice;
         let mut pairs = 0u64;
+        let mut cache = DiffCache::new();
         for (i, a) in agents.iter_mut().enumerate() {
             let qi = pos[i];
             let mut acc = Acc::default();
@@ -384,7 +387,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 }
             }
             pairs += u64::from(acc.count);
-            self.update_agent(a, qi, &acc, recompute);
+            self.update_agent(a, qi, &acc, recompute, &mut cache);
         }
         self.pairs = pairs;
         self.steps += 1;
@@ -392,7 +395,14 @@ impl<T: Real, const A: usize> Core<T, A> {
     }
 
     #[inline]
-    fn update_agent(&self, a: &mut Agent<T>, qi: Vec2<T>, acc: &Acc, recompute: bool) {
+    fn update_agent(
+        &self,
+        a: &mut Agent<T>,
+        qi: Vec2<T>,
+        acc: &Acc,
+        recompute: bool,
+        cache: &mut DiffCache<T>,
+    ) {
         let isolated = acc.count == 0;
         if !isolated {
             if let Some(m) = circular_mean(unfix::<T>(acc.dir)) {
@@ -402,7 +412,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 a.goal_offset = a.average_heading * self.motive.distance;
             }
         }
-        let (value, slope) = self.context(qi);
+        let (value, slope) = self.context(qi, cache);
         let mult = match &self.habituation {
             Some(h) => {
                 a.divisor = h.update(a.divisor, value);
