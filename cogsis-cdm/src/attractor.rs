@@ -387,7 +387,10 @@ mod tests {
             let p = Vec2::new(x as f64, 28.0);
             let a = many.value_and_difference(&w, p);
             let b = many.value_and_difference_cached(&w, p, &mut cache);
-            assert_eq!((a.0.to_bits(), a.1.x.to_bits()), (b.0.to_bits(), b.1.x.to_bits()));
+            assert_eq!(
+                (a.0.to_bits(), a.1.x.to_bits()),
+                (b.0.to_bits(), b.1.x.to_bits())
+            );
         }
     }
 

@@ -143,10 +143,14 @@ fn accumulate<T: Real>(
     acc: &mut Acc,
 ) {
     let z = world.delta(qi, qj);
-    if z.norm_sq() <= r_sq {
-        let f = lattice.pair_force(z);
-        acc.fg[0] += fix(f.x);
-        acc.fg[1] += fix(f.y);
+    let z_sq = z.norm_sq();
+    if z_sq <= r_sq {
+        // Beyond the lattice range the force is exactly 0: only the heading sum counts.
+        if z_sq <= lattice.range_sq() {
+            let f = lattice.pair_force(z);
+            acc.fg[0] += fix(f.x);
+            acc.fg[1] += fix(f.y);
+        }
         acc.dir[0] += dj[0];
         acc.dir[1] += dj[1];
         acc.count += 1;

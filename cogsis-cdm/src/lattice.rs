@@ -120,6 +120,12 @@ impl<T: Real> LatticeForce<T> {
         bump(z * self.inv_r_alpha, self.h) * phi(z - self.d_alpha, self.a, self.b, self.c)
     }
 
+    /// `r²`, the squared interaction range: pairs farther apart feel no lattice force.
+    #[inline]
+    pub fn range_sq(&self) -> T {
+        self.r_sq
+    }
+
     /// The force on agent i from a neighbour at offset `z = q_j − q_i`:
     /// `φ_α(‖z‖_σ) n_ij`. Zero (without evaluating anything) beyond the range r.
     #[inline]
