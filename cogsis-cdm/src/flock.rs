@@ -635,7 +635,7 @@ macro_rules! common_methods {
 /// [`ConfigErrorKind::Capacity`] error on field `"needs"`. For five needs and the neutral
 /// attractor write `Flock<f32, 15, 0, 6>`.
 ///
-/// The reference configuration `Flock<f32, 15>` takes 1,264 bytes (`size_of`, checked by a
+/// The reference configuration `Flock<f32, 15>` takes 1,272 bytes (`size_of`, checked by a
 /// unit test).
 ///
 /// ```
@@ -878,7 +878,7 @@ mod tests {
         // the whole controller embedding it must stay within 2 KiB).
         let size = core::mem::size_of::<Flock<f32, 15>>();
         std::println!("size_of::<Flock<f32, 15>>() = {size} B");
-        assert!(size <= 1264, "{size} B");
+        assert!(size <= 1272, "{size} B");
         assert_eq!(
             size,
             core::mem::size_of::<Flock<f32, 15, 0, DEFAULT_ATTRACTORS>>()

@@ -25,19 +25,31 @@ pub fn sigma_norm<T: Real>(z_sq: T, epsilon: T) -> T {
 /// the one place the step needs a trigonometric function.
 #[inline]
 pub fn bump<T: Real>(z: T, h: T) -> T {
-    // Negative z (never a σ-norm) takes the [0, h) branch.
-    if z < h {
-        T::ONE
-    } else if z <= T::ONE {
-        let t = ((z - h) / (T::ONE - h)).to_f64();
-        let u = core::f64::consts::PI * (t - 0.5);
-        T::from_f64(0.5 * (1.0 - sin_half_pi(u)))
+    if z >= h && z <= T::ONE {
+        bump_band((z - h) / (T::ONE - h))
     } else {
-        T::ZERO
+        bump_outside(z, h)
     }
 }
 
-/// sin(u) for `|u| ≤ π/2` (Taylor series to u²¹, Horner form).
+/// ρ_h outside the band `[h, 1]`.
+#[inline]
+fn bump_outside<T: Real>(z: T, h: T) -> T {
+    // Negative z (never a σ-norm) takes the [0, h) branch.
+    if z < h { T::ONE } else { T::ZERO }
+}
+
+/// ρ_h inside the band at `t = (z − h)/(1 − h) ∈ [0, 1]`.
+#[inline]
+fn bump_band<T: Real>(t: T) -> T {
+    {
+        let t = t.to_f64();
+        let u = core::f64::consts::PI * (t - 0.5);
+        T::from_f64(0.5 * (1.0 - sin_half_pi(u)))
+    }
+}
+
+/// sin(u) for `|u| ≤ π/2` (Taylor series to u²¹).
 #[inline]
 fn sin_half_pi(u: f64) -> f64 {
     // 1/(2k+1)! for k = 1..=10, alternating signs.
@@ -53,12 +65,18 @@ fn sin_half_pi(u: f64) -> f64 {
         -1.0 / 121_645_100_408_832_000.0,
         1.0 / 51_090_942_171_709_440_000.0,
     ];
-    let u2 = u * u;
-    let mut p = C[9];
-    for &c in C[..9].iter().rev() {
-        p = p * u2 + c;
-    }
-    u + u * u2 * p
+    // Estrin's scheme (same polynomial as Horner's, a third of its dependency chain).
+    let x = u * u;
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let q0 = C[0] + C[1] * x;
+    let q1 = C[2] + C[3] * x;
+    let q2 = C[4] + C[5] * x;
+    let q3 = C[6] + C[7] * x;
+    let q4 = C[8] + C[9] * x;
+    let p = (q0 + q1 * x2) + (q2 + q3 * x2) * x4 + q4 * x8;
+    u + u * x * p
 }
 
 /// The uneven sigmoid φ with parameters `a`, `b` (`0 < a ≤ b`) and `c = |a − b|/√(4ab)`.
@@ -81,6 +99,10 @@ pub struct LatticeForce<T> {
     r_alpha: T,
     d_alpha: T,
     inv_r_alpha: T,
+    /// `1/ε`.
+    inv_epsilon: T,
+    /// `1/(1 − h)`, the bump band's scale.
+    inv_band: T,
     /// `r²`: pairs farther than the interaction range `r` contribute nothing.
     r_sq: T,
 }
@@ -100,6 +122,8 @@ impl<T: Real> LatticeForce<T> {
             r_alpha,
             d_alpha: sigma_norm(d * d, epsilon),
             inv_r_alpha: T::ONE / r_alpha,
+            inv_epsilon: T::ONE / epsilon,
+            inv_band: T::ONE / (T::ONE - h),
             r_sq: r * r,
         }
     }
@@ -120,6 +144,20 @@ impl<T: Real> LatticeForce<T> {
         bump(z * self.inv_r_alpha, self.h) * phi(z - self.d_alpha, self.a, self.b, self.c)
     }
 
+    /// [`phi_alpha`](Self::phi_alpha) with the band's division replaced by a multiplication
+    /// by `1/(1 − h)` (identical when `1 − h` is a power of two, as in the reference model's
+    /// h = 0.5; otherwise within an ulp of the band variable).
+    #[inline]
+    fn phi_alpha_fast(&self, z: T) -> T {
+        let zr = z * self.inv_r_alpha;
+        let rho = if zr >= self.h && zr <= T::ONE {
+            bump_band((zr - self.h) * self.inv_band)
+        } else {
+            bump_outside(zr, self.h)
+        };
+        rho * phi(z - self.d_alpha, self.a, self.b, self.c)
+    }
+
     /// `r²`, the squared interaction range: pairs farther apart feel no lattice force.
     #[inline]
     pub fn range_sq(&self) -> T {
@@ -135,8 +173,9 @@ impl<T: Real> LatticeForce<T> {
             return Vec2::ZERO;
         }
         let s = (T::ONE + self.epsilon * z_sq).sqrt();
-        let zs = (s - T::ONE) / self.epsilon;
-        z * (self.phi_alpha(zs) / s)
+        // `· 1/ε` for `/ ε`: identical for the reference ε = 0.5 (a power of two).
+        let zs = (s - T::ONE) * self.inv_epsilon;
+        z * (self.phi_alpha_fast(zs) / s)
     }
 }
 
