@@ -99,8 +99,8 @@ impl<T: Real> Agent<T> {
 }
 
 /// Exact (order-independent) accumulator for the neighbour sums: 32.32 fixed point.
-#[derive(Default)]
-struct Acc {
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Acc {
     fg: [i64; 2],
     dir: [i64; 2],
     count: u32,
@@ -344,6 +344,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         dir: &mut [[i64; 2]],
         items: &mut [u32],
         cells: &mut [u32],
+        acc: Option<&mut [Acc]>,
     ) {
         let n = agents.len();
         let pos = &mut pos[..n];
@@ -365,8 +366,14 @@ impl<T: Real, const A: usize> Core<T, A> {
         let world = self.world;
         let r_sq = self.r_sq;
         let lattice = self.lattice;
-        let mut pairs = 0u64;
         let mut cache = DiffCache::new();
+        if let (None, Some(acc)) = (&grid, acc) {
+            self.pairs_once(agents, pos, dir, acc, recompute, &mut cache);
+            self.steps += 1;
+            self.count(agents);
+            return;
+        }
+        let mut pairs = 0u64;
         for (i, a) in agents.iter_mut().enumerate() {
             let qi = pos[i];
             let mut acc = Acc::default();
@@ -396,6 +403,67 @@ impl<T: Real, const A: usize> Core<T, A> {
         self.pairs = pairs;
         self.steps += 1;
         self.count(agents);
+    }
+
+    /// The all-pairs search visiting each unordered pair once: `φ_α(‖z‖_σ) n_ij` is
+    /// antisymmetric (the term for j is exactly the negated term for i, and the fixed-point
+    /// conversion is odd), and each agent's heading sum is added to the other, so the exact
+    /// sums are the same as visiting every ordered pair. Agent i's sums are complete once the
+    /// outer loop reaches it (pairs with earlier agents were added to its accumulator before),
+    /// so it is updated right away; later agents read the snapshot `pos`/`dir`.
+    fn pairs_once(
+        &mut self,
+        agents: &mut [Agent<T>],
+        pos: &[Vec2<T>],
+        dir: &[[i64; 2]],
+        acc: &mut [Acc],
+        recompute: bool,
+        cache: &mut DiffCache<T>,
+    ) {
+        let n = agents.len();
+        let acc = &mut acc[..n];
+        acc.fill(Acc::default());
+        let world = self.world;
+        let r_sq = self.r_sq;
+        let lattice = self.lattice;
+        let range_sq = lattice.range_sq();
+        let mut pairs = 0u64;
+        for (i, a) in agents.iter_mut().enumerate() {
+            let qi = pos[i];
+            let di = dir[i];
+            let (head, tail) = acc.split_at_mut(i + 1);
+            let mut own = head[i].fg;
+            let mut own_dir = head[i].dir;
+            let mut own_count = head[i].count;
+            for ((&qj, &dj), other) in pos[i + 1..].iter().zip(&dir[i + 1..]).zip(tail) {
+                let z = world.delta(qi, qj);
+                let z_sq = z.norm_sq();
+                if z_sq <= r_sq {
+                    if z_sq <= range_sq {
+                        let f = lattice.pair_force(z);
+                        let (fx, fy) = (fix(f.x), fix(f.y));
+                        own[0] += fx;
+                        own[1] += fy;
+                        other.fg[0] -= fx;
+                        other.fg[1] -= fy;
+                    }
+                    own_dir[0] += dj[0];
+                    own_dir[1] += dj[1];
+                    other.dir[0] += di[0];
+                    other.dir[1] += di[1];
+                    own_count += 1;
+                    other.count += 1;
+                }
+            }
+            let done = Acc {
+                fg: own,
+                dir: own_dir,
+                count: own_count,
+            };
+            pairs += u64::from(own_count);
+            self.update_agent(a, qi, &done, recompute, cache);
+        }
+        self.pairs = pairs;
     }
 
     #[inline]
@@ -695,15 +763,36 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
     }
 
     /// Advances one step with the current strengths; returns the active needs.
+    ///
+    /// Without the grid the step visits each pair once and keeps one accumulator per agent
+    /// on the stack (`40 · N` bytes during the step).
     pub fn advance(&mut self) -> NeedSet {
+        if self.core.grid.is_none() {
+            self.advance_all_pairs();
+        } else {
+            self.core.step(
+                &mut self.agents,
+                &mut self.pos,
+                &mut self.dir,
+                &mut self.items,
+                &mut self.cells,
+                None,
+            );
+        }
+        self.core.active
+    }
+
+    #[inline(never)]
+    fn advance_all_pairs(&mut self) {
+        let mut acc = [Acc::default(); N];
         self.core.step(
             &mut self.agents,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
             &mut self.cells,
+            Some(&mut acc),
         );
-        self.core.active
     }
 
     common_methods!();
@@ -720,6 +809,8 @@ pub struct DynFlock<T: Real> {
     dir: alloc::vec::Vec<[i64; 2]>,
     items: alloc::vec::Vec<u32>,
     cells: alloc::vec::Vec<u32>,
+    /// Per-agent accumulators of the all-pairs search (empty with the grid).
+    acc: alloc::vec::Vec<Acc>,
 }
 
 #[cfg(feature = "alloc")]
@@ -754,6 +845,7 @@ impl<T: Real> DynFlock<T> {
         let capacity = n.saturating_mul(4).clamp(64, 1 << 22);
         let core = Core::new(cfg, n, capacity)?;
         let cells = core.grid.map_or(0, |g| g.cells());
+        let grid = core.grid.is_some();
         Ok(DynFlock {
             core,
             agents: alloc::vec![Agent::default(); n],
@@ -761,17 +853,28 @@ impl<T: Real> DynFlock<T> {
             dir: alloc::vec![[0; 2]; n],
             items: alloc::vec![0; n],
             cells: alloc::vec![0; cells],
+            acc: if grid {
+                alloc::vec::Vec::new()
+            } else {
+                alloc::vec![Acc::default(); n]
+            },
         })
     }
 
     /// Advances one step with the current strengths; returns the active needs.
     pub fn advance(&mut self) -> NeedSet {
+        let acc = if self.core.grid.is_none() {
+            Some(&mut self.acc[..])
+        } else {
+            None
+        };
         self.core.step(
             &mut self.agents,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
             &mut self.cells,
+            acc,
         );
         self.core.active
     }
