@@ -42,11 +42,8 @@ fn bump_outside<T: Real>(z: T, h: T) -> T {
 /// ρ_h inside the band at `t = (z − h)/(1 − h) ∈ [0, 1]`.
 #[inline]
 fn bump_band<T: Real>(t: T) -> T {
-    {
-        let t = t.to_f64();
-        let u = core::f64::consts::PI * (t - 0.5);
-        T::from_f64(0.5 * (1.0 - sin_half_pi(u)))
-    }
+    let u = core::f64::consts::PI * (t.to_f64() - 0.5);
+    T::from_f64(0.5 * (1.0 - sin_half_pi(u)))
 }
 
 /// sin(u) for `|u| ≤ π/2` (Taylor series to u²¹).

@@ -28,11 +28,12 @@ pub enum NeighbourSearch {
 }
 
 /// Flock size from which [`NeighbourSearch::Auto`] uses the grid. Measured with
-/// `cargo bench -p cogsis-benches --bench flock` (group `flock/search`, f32, one step): the
-/// compact 15-agent reference flock is faster with all pairs (4.5 µs against 5.2 µs with a
-/// 7 × 7 grid), while 25 agents spread at the reference world's density are already faster
-/// with the grid (4.1 µs against 4.7 µs; 50 agents: 8.6 against 12.9 µs; 1,000 agents:
-/// 0.23 ms against 9.8 ms). The crossover lies between, so the grid starts at 32.
+/// `cargo bench -p cogsis-benches --bench flock` (group `flock/search`, f32, one step; the
+/// all-pairs search visits each pair once): the compact 15-agent reference flock is faster
+/// with all pairs (2.0 µs against 3.6 µs with a 7 × 7 grid), and so are 25 agents spread at
+/// the reference world's density (2.9 µs against 3.4 µs), while 50 agents are faster with the
+/// grid (6.6 µs against 7.0 µs; 1,000 agents: 0.14 ms against 3.0 ms). The crossover
+/// lies between, so the grid starts at 32.
 pub const AUTO_GRID_MIN_AGENTS: usize = 32;
 
 /// A grid planned for one world and radius.
