@@ -33,7 +33,9 @@ use core::time::Duration;
 
 use rand_core::Rng;
 
-use crate::attractor::{Attractor, ContextSampling, Field, MAX_ATTRACTORS};
+#[cfg(feature = "alloc")]
+use crate::attractor::MAX_ATTRACTORS;
+use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, DiffCache, Field};
 use crate::config::{ConfigError, ConfigErrorKind, FlockConfig, MotionConfig};
 use crate::decision::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
 use crate::habituation::Habituation;
@@ -97,8 +99,8 @@ impl<T: Real> Agent<T> {
 }
 
 /// Exact (order-independent) accumulator for the neighbour sums: 32.32 fixed point.
-#[derive(Default)]
-struct Acc {
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Acc {
     fg: [i64; 2],
     dir: [i64; 2],
     count: u32,
@@ -141,21 +143,26 @@ fn accumulate<T: Real>(
     acc: &mut Acc,
 ) {
     let z = world.delta(qi, qj);
-    if z.norm_sq() <= r_sq {
-        let f = lattice.pair_force(z);
-        acc.fg[0] += fix(f.x);
-        acc.fg[1] += fix(f.y);
+    let z_sq = z.norm_sq();
+    if z_sq <= r_sq {
+        // Beyond the lattice range the force is exactly 0: only the heading sum counts.
+        if z_sq <= lattice.range_sq() {
+            let f = lattice.pair_force(z);
+            acc.fg[0] += fix(f.x);
+            acc.fg[1] += fix(f.y);
+        }
         acc.dir[0] += dj[0];
         acc.dir[1] += dj[1];
         acc.count += 1;
     }
 }
 
-/// Everything but the agents: derived parameters and the decision state. No heap.
+/// Everything but the agents: derived parameters and the decision state, for up to `A`
+/// attractors. No heap.
 #[derive(Clone, Debug)]
-pub(crate) struct Core<T> {
+pub(crate) struct Core<T, const A: usize> {
     world: World<T>,
-    field: Field<T>,
+    field: Field<T, A>,
     needs: usize,
     lattice: LatticeForce<T>,
     habituation: Option<Habituation<T>>,
@@ -171,12 +178,12 @@ pub(crate) struct Core<T> {
     max_strength: T,
     grid: Option<Grid<T>>,
     steps: u64,
-    occupancy: [u32; MAX_ATTRACTORS],
+    occupancy: [u32; A],
     active: NeedSet,
     pairs: u64,
 }
 
-impl<T: Real> Core<T> {
+impl<T: Real, const A: usize> Core<T, A> {
     /// Validates `cfg` for a flock of `agents` agents whose grid may use `cell_capacity`
     /// cells.
     fn new(cfg: &FlockConfig<T>, agents: usize, cell_capacity: usize) -> Result<Self, ConfigError> {
@@ -186,6 +193,13 @@ impl<T: Real> Core<T> {
                 "agents",
                 ConfigErrorKind::Capacity,
                 "between 1 and u32::MAX agents",
+            ));
+        }
+        if cfg.needs.len() + usize::from(cfg.neutral.is_some()) > A {
+            return Err(ConfigError::new(
+                "needs",
+                ConfigErrorKind::Capacity,
+                "at most the flock's attractor capacity A (needs + neutral)",
             ));
         }
         let world = World::new(cfg.world_size).ok_or(ConfigError::new(
@@ -229,7 +243,7 @@ impl<T: Real> Core<T> {
             max_strength: cfg.max_strength,
             grid,
             steps: 0,
-            occupancy: [0; MAX_ATTRACTORS],
+            occupancy: [0; A],
             active: NeedSet::new(),
             pairs: 0,
         };
@@ -309,11 +323,13 @@ impl<T: Real> Core<T> {
 
     /// The context sample: field value (for habituation) and slope (unscaled).
     #[inline]
-    fn context(&self, q: Vec2<T>) -> (T, Vec2<T>) {
+    fn context(&self, q: Vec2<T>, cache: &mut DiffCache<T>) -> (T, Vec2<T>) {
         match self.sampling {
-            ContextSampling::Lattice => self
-                .field
-                .value_and_difference(&self.world, Vec2::new(q.x.round(), q.y.round())),
+            ContextSampling::Lattice => self.field.value_and_difference_cached(
+                &self.world,
+                Vec2::new(q.x.round(), q.y.round()),
+                cache,
+            ),
             ContextSampling::Position => self.field.value_and_difference(&self.world, q),
             ContextSampling::Analytic => self.field.value_and_gradient(&self.world, q),
         }
@@ -328,6 +344,7 @@ impl<T: Real> Core<T> {
         dir: &mut [[i64; 2]],
         items: &mut [u32],
         cells: &mut [u32],
+        acc: Option<&mut [Acc]>,
     ) {
         let n = agents.len();
         let pos = &mut pos[..n];
@@ -349,6 +366,13 @@ impl<T: Real> Core<T> {
         let world = self.world;
         let r_sq = self.r_sq;
         let lattice = self.lattice;
+        let mut cache = DiffCache::new();
+        if let (None, Some(acc)) = (&grid, acc) {
+            self.pairs_once(agents, pos, dir, acc, recompute, &mut cache);
+            self.steps += 1;
+            self.count(agents);
+            return;
+        }
         let mut pairs = 0u64;
         for (i, a) in agents.iter_mut().enumerate() {
             let qi = pos[i];
@@ -374,15 +398,83 @@ impl<T: Real> Core<T> {
                 }
             }
             pairs += u64::from(acc.count);
-            self.update_agent(a, qi, &acc, recompute);
+            self.update_agent(a, qi, &acc, recompute, &mut cache);
         }
         self.pairs = pairs;
         self.steps += 1;
         self.count(agents);
     }
 
+    /// The all-pairs search visiting each unordered pair once: `φ_α(‖z‖_σ) n_ij` is
+    /// antisymmetric (the term for j is exactly the negated term for i, and the fixed-point
+    /// conversion is odd), and each agent's heading sum is added to the other, so the exact
+    /// sums are the same as visiting every ordered pair. Agent i's sums are complete once the
+    /// outer loop reaches it (pairs with earlier agents were added to its accumulator before),
+    /// so it is updated right away; later agents read the snapshot `pos`/`dir`.
+    fn pairs_once(
+        &mut self,
+        agents: &mut [Agent<T>],
+        pos: &[Vec2<T>],
+        dir: &[[i64; 2]],
+        acc: &mut [Acc],
+        recompute: bool,
+        cache: &mut DiffCache<T>,
+    ) {
+        let n = agents.len();
+        let acc = &mut acc[..n];
+        acc.fill(Acc::default());
+        let world = self.world;
+        let r_sq = self.r_sq;
+        let lattice = self.lattice;
+        let range_sq = lattice.range_sq();
+        let mut pairs = 0u64;
+        for (i, a) in agents.iter_mut().enumerate() {
+            let qi = pos[i];
+            let di = dir[i];
+            let (head, tail) = acc.split_at_mut(i + 1);
+            let mut own = head[i].fg;
+            let mut own_dir = head[i].dir;
+            let mut own_count = head[i].count;
+            for ((&qj, &dj), other) in pos[i + 1..].iter().zip(&dir[i + 1..]).zip(tail) {
+                let z = world.delta(qi, qj);
+                let z_sq = z.norm_sq();
+                if z_sq <= r_sq {
+                    if z_sq <= range_sq {
+                        let f = lattice.pair_force(z);
+                        let (fx, fy) = (fix(f.x), fix(f.y));
+                        own[0] += fx;
+                        own[1] += fy;
+                        other.fg[0] -= fx;
+                        other.fg[1] -= fy;
+                    }
+                    own_dir[0] += dj[0];
+                    own_dir[1] += dj[1];
+                    other.dir[0] += di[0];
+                    other.dir[1] += di[1];
+                    own_count += 1;
+                    other.count += 1;
+                }
+            }
+            let done = Acc {
+                fg: own,
+                dir: own_dir,
+                count: own_count,
+            };
+            pairs += u64::from(own_count);
+            self.update_agent(a, qi, &done, recompute, cache);
+        }
+        self.pairs = pairs;
+    }
+
     #[inline]
-    fn update_agent(&self, a: &mut Agent<T>, qi: Vec2<T>, acc: &Acc, recompute: bool) {
+    fn update_agent(
+        &self,
+        a: &mut Agent<T>,
+        qi: Vec2<T>,
+        acc: &Acc,
+        recompute: bool,
+        cache: &mut DiffCache<T>,
+    ) {
         let isolated = acc.count == 0;
         if !isolated {
             if let Some(m) = circular_mean(unfix::<T>(acc.dir)) {
@@ -392,7 +484,7 @@ impl<T: Real> Core<T> {
                 a.goal_offset = a.average_heading * self.motive.distance;
             }
         }
-        let (value, slope) = self.context(qi);
+        let (value, slope) = self.context(qi, cache);
         let mult = match &self.habituation {
             Some(h) => {
                 a.divisor = h.update(a.divisor, value);
@@ -605,6 +697,14 @@ macro_rules! common_methods {
 /// the grid's cell table (0 by default: all-pairs search, right for robot-sized flocks; give
 /// e.g. 64 to allow the reference world's 7 × 7 grid). A grid that needs more cells than
 /// `CELLS` uses coarser cells; fewer than 3 × 3 cells fall back to all pairs (same results).
+/// `ATTRACTORS` is the attractor capacity, needs plus the neutral attractor
+/// ([`DEFAULT_ATTRACTORS`] = 3 by default: the reference model's two needs and the neutral
+/// one); a configuration with more attractors is rejected with a
+/// [`ConfigErrorKind::Capacity`] error on field `"needs"`. For five needs and the neutral
+/// attractor write `Flock<f32, 15, 0, 6>`.
+///
+/// The reference configuration `Flock<f32, 15>` takes 1,272 bytes (`size_of`, checked by a
+/// unit test).
 ///
 /// ```
 /// use cogsis_cdm::{DecisionMaker, Flock, FlockConfig};
@@ -618,8 +718,13 @@ macro_rules! common_methods {
 /// # Ok::<(), cogsis_cdm::ConfigError>(())
 /// ```
 #[derive(Clone, Debug)]
-pub struct Flock<T: Real, const N: usize, const CELLS: usize = 0> {
-    core: Core<T>,
+pub struct Flock<
+    T: Real,
+    const N: usize,
+    const CELLS: usize = 0,
+    const ATTRACTORS: usize = DEFAULT_ATTRACTORS,
+> {
+    core: Core<T, ATTRACTORS>,
     agents: [Agent<T>; N],
     pos: [Vec2<T>; N],
     dir: [[i64; 2]; N],
@@ -627,7 +732,9 @@ pub struct Flock<T: Real, const N: usize, const CELLS: usize = 0> {
     cells: [u32; CELLS],
 }
 
-impl<T: Real, const N: usize, const CELLS: usize> Flock<T, N, CELLS> {
+impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
+    Flock<T, N, CELLS, ATTRACTORS>
+{
     /// A flock placed by `rng` in the configured start square. Fails (naming the field) on an
     /// invalid configuration, or with field `"agents"` when `N == 0`.
     pub fn new<R: Rng + ?Sized>(cfg: &FlockConfig<T>, rng: &mut R) -> Result<Self, ConfigError> {
@@ -656,15 +763,36 @@ impl<T: Real, const N: usize, const CELLS: usize> Flock<T, N, CELLS> {
     }
 
     /// Advances one step with the current strengths; returns the active needs.
+    ///
+    /// Without the grid the step visits each pair once and keeps one accumulator per agent
+    /// on the stack (`40 · N` bytes during the step).
     pub fn advance(&mut self) -> NeedSet {
+        if self.core.grid.is_none() {
+            self.advance_all_pairs();
+        } else {
+            self.core.step(
+                &mut self.agents,
+                &mut self.pos,
+                &mut self.dir,
+                &mut self.items,
+                &mut self.cells,
+                None,
+            );
+        }
+        self.core.active
+    }
+
+    #[inline(never)]
+    fn advance_all_pairs(&mut self) {
+        let mut acc = [Acc::default(); N];
         self.core.step(
             &mut self.agents,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
             &mut self.cells,
+            Some(&mut acc),
         );
-        self.core.active
     }
 
     common_methods!();
@@ -675,12 +803,14 @@ impl<T: Real, const N: usize, const CELLS: usize> Flock<T, N, CELLS> {
 #[cfg(feature = "alloc")]
 #[derive(Clone, Debug)]
 pub struct DynFlock<T: Real> {
-    core: Core<T>,
+    core: Core<T, MAX_ATTRACTORS>,
     agents: alloc::vec::Vec<Agent<T>>,
     pos: alloc::vec::Vec<Vec2<T>>,
     dir: alloc::vec::Vec<[i64; 2]>,
     items: alloc::vec::Vec<u32>,
     cells: alloc::vec::Vec<u32>,
+    /// Per-agent accumulators of the all-pairs search (empty with the grid).
+    acc: alloc::vec::Vec<Acc>,
 }
 
 #[cfg(feature = "alloc")]
@@ -715,6 +845,7 @@ impl<T: Real> DynFlock<T> {
         let capacity = n.saturating_mul(4).clamp(64, 1 << 22);
         let core = Core::new(cfg, n, capacity)?;
         let cells = core.grid.map_or(0, |g| g.cells());
+        let grid = core.grid.is_some();
         Ok(DynFlock {
             core,
             agents: alloc::vec![Agent::default(); n],
@@ -722,17 +853,28 @@ impl<T: Real> DynFlock<T> {
             dir: alloc::vec![[0; 2]; n],
             items: alloc::vec![0; n],
             cells: alloc::vec![0; cells],
+            acc: if grid {
+                alloc::vec::Vec::new()
+            } else {
+                alloc::vec![Acc::default(); n]
+            },
         })
     }
 
     /// Advances one step with the current strengths; returns the active needs.
     pub fn advance(&mut self) -> NeedSet {
+        let acc = if self.core.grid.is_none() {
+            Some(&mut self.acc[..])
+        } else {
+            None
+        };
         self.core.step(
             &mut self.agents,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
             &mut self.cells,
+            acc,
         );
         self.core.active
     }
@@ -772,7 +914,10 @@ macro_rules! decision_impl {
     };
 }
 
-decision_impl!(Flock<T, N, CELLS>, T: Real, const N: usize, const CELLS: usize);
+decision_impl!(
+    Flock<T, N, CELLS, ATTRACTORS>,
+    T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize
+);
 #[cfg(feature = "alloc")]
 decision_impl!(DynFlock<T>, T: Real);
 
@@ -823,4 +968,42 @@ pub struct FlockSnapshot<T> {
     pub attractors: alloc::vec::Vec<AttractorState<T>>,
     /// Agents in storage order.
     pub agents: alloc::vec::Vec<AgentView<T>>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand_core::SeedableRng;
+
+    #[test]
+    fn reference_flock_fits_the_controller_budget() {
+        // The reference configuration: 15 agents, all pairs, 2 needs + neutral (DESIGN.md §5:
+        // the whole controller embedding it must stay within 2 KiB).
+        let size = core::mem::size_of::<Flock<f32, 15>>();
+        std::println!("size_of::<Flock<f32, 15>>() = {size} B");
+        assert!(size <= 1272, "{size} B");
+        assert_eq!(
+            size,
+            core::mem::size_of::<Flock<f32, 15, 0, DEFAULT_ATTRACTORS>>()
+        );
+    }
+
+    #[test]
+    fn attractor_capacity_is_checked() {
+        let mut rng = rand_pcg::Pcg32::seed_from_u64(1);
+        let five = FlockConfig::<f32>::with_needs(5).unwrap();
+        let e = Flock::<f32, 15>::new(&five, &mut rng).unwrap_err();
+        assert_eq!((e.field(), e.kind()), ("needs", ConfigErrorKind::Capacity));
+        assert!(
+            Flock::<f32, 15, 0, 5>::new(&five, &mut rng).is_err(),
+            "5 needs + neutral"
+        );
+        let f = Flock::<f32, 15, 0, 6>::new(&five, &mut rng).unwrap();
+        assert_eq!(f.attractor_count(), 6);
+        let two = FlockConfig::<f32> {
+            neutral: None,
+            ..FlockConfig::default()
+        };
+        assert!(Flock::<f32, 15, 0, 2>::new(&two, &mut rng).is_ok());
+    }
 }
