@@ -1,0 +1,384 @@
+//! Internal homeostatic variables: battery charge, temperature, anything a robot must keep
+//! within limits.
+//!
+//! A [`HomeostaticVariable`] is updated once per *sensor period* (2.25 s on the paper's robot).
+//! Each period it falls by [`fall`](HomeostaticConfig::fall); while its source acts (the robot
+//! sits in the charging light, under the warming lamp) it also rises by
+//! [`rise`](HomeostaticConfig::rise). The value is then clamped to the limits, and the variable
+//! reports failure once its optional fail point is crossed. The fall applies *every* period,
+//! also while the source acts, as in the paper's tables (charging adds the rise on top of the
+//! drain).
+//!
+//! ```
+//! use cogsis_sensors::{presets, HomeostaticVariable, Status};
+//!
+//! let mut charge = HomeostaticVariable::new(presets::HOMEOSTASIS_CHARGE)?;
+//! assert_eq!(charge.value(), 5.0);
+//! charge.step(true)?; // under the charging lamp: 5.0 - 0.1 + 0.8
+//! assert!((charge.value() - 5.7).abs() < 1e-6);
+//! // Away from the lamp the battery drains 0.1 per period and fails below 0.1.
+//! let mut periods = 0;
+//! while charge.step(false)? == Status::Alive {
+//!     periods += 1;
+//! }
+//! assert_eq!(periods, 56);
+//! assert!(charge.is_failed());
+//! # Ok::<(), cogsis_sensors::SensorError>(())
+//! ```
+
+use crate::error::{SensorError, finite};
+
+/// On which side of its fail point a variable fails.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum FailDirection {
+    /// Fails when the value is strictly below the fail point (charge `< 0.1`).
+    Below,
+    /// Fails when the value is at or above the fail point (temperature `≥ 55`).
+    AtOrAbove,
+}
+
+/// A fail point: the value and the side on which the variable fails.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct FailPoint {
+    /// The fail point's value.
+    pub value: f32,
+    /// On which side the variable fails.
+    pub direction: FailDirection,
+}
+
+impl FailPoint {
+    /// Whether `v` is on the failing side of this point.
+    pub fn fails(&self, v: f32) -> bool {
+        match self.direction {
+            FailDirection::Below => v < self.value,
+            FailDirection::AtOrAbove => v >= self.value,
+        }
+    }
+}
+
+/// The parameters of a [`HomeostaticVariable`] (one column of the paper's tables).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct HomeostaticConfig {
+    /// The value at the start of a run.
+    pub start: f32,
+    /// Added per period while the variable's source acts (`+ve delta`); `≥ 0`.
+    pub rise: f32,
+    /// Subtracted every period (`-ve delta`); `≥ 0`.
+    pub fall: f32,
+    /// Lower limit: the value never goes below it.
+    pub min: f32,
+    /// Upper limit: the value never goes above it.
+    pub max: f32,
+    /// The optional fail point.
+    pub fail: Option<FailPoint>,
+}
+
+impl HomeostaticConfig {
+    /// Checks the configuration: every number finite, `rise, fall ≥ 0`, `min ≤ start ≤ max`.
+    ///
+    /// ```
+    /// use cogsis_sensors::{presets, ErrorKind};
+    /// let mut bad = presets::CONFLICT_TEMPERATURE;
+    /// bad.min = 70.0; // above max
+    /// assert_eq!(bad.validate().unwrap_err().kind(), ErrorKind::InvalidConfig);
+    /// ```
+    pub fn validate(&self) -> Result<(), SensorError> {
+        finite(self.start, "start")?;
+        finite(self.rise, "rise")?;
+        finite(self.fall, "fall")?;
+        finite(self.min, "min")?;
+        finite(self.max, "max")?;
+        if let Some(fp) = self.fail {
+            finite(fp.value, "fail point")?;
+        }
+        if self.rise < 0.0 {
+            return Err(SensorError::config("rise must be non-negative"));
+        }
+        if self.fall < 0.0 {
+            return Err(SensorError::config("fall must be non-negative"));
+        }
+        if self.min > self.max {
+            return Err(SensorError::config("limits: min above max"));
+        }
+        if self.start < self.min || self.start > self.max {
+            return Err(SensorError::config("start outside the limits"));
+        }
+        Ok(())
+    }
+}
+
+/// Whether a variable is still within its fail point after a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum Status {
+    /// The variable has never crossed its fail point.
+    Alive,
+    /// The variable crossed its fail point at this step or before (failure latches until
+    /// [`HomeostaticVariable::reset`]).
+    Failed,
+}
+
+/// A simulated internal sensor: a value that drains every period and is restored (or
+/// driven up) while its source acts. See the [module docs](self).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct HomeostaticVariable {
+    config: HomeostaticConfig,
+    value: f32,
+    failed: bool,
+}
+
+impl HomeostaticVariable {
+    /// A variable at its start value; the configuration is [validated](HomeostaticConfig::validate).
+    pub fn new(config: HomeostaticConfig) -> Result<Self, SensorError> {
+        config.validate()?;
+        let failed = config.fail.is_some_and(|fp| fp.fails(config.start));
+        Ok(HomeostaticVariable {
+            config,
+            value: config.start,
+            failed,
+        })
+    }
+
+    /// The configuration.
+    pub const fn config(&self) -> &HomeostaticConfig {
+        &self.config
+    }
+
+    /// The current value.
+    pub const fn value(&self) -> f32 {
+        self.value
+    }
+
+    /// Whether the variable has crossed its fail point (latched).
+    pub const fn is_failed(&self) -> bool {
+        self.failed
+    }
+
+    /// The current status.
+    pub const fn status(&self) -> Status {
+        if self.failed {
+            Status::Failed
+        } else {
+            Status::Alive
+        }
+    }
+
+    /// Back to the start value, failure cleared.
+    pub fn reset(&mut self) {
+        self.value = self.config.start;
+        self.failed = self.config.fail.is_some_and(|fp| fp.fails(self.value));
+    }
+
+    /// Sets the value (clamped to the limits), e.g. from a real sensor; a NaN or infinite
+    /// value is an error and changes nothing. Returns the status after the change.
+    pub fn set_value(&mut self, v: f32) -> Result<Status, SensorError> {
+        let v = finite(v, "value")?;
+        self.value = v.clamp(self.config.min, self.config.max);
+        self.update_failure();
+        Ok(self.status())
+    }
+
+    /// One sensor period: `value ← clamp(value − fall + (source_present ? rise : 0))`, then the
+    /// fail check. Returns [`Status::Failed`] from the step at which the fail point is
+    /// crossed onwards; the value keeps evolving after a failure.
+    ///
+    /// The `Result` is for symmetry with [`step_scaled`](Self::step_scaled); with a validated
+    /// configuration and a boolean source this step cannot fail.
+    pub fn step(&mut self, source_present: bool) -> Result<Status, SensorError> {
+        self.step_scaled(if source_present { 1.0 } else { 0.0 })
+    }
+
+    /// One sensor period with a graded source: `value ← clamp(value − fall + s · rise)`, for a
+    /// source strength `s` in `[0, 1]` (a robot half in the light). `s` outside `[0, 1]` is
+    /// clamped; NaN or infinite `s` is an error and changes nothing.
+    pub fn step_scaled(&mut self, source: f32) -> Result<Status, SensorError> {
+        let s = finite(source, "source strength")?.clamp(0.0, 1.0);
+        let v = self.value - self.config.fall + s * self.config.rise;
+        self.value = v.clamp(self.config.min, self.config.max);
+        self.update_failure();
+        Ok(self.status())
+    }
+
+    fn update_failure(&mut self) {
+        if let Some(fp) = self.config.fail
+            && fp.fails(self.value)
+        {
+            self.failed = true;
+        }
+    }
+}
+
+/// The paper's internal sensors (its two parameter tables; DESIGN.md §4.4).
+///
+/// | | homeostasis: temperature | homeostasis: charge | conflict: temperature | conflict: charge |
+/// |---|---|---|---|---|
+/// | start | 10.0 | 5.0 | 10.0 | 5.0 |
+/// | rise (under its lamp) | 1.8 | 0.8 | 1.3 | 0.3 |
+/// | fall (every period) | 0.5 | 0.1 | 0.8 | 0.1 |
+/// | fail point | — | < 0.1 | ≥ 55.0 | < 0.1 |
+/// | limits | [10, 60] | [0.01, 15] | [10, 60] | [0.01, 15] |
+///
+/// The control thresholds of the same tables live with the threshold control in
+/// `cogsis-control`.
+pub mod presets {
+    use super::{FailDirection, FailPoint, HomeostaticConfig};
+
+    const CHARGE_FAIL: Option<FailPoint> = Some(FailPoint {
+        value: 0.1,
+        direction: FailDirection::Below,
+    });
+
+    /// Homeostasis experiment, temperature (warmed under the red lamp; no fail point).
+    pub const HOMEOSTASIS_TEMPERATURE: HomeostaticConfig = HomeostaticConfig {
+        start: 10.0,
+        rise: 1.8,
+        fall: 0.5,
+        min: 10.0,
+        max: 60.0,
+        fail: None,
+    };
+
+    /// Homeostasis experiment, charge (charged under the blue lamp; fails below 0.1).
+    pub const HOMEOSTASIS_CHARGE: HomeostaticConfig = HomeostaticConfig {
+        start: 5.0,
+        rise: 0.8,
+        fall: 0.1,
+        min: 0.01,
+        max: 15.0,
+        fail: CHARGE_FAIL,
+    };
+
+    /// Conflict experiment, temperature (heated under the red lamp; fails at 55 or above).
+    pub const CONFLICT_TEMPERATURE: HomeostaticConfig = HomeostaticConfig {
+        start: 10.0,
+        rise: 1.3,
+        fall: 0.8,
+        min: 10.0,
+        max: 60.0,
+        fail: Some(FailPoint {
+            value: 55.0,
+            direction: FailDirection::AtOrAbove,
+        }),
+    };
+
+    /// Conflict experiment, charge (charged under the red lamp; fails below 0.1).
+    pub const CONFLICT_CHARGE: HomeostaticConfig = HomeostaticConfig {
+        start: 5.0,
+        rise: 0.3,
+        fall: 0.1,
+        min: 0.01,
+        max: 15.0,
+        fail: CHARGE_FAIL,
+    };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::ErrorKind;
+
+    #[test]
+    fn presets_are_valid() {
+        for c in [
+            presets::HOMEOSTASIS_TEMPERATURE,
+            presets::HOMEOSTASIS_CHARGE,
+            presets::CONFLICT_TEMPERATURE,
+            presets::CONFLICT_CHARGE,
+        ] {
+            let v = HomeostaticVariable::new(c).unwrap();
+            assert_eq!(v.status(), Status::Alive);
+            assert_eq!(v.value(), c.start);
+        }
+    }
+
+    #[test]
+    fn limits_clamp() {
+        let mut t = HomeostaticVariable::new(presets::HOMEOSTASIS_TEMPERATURE).unwrap();
+        t.step(false).unwrap();
+        assert_eq!(t.value(), 10.0, "clamped at the lower limit");
+        for _ in 0..100 {
+            assert_eq!(t.step(true).unwrap(), Status::Alive, "no fail point");
+        }
+        assert_eq!(t.value(), 60.0, "clamped at the upper limit");
+    }
+
+    #[test]
+    fn conflict_temperature_fails_at_55() {
+        let mut t = HomeostaticVariable::new(presets::CONFLICT_TEMPERATURE).unwrap();
+        // +1.3 - 0.8 = +0.5 per period under the lamp: 10 -> 55 in 90 periods.
+        let mut n = 0;
+        while t.step(true).unwrap() == Status::Alive {
+            n += 1;
+            assert!(n < 200);
+        }
+        assert!(t.value() >= 55.0);
+        assert!((89..=90).contains(&n), "{n}");
+        // Failure latches even after cooling down.
+        t.step(false).unwrap();
+        assert!(t.is_failed());
+        t.reset();
+        assert!(!t.is_failed());
+        assert_eq!(t.value(), 10.0);
+    }
+
+    #[test]
+    fn charge_drains_while_charging_too() {
+        let mut c = HomeostaticVariable::new(presets::CONFLICT_CHARGE).unwrap();
+        c.step(true).unwrap();
+        assert!((c.value() - 5.2).abs() < 1e-6);
+        c.step_scaled(0.5).unwrap();
+        assert!((c.value() - 5.25).abs() < 1e-5);
+    }
+
+    #[test]
+    fn bad_input_changes_nothing() {
+        let mut c = HomeostaticVariable::new(presets::CONFLICT_CHARGE).unwrap();
+        assert_eq!(
+            c.step_scaled(f32::NAN).unwrap_err().kind(),
+            ErrorKind::NonFinite
+        );
+        assert_eq!(
+            c.set_value(f32::INFINITY).unwrap_err().kind(),
+            ErrorKind::NonFinite
+        );
+        assert_eq!(c.value(), 5.0);
+        assert_eq!(c.set_value(-3.0).unwrap(), Status::Failed);
+        assert_eq!(c.value(), 0.01);
+    }
+
+    #[test]
+    fn invalid_configs() {
+        let base = presets::HOMEOSTASIS_CHARGE;
+        let cases = [
+            HomeostaticConfig {
+                start: f32::NAN,
+                ..base
+            },
+            HomeostaticConfig { rise: -1.0, ..base },
+            HomeostaticConfig { fall: -1.0, ..base },
+            HomeostaticConfig {
+                start: 20.0,
+                ..base
+            },
+            HomeostaticConfig {
+                min: 20.0,
+                max: 10.0,
+                ..base
+            },
+            HomeostaticConfig {
+                fail: Some(FailPoint {
+                    value: f32::INFINITY,
+                    direction: FailDirection::Below,
+                }),
+                ..base
+            },
+        ];
+        for c in cases {
+            assert!(HomeostaticVariable::new(c).is_err(), "{c:?}");
+        }
+    }
+}
