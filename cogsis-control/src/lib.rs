@@ -6,3 +6,19 @@
 extern crate alloc;
 #[cfg(feature = "std")]
 extern crate std;
+
+pub mod actuator;
+pub mod chromotaxis;
+pub mod controller;
+pub mod error;
+pub mod paper;
+pub mod threshold;
+
+pub use actuator::{Actuator, Command, Error, ErrorKind, ErrorType, LastCommand, Motion};
+pub use chromotaxis::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase, Step};
+pub use controller::{
+    Behaviour, CogsisController, ControllerConfig, LearningConfig, NeedConfig, Polarity, TickInput,
+    TickRecord,
+};
+pub use error::{ConfigError, ControlError, ControlErrorKind};
+pub use threshold::{Rule, ThresholdControl};

@@ -1,0 +1,148 @@
+//! The paper's setups, ready-made: need order, both decision arms' needs, the threshold
+//! control's rules, controller configurations and the trained memory contents.
+//!
+//! **Need order: `TEMPERATURE = 0`, `CHARGE = 1`**, the attractor order of the flocking CDM
+//! (DESIGN.md §4.1). Tick inputs, urgencies, cues and memory rows all follow it. (The paper
+//! prints its memory with charge first; [`HOMEOSTASIS_ASSOCIATIONS`] is the same matrix with
+//! the rows in this order.) Colours are `[red, green, blue]`.
+//!
+//! | setup | arm | decision maker | temperature need | charge need |
+//! |---|---|---|---|---|
+//! | homeostasis | CDM | the flock | `WARMTH` (deficit, 45), approach | `CHARGE` (deficit, 20), approach |
+//! | homeostasis | threshold | [`homeostasis_threshold`] | `Identity`, approach, `T < 20` | `Identity`, approach, `C < 2.5` |
+//! | conflict | CDM | the flock | `HEAT` (excess, 45), avoid | `CHARGE` (deficit, 20), approach |
+//! | conflict | threshold | [`conflict_threshold`] | `Identity`, avoid, `T > 25` | `Identity`, approach, `C < 2.5` |
+//!
+//! The threshold arm's needs use [`UrgencyMapping::Identity`] because its rules are on the
+//! raw values (see [`threshold`](crate::threshold)).
+//!
+//! ```
+//! use cogsis_control::{paper, Polarity};
+//! let needs = paper::conflict_cdm_needs();
+//! assert_eq!(needs[paper::TEMPERATURE].polarity, Polarity::Avoid);
+//! let config = paper::conflict_threshold_config();
+//! assert_eq!(config.decision_steps, 2);
+//! assert_eq!(paper::TICK.as_millis(), 450);
+//! ```
+
+use core::time::Duration;
+
+use cogsis_cmm::InternalImage;
+use cogsis_sensors::UrgencyMapping;
+
+use crate::controller::{ControllerConfig, NeedConfig, Polarity};
+use crate::threshold::{Rule, ThresholdControl};
+
+/// Index of the temperature need (the CDM's need 0).
+pub const TEMPERATURE: usize = 0;
+/// Index of the charge need (the CDM's need 1).
+pub const CHARGE: usize = 1;
+/// Number of needs.
+pub const NEEDS: usize = 2;
+/// Number of colour channels (red, green, blue).
+pub const COLOURS: usize = 3;
+
+/// One CDM step (our time base, DESIGN.md §4.5).
+pub const DECISION_STEP: Duration = Duration::from_millis(225);
+/// One control tick: two CDM steps.
+pub const TICK: Duration = Duration::from_millis(450);
+/// One internal-sensor period: 5 control ticks, 10 CDM steps.
+pub const SENSOR_PERIOD: Duration = Duration::from_millis(2250);
+/// Control ticks per sensor period.
+pub const TICKS_PER_SENSOR_PERIOD: u32 = 5;
+
+/// Control threshold on charge (both setups): active while `C < 2.5`.
+pub const CONTROL_CHARGE: f32 = 2.5;
+/// Control threshold on warmth (homeostasis setup): active while `T < 20`.
+pub const CONTROL_WARMTH: f32 = 20.0;
+/// Control threshold on heat (conflict setup): active while `T > 25`.
+pub const CONTROL_HEAT: f32 = 25.0;
+
+/// Memory after meeting both lamps of the homeostasis setup: warmth → red, charge → blue
+/// (rows: temperature, charge; columns: r, g, b).
+pub const HOMEOSTASIS_ASSOCIATIONS: [[bool; COLOURS]; NEEDS] =
+    [[true, false, false], [false, false, true]];
+/// Memory after meeting only the blue charging lamp: charge → blue.
+pub const BLUE_ONLY_ASSOCIATIONS: [[bool; COLOURS]; NEEDS] =
+    [[false, false, false], [false, false, true]];
+/// Conflict setup: both needs stored against red (the cue signs differ at recall).
+pub const CONFLICT_ASSOCIATIONS: [[bool; COLOURS]; NEEDS] =
+    [[true, false, false], [true, false, false]];
+
+/// Writes `rows` into `image`: for each need `i`, `learn(one-hot(i), rows[i])`. Rows with no
+/// colour are skipped.
+pub fn train<I: InternalImage, const N: usize, const C: usize>(
+    image: &mut I,
+    rows: &[[bool; C]; N],
+) -> Result<(), I::Error> {
+    for (i, row) in rows.iter().enumerate() {
+        if row.iter().any(|&b| b) {
+            let mut motive = [false; N];
+            motive[i] = true;
+            image.learn(&motive, row)?;
+        }
+    }
+    Ok(())
+}
+
+/// CDM arm, homeostasis: warmth and charge, both deficits to restore.
+pub const fn homeostasis_cdm_needs() -> [NeedConfig; NEEDS] {
+    [
+        NeedConfig::new(UrgencyMapping::WARMTH, Polarity::Approach),
+        NeedConfig::new(UrgencyMapping::CHARGE, Polarity::Approach),
+    ]
+}
+
+/// CDM arm, conflict: heat to avoid, charge to restore.
+pub const fn conflict_cdm_needs() -> [NeedConfig; NEEDS] {
+    [
+        NeedConfig::new(UrgencyMapping::HEAT, Polarity::Avoid),
+        NeedConfig::new(UrgencyMapping::CHARGE, Polarity::Approach),
+    ]
+}
+
+/// Threshold arm, homeostasis: raw values, both approached.
+pub const fn homeostasis_threshold_needs() -> [NeedConfig; NEEDS] {
+    [
+        NeedConfig::new(UrgencyMapping::Identity, Polarity::Approach),
+        NeedConfig::new(UrgencyMapping::Identity, Polarity::Approach),
+    ]
+}
+
+/// Threshold arm, conflict: raw values, heat avoided, charge approached.
+pub const fn conflict_threshold_needs() -> [NeedConfig; NEEDS] {
+    [
+        NeedConfig::new(UrgencyMapping::Identity, Polarity::Avoid),
+        NeedConfig::new(UrgencyMapping::Identity, Polarity::Approach),
+    ]
+}
+
+/// The homeostasis threshold control: warmth while `T < 20`, charge while `C < 2.5`.
+pub const fn homeostasis_threshold() -> ThresholdControl<NEEDS> {
+    ThresholdControl::from_valid([Rule::below(CONTROL_WARMTH), Rule::below(CONTROL_CHARGE)])
+}
+
+/// The conflict threshold control: heat while `T > 25`, charge while `C < 2.5`.
+pub const fn conflict_threshold() -> ThresholdControl<NEEDS> {
+    ThresholdControl::from_valid([Rule::above(CONTROL_HEAT), Rule::below(CONTROL_CHARGE)])
+}
+
+/// Controller configuration, CDM arm, homeostasis setup (published schedule, learning off).
+pub const fn homeostasis_cdm_config() -> ControllerConfig<NEEDS, COLOURS> {
+    ControllerConfig::new(homeostasis_cdm_needs())
+}
+
+/// Controller configuration, CDM arm, conflict setup.
+pub const fn conflict_cdm_config() -> ControllerConfig<NEEDS, COLOURS> {
+    ControllerConfig::new(conflict_cdm_needs())
+}
+
+/// Controller configuration, threshold arm, homeostasis setup.
+pub const fn homeostasis_threshold_config() -> ControllerConfig<NEEDS, COLOURS> {
+    ControllerConfig::new(homeostasis_threshold_needs())
+}
+
+/// Controller configuration, threshold arm, conflict setup.
+pub const fn conflict_threshold_config() -> ControllerConfig<NEEDS, COLOURS> {
+    ControllerConfig::new(conflict_threshold_needs())
+}
