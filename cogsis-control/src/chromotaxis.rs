@@ -36,6 +36,11 @@
 //! the right branch (the robot is already there), and a branch equal to the branch point
 //! counts as "not worse". No trigonometry is computed: the motions are fixed angles.
 //!
+//! With 5 cm steps and 35° probes the robot does not come to rest on a lamp's peak: it
+//! circles it a few steps away. In a Gaussian field (the tests simulate 2,000 random starts
+//! within 1.5 m) it comes within 16 cm and then stays within about 25 cm. The controller's
+//! dwell is what holds it still while a need is being met.
+//!
 //! ```
 //! use cogsis_control::{Chromotaxis, ChromotaxisConfig, Goal, Phase};
 //!

@@ -148,8 +148,17 @@ impl NeedConfig {
     }
 }
 
-/// Online learning parameters (see the [module docs](self#learning)).
+/// Online learning parameters (see the [module docs](self#learning)). With the `serde`
+/// feature it is (de)serializable for `NEEDS, COLOURS ≤ 32` (serde's array limit).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound(
+        serialize = "[f32; NEEDS]: serde::Serialize, [f32; COLOURS]: serde::Serialize",
+        deserialize = "[f32; NEEDS]: serde::Deserialize<'de>, [f32; COLOURS]: serde::Deserialize<'de>"
+    ))
+)]
 pub struct LearningConfig<const NEEDS: usize, const COLOURS: usize> {
     /// Learning on or off (off in the paper's experiments).
     pub enabled: bool,
@@ -181,7 +190,16 @@ impl<const NEEDS: usize, const COLOURS: usize> Default for LearningConfig<NEEDS,
 }
 
 /// Everything a [`CogsisController`] is built from, besides its three components.
+/// (De)serializable with the `serde` feature for `NEEDS, COLOURS ≤ 32`.
 #[derive(Debug, Clone, Copy)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound(
+        serialize = "[NeedConfig; NEEDS]: serde::Serialize, [f32; NEEDS]: serde::Serialize, [f32; COLOURS]: serde::Serialize",
+        deserialize = "[NeedConfig; NEEDS]: serde::Deserialize<'de>, [f32; NEEDS]: serde::Deserialize<'de>, [f32; COLOURS]: serde::Deserialize<'de>"
+    ))
+)]
 pub struct ControllerConfig<const NEEDS: usize, const COLOURS: usize> {
     /// One entry per need, in the decision maker's need order.
     pub needs: [NeedConfig; NEEDS],
@@ -211,7 +229,16 @@ impl<const NEEDS: usize, const COLOURS: usize> ControllerConfig<NEEDS, COLOURS> 
 }
 
 /// The input of one control tick: what the robot senses now, and how long the tick lasts.
+/// (De)serializable with the `serde` feature for `NEEDS, COLOURS ≤ 32`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound(
+        serialize = "[f32; NEEDS]: serde::Serialize, [f32; COLOURS]: serde::Serialize",
+        deserialize = "[f32; NEEDS]: serde::Deserialize<'de>, [f32; COLOURS]: serde::Deserialize<'de>"
+    ))
+)]
 pub struct TickInput<const NEEDS: usize, const COLOURS: usize> {
     /// Raw internal sensor values, one per need (charge, temperature, ...), in the decision
     /// maker's need order.
@@ -255,8 +282,17 @@ pub enum Behaviour {
     },
 }
 
-/// The observable record of one control tick.
+/// The observable record of one control tick. (De)serializable with the `serde` feature
+/// for `NEEDS, COLOURS ≤ 32`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(bound(
+        serialize = "[f32; NEEDS]: serde::Serialize, [i8; NEEDS]: serde::Serialize, [i8; COLOURS]: serde::Serialize, [bool; COLOURS]: serde::Serialize",
+        deserialize = "[f32; NEEDS]: serde::Deserialize<'de>, [i8; NEEDS]: serde::Deserialize<'de>, [i8; COLOURS]: serde::Deserialize<'de>, [bool; COLOURS]: serde::Deserialize<'de>"
+    ))
+)]
 pub struct TickRecord<const NEEDS: usize, const COLOURS: usize> {
     /// Index of this tick, from 0.
     pub tick: u64,

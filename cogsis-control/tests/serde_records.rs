@@ -1,0 +1,35 @@
+//! With the `serde` feature, tick inputs, records and configurations round-trip through JSON
+//! (`cargo test -p cogsis-control --features serde`, or the workspace test, which turns the
+//! feature on through the examples package).
+#![cfg(feature = "serde")]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+mod common;
+
+use cogsis_control::{CogsisController, ControllerConfig, TickInput, TickRecord, paper};
+use common::{Recording, TinyMemory};
+
+#[test]
+fn records_round_trip() {
+    let mut mem = TinyMemory::default();
+    paper::train(&mut mem, &paper::HOMEOSTASIS_ASSOCIATIONS).unwrap();
+    let config = paper::homeostasis_threshold_config();
+    let json = serde_json::to_string(&config).unwrap();
+    let back: ControllerConfig<2, 3> = serde_json::from_str(&json).unwrap();
+    assert_eq!(back.decision_steps, config.decision_steps);
+    let mut ctl = CogsisController::new(
+        paper::homeostasis_threshold(),
+        mem,
+        Recording::default(),
+        back,
+    )
+    .unwrap();
+    let input = TickInput::new([22.0, 2.0], [0.0, 0.0, 5.0], paper::TICK);
+    let json = serde_json::to_string(&input).unwrap();
+    let input_back: TickInput<2, 3> = serde_json::from_str(&json).unwrap();
+    assert_eq!(input_back, input);
+    let rec = ctl.tick(&input).unwrap();
+    let json = serde_json::to_string(&rec).unwrap();
+    let rec_back: TickRecord<2, 3> = serde_json::from_str(&json).unwrap();
+    assert_eq!(rec_back, rec);
+}
