@@ -11,8 +11,17 @@
 //! - **Wander** (nothing sought or fled): straight ahead.
 //! - **Wall avoidance** overrides all of these: with an obstacle within
 //!   [`wall_distance`](ChromotaxisConfig::wall_distance) in front (bearing within ±90°), the
-//!   robot turns to face directly away from it and steps forward; any probe in progress is
-//!   abandoned.
+//!   robot turns away from it and steps forward; any probe in progress is abandoned. How it
+//!   turns is [`WallTurn`]: by default it *reflects* its heading off the obstacle like a
+//!   billiard ball (turn `2·bearing + π`), keeping the along-wall part of its motion; or it
+//!   turns to face directly away (turn `bearing + π`). Both turn about when the wall is dead
+//!   ahead. The published description only says "turns away"; facing directly away can trap
+//!   a robot fleeing a lamp against a wall (it turns about, walks back into the light, probes,
+//!   turns about into the wall again). Reflection is trapped less often, so it is the
+//!   default; neither is immune. In the conflict arena (red lamp on the west wall), fleeing
+//!   red from 3,200 grid starts in the heating zone left the zone from 84.6 % of them with
+//!   reflection and 70.9 % with face-away turns (`tests/chromotaxis_field.rs`); the rest were
+//!   caught in that wall cycle. The paper reports real robots stuck in corners, too.
 //!
 //! # Tick timing
 //!
@@ -103,6 +112,17 @@ impl Obstacle {
     }
 }
 
+/// How [`Chromotaxis`] turns away from a near obstacle (see the [module docs](self)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum WallTurn {
+    /// Mirror the heading off the obstacle: turn `2·bearing + π` (wrapped).
+    #[default]
+    Reflect,
+    /// Face directly away from the obstacle: turn `bearing + π` (wrapped).
+    FaceAway,
+}
+
 /// Parameters of [`Chromotaxis`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -113,14 +133,18 @@ pub struct ChromotaxisConfig {
     pub probe_angle: f32,
     /// Obstacles nearer than this (metres, `≥ 0`) in front are avoided; the paper: 0.10.
     pub wall_distance: f32,
+    /// How to turn away from an obstacle.
+    pub wall_turn: WallTurn,
 }
 
 impl ChromotaxisConfig {
-    /// The published simulation: 5 cm steps, 35° probes, walls avoided within 10 cm.
+    /// The published simulation: 5 cm steps, 35° probes, walls avoided within 10 cm (by
+    /// reflection, our choice: see [`WallTurn`]).
     pub const PAPER: ChromotaxisConfig = ChromotaxisConfig {
         step: 0.05,
         probe_angle: 35.0 * PI / 180.0,
         wall_distance: 0.10,
+        wall_turn: WallTurn::Reflect,
     };
 
     /// Checks the ranges documented on the fields.
@@ -292,8 +316,12 @@ impl Chromotaxis {
             let bearing = wrap_angle(o.bearing);
             if o.distance < self.config.wall_distance && bearing.abs() < FRAC_PI_2 {
                 self.state = State::Idle;
+                let turn = match self.config.wall_turn {
+                    WallTurn::Reflect => wrap_angle(2.0 * bearing + PI),
+                    WallTurn::FaceAway => wrap_angle(bearing + PI),
+                };
                 return Ok(Step {
-                    motion: Motion::new(wrap_angle(bearing + PI), step),
+                    motion: Motion::new(turn, step),
                     phase: Phase::AvoidWall,
                 });
             }
@@ -453,12 +481,28 @@ mod tests {
             .unwrap();
         assert_eq!(s.phase, Phase::AvoidWall);
         assert!((s.motion.turn.abs() - PI).abs() < 1e-6);
+        // A wall ahead-left at bearing 1 rad: reflect (turn 2 - π) or face away (turn 1 - π);
+        // both turn right.
         let s = c
             .tick(Goal::Wander, &[], Some(Obstacle::new(0.05, 1.0)))
             .unwrap();
         assert!(
+            (s.motion.turn - (2.0 - PI)).abs() < 1e-6,
+            "{}",
+            s.motion.turn
+        );
+        let face = ChromotaxisConfig {
+            wall_turn: WallTurn::FaceAway,
+            ..ChromotaxisConfig::PAPER
+        };
+        let mut f = Chromotaxis::new(face).unwrap();
+        let s = f
+            .tick(Goal::Wander, &[], Some(Obstacle::new(0.05, 1.0)))
+            .unwrap();
+        assert!(
             (s.motion.turn - (1.0 - PI)).abs() < 1e-6,
-            "turn right, away from a wall on the left"
+            "{}",
+            s.motion.turn
         );
         // Behind, or far: ignored.
         let s = c

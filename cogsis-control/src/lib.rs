@@ -15,7 +15,7 @@ pub mod paper;
 pub mod threshold;
 
 pub use actuator::{Actuator, Command, Error, ErrorKind, ErrorType, LastCommand, Motion};
-pub use chromotaxis::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase, Step};
+pub use chromotaxis::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase, Step, WallTurn};
 pub use controller::{
     Behaviour, CogsisController, ControllerConfig, LearningConfig, NeedConfig, Polarity, TickInput,
     TickRecord,

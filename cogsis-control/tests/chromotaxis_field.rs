@@ -2,7 +2,7 @@
 //! it climbs to the peak from any start and flees to low light.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use cogsis_control::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase};
+use cogsis_control::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase, WallTurn};
 use proptest::prelude::*;
 
 /// A Gaussian lamp: `peak · exp(−d² / spread)`, d in metres (the published lamp has
@@ -111,4 +111,80 @@ fn wanders_straight_and_avoids_walls() {
         assert!(x < 1.0, "crossed the wall at tick with x = {x}, y = {y}");
     }
     assert_eq!(avoided, 1, "one turn about, then wandering west");
+}
+
+/// Flees red in the conflict arena (2.24 × 1.08 m, red lamp at (0, 0.98), walls all round)
+/// from a start pose; returns whether the robot left the heating zone (red ≤ 10) within 2000
+/// ticks. Panics if the robot ever leaves the arena.
+fn flee_in_arena(x0: f32, y0: f32, h0: f32, wall_turn: WallTurn) -> bool {
+    use core::f32::consts::{FRAC_PI_2, PI};
+    let lamp = Lamp {
+        x: 0.0,
+        y: 0.98,
+        peak: 159.6,
+        spread: 0.5,
+    };
+    let (w, hgt) = (2.24f32, 1.08f32);
+    let (mut x, mut y, mut h) = (x0, y0, h0);
+    let mut c = Chromotaxis::new(ChromotaxisConfig {
+        wall_turn,
+        ..ChromotaxisConfig::PAPER
+    })
+    .unwrap();
+    for _ in 0..2000 {
+        if lamp.light(x, y) <= 10.0 {
+            return true;
+        }
+        let walls = [(x, PI), (w - x, 0.0), (y, -FRAC_PI_2), (hgt - y, FRAC_PI_2)];
+        let (d, dir) = walls
+            .into_iter()
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .unwrap();
+        let s = c
+            .tick(
+                Goal::Flee(0),
+                &[lamp.light(x, y)],
+                Some(Obstacle::new(d.max(0.0), dir - h)),
+            )
+            .unwrap();
+        h += s.motion.turn;
+        x += s.motion.forward * h.cos();
+        y += s.motion.forward * h.sin();
+        assert!(
+            (-0.06..w + 0.06).contains(&x) && (-0.06..hgt + 0.06).contains(&y),
+            "left the arena: ({x}, {y})"
+        );
+    }
+    false
+}
+
+/// Fleeing past walls: the published algorithm (probe ±35°, turn away within 10 cm) can be
+/// trapped against a wall when the light falls off *into* the wall: it turns away from the
+/// wall, finds both probes brighter, turns about, meets the wall again. Over a grid of 3,200
+/// starts in the heating zone's part of the arena (20 × 20 positions in x 0.05–1.15 m,
+/// y 0.05–1.05 m, 8 headings) the robot left the zone from 84.6 % with reflection and 70.9 %
+/// with face-away turns. The test pins reflection at ≥ 80 % and checks it stays in the arena.
+#[test]
+fn flees_out_of_the_heating_zone_past_walls() {
+    let mut escaped = [0usize; 2];
+    for (n, wt) in [WallTurn::Reflect, WallTurn::FaceAway]
+        .into_iter()
+        .enumerate()
+    {
+        for i in 0..20 {
+            for j in 0..20 {
+                for k in 0..8 {
+                    let (x, y, h) = (
+                        0.05 + 1.1 * i as f32 / 20.0,
+                        0.05 + j as f32 / 20.0,
+                        k as f32 * 0.785,
+                    );
+                    escaped[n] += usize::from(flee_in_arena(x, y, h, wt));
+                }
+            }
+        }
+    }
+    let frac = escaped.map(|e| e as f32 / 3200.0);
+    assert!(frac[0] >= 0.80, "reflection: {frac:?}");
+    assert!(frac[1] >= 0.60, "face away: {frac:?}");
 }
