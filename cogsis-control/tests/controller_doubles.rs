@@ -484,3 +484,99 @@ fn priority_and_walls() {
     let rec = ctl.tick(&input).unwrap();
     assert_eq!(rec.behaviour, Behaviour::Moving(Phase::AvoidWall));
 }
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn any_f32() -> impl Strategy<Value = f32> {
+        prop_oneof![
+            8 => -5.0f32..60.0,
+            1 => any::<u32>().prop_map(f32::from_bits),
+        ]
+    }
+
+    fn input() -> impl Strategy<Value = (TickInput<2, 3>, bool)> {
+        (
+            [any_f32(), any_f32()],
+            [any_f32(), any_f32(), any_f32()],
+            prop::option::of((0.0f32..0.5, -4.0f32..4.0)),
+            prop::option::of(0u32..4),
+            1u64..2000,
+        )
+            .prop_map(|(internal, colour, obstacle, met, ms)| {
+                let input = TickInput {
+                    internal,
+                    colour,
+                    obstacle: obstacle.map(|(d, b)| Obstacle::new(d, b)),
+                    met: met.map(NeedSet::from_bits),
+                    dt: Duration::from_millis(ms),
+                };
+                let finite = internal.iter().chain(&colour).all(|v| v.is_finite());
+                (input, finite)
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(128))]
+
+        /// Whatever the input, a tick never panics; it fails exactly on non-finite values
+        /// (or a value the mapping rejects), changing nothing; and every record is
+        /// consistent: cue from active needs and polarities, goal from the recall by
+        /// priority, a dwell sends a stop, the actuator got the record's command.
+        #[test]
+        fn ticks_are_total_and_consistent(
+            script in prop::collection::vec(0u32..4, 1..8),
+            inputs in prop::collection::vec(input(), 1..40),
+            conflict in any::<bool>(),
+            learning in any::<bool>(),
+        ) {
+            let mut config = if conflict { paper::conflict_cdm_config() } else { paper::homeostasis_cdm_config() };
+            config.learning.enabled = learning;
+            let rows = if conflict { paper::CONFLICT_ASSOCIATIONS } else { paper::HOMEOSTASIS_ASSOCIATIONS };
+            let mut ctl = CogsisController::new(
+                Scripted::new(script.into_iter().map(NeedSet::from_bits).collect()),
+                trained(&rows),
+                Recording::default(),
+                config,
+            )
+            .unwrap();
+            let polarity = config.needs.map(|n| n.polarity.sign());
+            for (input, finite) in inputs {
+                let (ticks, cmds) = (ctl.ticks(), ctl.actuator().commands.len());
+                match ctl.tick(&input) {
+                    Err(e) => {
+                        prop_assert!(!finite, "finite input rejected: {e}");
+                        prop_assert_eq!(e.kind(), ControlErrorKind::Input);
+                        prop_assert_eq!((ctl.ticks(), ctl.actuator().commands.len()), (ticks, cmds));
+                    }
+                    Ok(rec) => {
+                        prop_assert!(finite);
+                        for i in 0..2 {
+                            let want = if rec.active.contains(i) { polarity[i] } else { 0 };
+                            prop_assert_eq!(rec.cue[i], want);
+                            prop_assert!(rec.urgencies[i].is_finite() && rec.urgencies[i] >= 0.0);
+                        }
+                        let want = match (rec.recalled.iter().position(|&r| r > 0), rec.recalled.iter().position(|&r| r < 0)) {
+                            (Some(c), _) => Goal::Seek(c),
+                            (None, Some(c)) => Goal::Flee(c),
+                            (None, None) => Goal::Wander,
+                        };
+                        prop_assert_eq!(rec.goal, want);
+                        if let Behaviour::Dwelling { .. } = rec.behaviour {
+                            prop_assert_eq!(rec.command, Command::Stop);
+                        } else {
+                            let m = rec.command.motion().unwrap();
+                            prop_assert!(m.turn.is_finite() && m.turn.abs() <= core::f32::consts::PI + 1e-5);
+                            prop_assert!(m.forward.abs() == 0.05);
+                        }
+                        prop_assert_eq!(ctl.actuator().commands.last(), Some(&rec.command));
+                        if !learning {
+                            prop_assert!(rec.learned_needs.is_empty());
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -350,6 +350,36 @@ mod tests {
         assert_eq!(c.value(), 0.01);
     }
 
+    proptest::proptest! {
+        /// Any sequence of sources (including NaN/∞ strengths) keeps the value within the
+        /// limits and finite; bad strengths are errors that change nothing; failure latches.
+        #[test]
+        fn stays_within_limits(sources in proptest::collection::vec(proptest::prelude::any::<u32>(), 0..300)) {
+            for preset in [presets::HOMEOSTASIS_CHARGE, presets::CONFLICT_TEMPERATURE] {
+                let mut v = HomeostaticVariable::new(preset).unwrap();
+                let mut failed = false;
+                for &bits in &sources {
+                    let s = f32::from_bits(bits);
+                    let before = v;
+                    match v.step_scaled(s) {
+                        Ok(status) => {
+                            proptest::prop_assert!(s.is_finite());
+                            failed |= status == Status::Failed;
+                            proptest::prop_assert_eq!(status == Status::Failed, failed);
+                        }
+                        Err(e) => {
+                            proptest::prop_assert!(!s.is_finite());
+                            proptest::prop_assert_eq!(e.kind(), ErrorKind::NonFinite);
+                            proptest::prop_assert_eq!(v, before);
+                        }
+                    }
+                    proptest::prop_assert!(v.value().is_finite());
+                    proptest::prop_assert!((preset.min..=preset.max).contains(&v.value()));
+                }
+            }
+        }
+    }
+
     #[test]
     fn invalid_configs() {
         let base = presets::HOMEOSTASIS_CHARGE;
