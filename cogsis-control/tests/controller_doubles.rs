@@ -552,8 +552,8 @@ mod properties {
                     }
                     Ok(rec) => {
                         prop_assert!(finite);
-                        for i in 0..2 {
-                            let want = if rec.active.contains(i) { polarity[i] } else { 0 };
+                        for (i, &sign) in polarity.iter().enumerate() {
+                            let want = if rec.active.contains(i) { sign } else { 0 };
                             prop_assert_eq!(rec.cue[i], want);
                             prop_assert!(rec.urgencies[i].is_finite() && rec.urgencies[i] >= 0.0);
                         }
