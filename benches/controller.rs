@@ -12,7 +12,9 @@ use cogsis_cmm::InternalImage;
 use cogsis_control::{
     Chromotaxis, ChromotaxisConfig, CogsisController, Goal, LastCommand, TickInput, paper,
 };
+use cogsis_sensors::Urgency;
 use criterion::{Criterion, criterion_group, criterion_main};
+use rand_core::SeedableRng;
 
 /// A 2 × 3 binary memory (the bench's stand-in for a trained internal image).
 #[derive(Debug, Default)]
@@ -121,6 +123,46 @@ fn bench(c: &mut Criterion) {
     .unwrap();
     let mut i = 0usize;
     g.bench_function("controller_tick_threshold_arm_learning", |b| {
+        b.iter(|| {
+            i = (i + 1) & 255;
+            black_box(ctl.tick(black_box(&inputs[i])).unwrap())
+        })
+    });
+    // The CDM arm: the real flock and CMM. Baseline: the flock's two decision steps alone.
+    let mut rng = rand_pcg::Pcg32::seed_from_u64(3);
+    let mut flock = paper::flock(&mut rng).unwrap();
+    let urgencies: Vec<[f32; 2]> = inputs
+        .iter()
+        .map(|inp| {
+            [
+                cogsis_sensors::UrgencyMapping::WARMTH
+                    .urgency(inp.internal[0])
+                    .unwrap(),
+                cogsis_sensors::UrgencyMapping::CHARGE
+                    .urgency(inp.internal[1])
+                    .unwrap(),
+            ]
+        })
+        .collect();
+    let mut i = 0usize;
+    g.bench_function("flock_2_steps", |b| {
+        b.iter(|| {
+            i = (i + 1) & 255;
+            let u = black_box(&urgencies[i]);
+            flock.step(u, paper::DECISION_STEP).unwrap();
+            black_box(flock.step(u, paper::DECISION_STEP).unwrap())
+        })
+    });
+    let mut rng = rand_pcg::Pcg32::seed_from_u64(3);
+    let mut ctl = CogsisController::new(
+        paper::flock(&mut rng).unwrap(),
+        paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
+        LastCommand::default(),
+        paper::homeostasis_cdm_config(),
+    )
+    .unwrap();
+    let mut i = 0usize;
+    g.bench_function("controller_tick_cdm_arm", |b| {
         b.iter(|| {
             i = (i + 1) & 255;
             black_box(ctl.tick(black_box(&inputs[i])).unwrap())

@@ -4,8 +4,8 @@
 //! `cogsis_cdm::DecisionMaker` trait alone: the most urgent need above `on` wins and keeps
 //! the robot until its urgency falls below `off`, unless another need's urgency beats it by
 //! `margin`. It replaces the flock in the paper's homeostasis setup (warmth under a red lamp,
-//! charge under a blue lamp), with the paper's urgency mappings, sensors and memory, in a small
-//! simulated arena. Run with
+//! charge under a blue lamp), with the paper's urgency mappings, sensors and CMM memory, in a
+//! small simulated arena. Run with
 //!
 //! ```sh
 //! cargo run -p cogsis-examples --example custom_decision_maker
@@ -15,7 +15,6 @@
 use core::time::Duration;
 
 use cogsis_cdm::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
-use cogsis_cmm::InternalImage;
 use cogsis_control::{Behaviour, CogsisController, Goal, LastCommand, Obstacle, TickInput, paper};
 use cogsis_sensors::{HomeostaticVariable, Status, Zone, presets};
 
@@ -104,53 +103,9 @@ impl Arena {
     }
 }
 
-/// A 2 × 3 binary memory, enough for this example (the `cogsis-cmm` crate has the general one).
-#[derive(Debug, Default)]
-struct Memory([[bool; 3]; 2]);
-
-impl cogsis_cmm::ErrorType for Memory {
-    type Error = cogsis_cmm::ErrorKind;
-}
-
-impl InternalImage for Memory {
-    fn motive_len(&self) -> usize {
-        2
-    }
-    fn context_len(&self) -> usize {
-        3
-    }
-    fn learn(&mut self, m: &[bool], c: &[bool]) -> Result<(), Self::Error> {
-        for (row, &on) in self.0.iter_mut().zip(m) {
-            for (w, &x) in row.iter_mut().zip(c) {
-                *w |= on && x;
-            }
-        }
-        Ok(())
-    }
-    fn recall(&self, m: &[bool], c: &mut [bool]) -> Result<(), Self::Error> {
-        let k = m.iter().filter(|&&b| b).count();
-        for (j, out) in c.iter_mut().enumerate() {
-            *out = k > 0 && self.0.iter().zip(m).filter(|(r, b)| **b && r[j]).count() == k;
-        }
-        Ok(())
-    }
-    fn recall_signed(&self, m: &[i8], c: &mut [i8]) -> Result<(), Self::Error> {
-        for (j, out) in c.iter_mut().enumerate() {
-            let s: i32 = self
-                .0
-                .iter()
-                .zip(m)
-                .map(|(r, &q)| if r[j] { i32::from(q) } else { 0 })
-                .sum();
-            *out = s.signum() as i8;
-        }
-        Ok(())
-    }
-}
-
 fn main() {
-    let mut memory = Memory::default();
-    paper::train(&mut memory, &paper::HOMEOSTASIS_ASSOCIATIONS).unwrap();
+    // The paper's trained internal image (warmth -> red, charge -> blue), a fixed 2 x 3 CMM.
+    let memory = paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap();
     let decision = Committed::<2> {
         on: 0.2,
         off: 0.05,

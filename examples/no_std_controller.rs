@@ -2,8 +2,8 @@
 //! no allocation.
 //!
 //! Everything in the `firmware` module uses `core` only (no `std`, no `alloc`, no `Vec`):
-//! the controller, its threshold decision maker, a fixed 2 × 3 memory and a fake robot whose
-//! "motor driver" keeps its pose and a fixed-size log of its last commands. This binary is a
+//! the controller, the paper's 15-agent flock with inline storage, a fixed 2 × 3 CMM, and a
+//! fake robot whose "motor driver" keeps its pose and a fixed-size log of its last commands. This binary is a
 //! normal `std` program only so that it can print the outcome; the `firmware` module would
 //! compile unchanged in a `#![no_std]` crate (`.ci/no-std-check` proves the library crates
 //! do). Run with
@@ -16,78 +16,12 @@
 mod firmware {
     use core::convert::Infallible;
 
-    use cogsis_cmm::{ErrorType as ImageErrorType, InternalImage};
     use cogsis_control::{
-        Actuator, CogsisController, Command, ControlError, ErrorType, Motion, Obstacle,
-        ThresholdControl, TickInput, TickRecord, paper,
+        Actuator, CogsisController, Command, ControlError, ErrorType, Motion, Obstacle, TickInput,
+        TickRecord, paper,
     };
     use cogsis_sensors::{HomeostaticVariable, Status, Zone, presets};
-
-    /// A 2 × 3 binary memory in six bits.
-    #[derive(Debug, Default)]
-    pub(crate) struct Memory {
-        bits: u8,
-    }
-
-    impl ImageErrorType for Memory {
-        type Error = cogsis_cmm::ErrorKind;
-    }
-
-    impl InternalImage for Memory {
-        fn motive_len(&self) -> usize {
-            2
-        }
-        fn context_len(&self) -> usize {
-            3
-        }
-        fn learn(&mut self, m: &[bool], c: &[bool]) -> Result<(), Self::Error> {
-            if m.len() != 2 || c.len() != 3 {
-                return Err(cogsis_cmm::ErrorKind::DimensionMismatch);
-            }
-            for (i, &mi) in m.iter().enumerate() {
-                for (j, &cj) in c.iter().enumerate() {
-                    if mi && cj {
-                        self.bits |= 1 << (3 * i + j);
-                    }
-                }
-            }
-            Ok(())
-        }
-        fn recall(&self, m: &[bool], c: &mut [bool]) -> Result<(), Self::Error> {
-            if m.len() != 2 || c.len() != 3 {
-                return Err(cogsis_cmm::ErrorKind::DimensionMismatch);
-            }
-            let k = m.iter().filter(|&&b| b).count();
-            for (j, out) in c.iter_mut().enumerate() {
-                let hits = (0..2)
-                    .filter(|&i| m[i] && self.bits & (1 << (3 * i + j)) != 0)
-                    .count();
-                *out = k > 0 && hits == k;
-            }
-            Ok(())
-        }
-        fn recall_signed(&self, m: &[i8], c: &mut [i8]) -> Result<(), Self::Error> {
-            if m.len() != 2 || c.len() != 3 {
-                return Err(cogsis_cmm::ErrorKind::DimensionMismatch);
-            }
-            if m.iter().any(|q| !(-1..=1).contains(q)) {
-                return Err(cogsis_cmm::ErrorKind::InvalidCue);
-            }
-            for (j, out) in c.iter_mut().enumerate() {
-                let s: i32 = (0..2)
-                    .map(|i| {
-                        if self.bits & (1 << (3 * i + j)) != 0 {
-                            i32::from(m[i])
-                        } else {
-                            0
-                        }
-                    })
-                    .sum();
-                *out = s.signum() as i8;
-            }
-            Ok(())
-        }
-    }
+    use rand_core::SeedableRng;
 
     /// The fake robot: a motor driver that integrates its pose (metres, radians; float maths
     /// through `libm`, as on a microcontroller) and keeps a ring buffer of its last `LOG`
@@ -142,18 +76,19 @@ mod firmware {
         }
     }
 
-    /// The whole robot: the paper's threshold arm for the conflict setup (flee heat above 25,
-    /// seek charge below 2.5, both stored against the one red lamp).
-    pub(crate) type Robot = CogsisController<ThresholdControl<2>, Memory, FakeRobot<16>, 2, 3>;
+    /// The whole robot: the paper's CDM arm for the conflict setup (a 15-agent flock with
+    /// inline storage, a fixed 2 x 3 CMM with both needs stored against the one red lamp,
+    /// heat avoided, charge approached) driving the fake robot.
+    pub(crate) type Robot = paper::CdmController<FakeRobot<16>>;
 
-    pub(crate) fn build() -> Robot {
-        let mut memory = Memory::default();
-        paper::train(&mut memory, &paper::CONFLICT_ASSOCIATIONS).unwrap();
+    /// Builds the robot; the flock's start is drawn from a seeded PCG (no_std, no heap).
+    pub(crate) fn build(seed: u64) -> Robot {
+        let mut rng = rand_pcg::Pcg32::seed_from_u64(seed);
         CogsisController::new(
-            paper::conflict_threshold(),
-            memory,
+            paper::flock(&mut rng).unwrap(),
+            paper::memory(Some(&paper::CONFLICT_ASSOCIATIONS)).unwrap(),
             FakeRobot::new(1.12, 0.54, 2.5),
-            paper::conflict_threshold_config(),
+            paper::conflict_cdm_config(),
         )
         .unwrap()
     }
@@ -183,7 +118,7 @@ mod firmware {
 
     /// What a tick of [`Robot`] can fail with.
     pub(crate) type RobotError =
-        ControlError<cogsis_cdm::DecisionError, cogsis_cmm::ErrorKind, Infallible>;
+        ControlError<cogsis_cdm::DecisionError, cogsis_cmm::CmmError, Infallible>;
 
     /// Runs at most `ticks` control ticks; returns the tick at which a sensor failed (or
     /// `ticks`), and the last record.
@@ -221,19 +156,19 @@ mod firmware {
 }
 
 fn main() {
-    let mut robot = firmware::build();
+    let mut robot = firmware::build(7);
     println!(
-        "controller: {} bytes on the stack (decision maker {}, memory {}, robot {})",
+        "controller: {} bytes, no heap (flock {}, memory {}, fake robot {})",
         core::mem::size_of::<firmware::Robot>(),
-        core::mem::size_of::<cogsis_control::ThresholdControl<2>>(),
-        core::mem::size_of::<firmware::Memory>(),
+        core::mem::size_of::<cogsis_control::paper::CdmFlock>(),
+        core::mem::size_of::<cogsis_control::paper::Memory>(),
         core::mem::size_of::<firmware::FakeRobot<16>>(),
     );
     let cap = 1740 * 1000 / cogsis_control::paper::TICK.as_millis() as u32;
     let (ticks, [temp, charge], last) = firmware::run(&mut robot, cap).unwrap();
     let a = robot.actuator();
     println!(
-        "conflict setup, threshold arm: ran {ticks} of {cap} ticks ({:.0} s; temperature {temp:.1}, charge {charge:.2}); {} moves, {} stops; at ({:.2}, {:.2}) m",
+        "conflict setup, CDM arm: ran {ticks} of {cap} ticks ({:.0} s; temperature {temp:.1}, charge {charge:.2}); {} moves, {} stops; at ({:.2}, {:.2}) m",
         ticks as f32 * 0.45,
         a.moves,
         a.stops,

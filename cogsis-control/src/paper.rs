@@ -16,6 +16,30 @@
 //! The threshold arm's needs use [`UrgencyMapping::Identity`] because its rules are on the
 //! raw values (see [`threshold`](crate::threshold)).
 //!
+//! Building both arms of the conflict experiment with the real flock and CMM:
+//!
+//! ```
+//! use cogsis_control::{paper, LastCommand, CogsisController};
+//! use rand_core::SeedableRng;
+//!
+//! let mut rng = rand_pcg::Pcg32::seed_from_u64(1);
+//! let memory = paper::memory(Some(&paper::CONFLICT_ASSOCIATIONS))?;
+//! let cdm: paper::CdmController<LastCommand> = CogsisController::new(
+//!     paper::flock(&mut rng)?,
+//!     memory.clone(),
+//!     LastCommand::default(),
+//!     paper::conflict_cdm_config(),
+//! )?;
+//! let threshold: paper::ThresholdController<LastCommand> = CogsisController::new(
+//!     paper::conflict_threshold(),
+//!     memory,
+//!     LastCommand::default(),
+//!     paper::conflict_threshold_config(),
+//! )?;
+//! # let _ = (cdm, threshold);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! ```
 //! use cogsis_control::{paper, Polarity};
 //! let needs = paper::conflict_cdm_needs();
@@ -27,11 +51,43 @@
 
 use core::time::Duration;
 
-use cogsis_cmm::InternalImage;
+use cogsis_cdm::{Flock, FlockConfig};
+use cogsis_cmm::{CmmError, FixedCmm, InternalImage, words_for};
 use cogsis_sensors::UrgencyMapping;
+use rand_core::Rng;
 
-use crate::controller::{ControllerConfig, NeedConfig, Polarity};
+use crate::controller::{CogsisController, ControllerConfig, NeedConfig, Polarity};
 use crate::threshold::{Rule, ThresholdControl};
+
+/// Number of agents of the paper's flock.
+pub const AGENTS: usize = 15;
+
+/// The paper's internal image: a 2 × 3 binary CMM with inline storage (no heap).
+pub type Memory = FixedCmm<{ words_for(NEEDS, COLOURS) }>;
+
+/// The paper's CDM: the reference flock of 15 agents in `f32`, inline storage (no heap).
+pub type CdmFlock = Flock<f32, AGENTS>;
+
+/// The CDM arm: flock, CMM, your actuator `A`.
+pub type CdmController<A> = CogsisController<CdmFlock, Memory, A, NEEDS, COLOURS>;
+
+/// The threshold (control) arm: threshold control, CMM, your actuator `A`.
+pub type ThresholdController<A> =
+    CogsisController<ThresholdControl<NEEDS>, Memory, A, NEEDS, COLOURS>;
+
+/// An empty paper memory, or one trained with `rows` (e.g. [`HOMEOSTASIS_ASSOCIATIONS`]).
+pub fn memory(rows: Option<&[[bool; COLOURS]; NEEDS]>) -> Result<Memory, CmmError> {
+    let mut m = Memory::new(NEEDS, COLOURS)?;
+    if let Some(rows) = rows {
+        train(&mut m, rows)?;
+    }
+    Ok(m)
+}
+
+/// The reference flock (DESIGN.md §4.1; `FlockConfig::default()`), agents placed from `rng`.
+pub fn flock<R: Rng + ?Sized>(rng: &mut R) -> Result<CdmFlock, cogsis_cdm::ConfigError> {
+    Flock::new(&FlockConfig::default(), rng)
+}
 
 /// Index of the temperature need (the CDM's need 0).
 pub const TEMPERATURE: usize = 0;

@@ -13,7 +13,7 @@ use cogsis_control::{
     Obstacle, Phase, TickInput, paper,
 };
 use cogsis_sensors::{HomeostaticVariable, Zone, presets};
-use common::{Lamp, Recording, Scripted, TinyMemory, rows_of, set};
+use common::{Lamp, Recording, Scripted, TinyMemory, homeostasis_tour, rows_of, set};
 
 const T: usize = paper::TEMPERATURE;
 const C: usize = paper::CHARGE;
@@ -144,60 +144,9 @@ fn conflict_cue_cancels() {
     );
 }
 
-/// A scripted tour of the homeostasis arena with the paper's sensors: wander under the blue
-/// lamp (charging), then under the red lamp (warming). With learning on the memory ends as
-/// the paper's trained matrix; with learning off it stays empty.
-fn homeostasis_tour(learning: bool) -> (TinyMemory, usize) {
-    let mut config = paper::homeostasis_cdm_config();
-    config.learning.enabled = learning;
-    let mut ctl = CogsisController::new(
-        Scripted::always(NeedSet::EMPTY),
-        TinyMemory::default(),
-        Recording::default(),
-        config,
-    )
-    .unwrap();
-    let mut temp = HomeostaticVariable::new(presets::HOMEOSTASIS_TEMPERATURE).unwrap();
-    let mut charge = HomeostaticVariable::new(presets::HOMEOSTASIS_CHARGE).unwrap();
-    // Light along the tour: dark, blue lamp, dark, red lamp, dark (100 ticks each).
-    let light = |t: usize| -> [f32; 3] {
-        let bump = 150.0 * (core::f32::consts::PI * (t % 100) as f32 / 100.0).sin();
-        match t / 100 {
-            1 => [0.5, 0.5, bump],
-            3 => [bump, 0.5, 0.5],
-            _ => [0.5, 0.5, 0.5],
-        }
-    };
-    let mut learned_ticks = 0;
-    for t in 0..500 {
-        let rgb = light(t);
-        if t % paper::TICKS_PER_SENSOR_PERIOD as usize == 0 {
-            temp.step(Zone::HOMEOSTASIS_WARMING.contains(&rgb).unwrap())
-                .unwrap();
-            charge
-                .step(Zone::HOMEOSTASIS_CHARGING.contains(&rgb).unwrap())
-                .unwrap();
-        }
-        let rec = ctl
-            .tick(&TickInput::new([temp.value(), charge.value()], rgb, TICK))
-            .unwrap();
-        if !rec.learned_needs.is_empty() {
-            learned_ticks += 1;
-            // Only coincident events: the need that rose, the colour that was on.
-            if rec.learned_needs.contains(C) {
-                assert_eq!(rec.learned_colours, [false, false, true], "tick {t}");
-            }
-            if rec.learned_needs.contains(T) {
-                assert_eq!(rec.learned_colours, [true, false, false], "tick {t}");
-            }
-        }
-    }
-    (ctl.into_parts().1, learned_ticks)
-}
-
 #[test]
 fn online_learning_learns_the_paper_matrix() {
-    let (mem, learned) = homeostasis_tour(true);
+    let (mem, learned) = homeostasis_tour(TinyMemory::default(), true);
     assert!(learned > 0);
     let rows = rows_of(&mem);
     // The paper prints rows (charge, temperature), columns (r, g, b).
@@ -206,7 +155,7 @@ fn online_learning_learns_the_paper_matrix() {
     assert_eq!(paper_layout, [b([0, 0, 1]), b([1, 0, 0])]);
     assert_eq!(rows, paper::HOMEOSTASIS_ASSOCIATIONS);
 
-    let (mem, learned) = homeostasis_tour(false);
+    let (mem, learned) = homeostasis_tour(TinyMemory::default(), false);
     assert_eq!(
         (learned, mem.rows),
         (0, [[false; 3]; 2]),

@@ -6,7 +6,12 @@ use core::time::Duration;
 
 use cogsis_cdm::{DecisionError, DecisionMaker, NeedSet, check_urgencies};
 use cogsis_cmm::{ErrorKind, InternalImage};
-use cogsis_control::{Actuator, Command, Motion};
+use cogsis_control::{Actuator, CogsisController, Command, Motion, TickInput, paper};
+use cogsis_sensors::{HomeostaticVariable, Zone, presets};
+
+const T: usize = paper::TEMPERATURE;
+const C: usize = paper::CHARGE;
+const TICK: Duration = paper::TICK;
 
 /// A 2×3 binary correlation matrix memory, `rows[need][colour]`, Willshaw recall for the
 /// unsigned form and a thresholded signed sum (θ = 1) for the signed form.
@@ -199,4 +204,58 @@ impl Lamp {
 
 pub fn set(needs: &[usize]) -> NeedSet {
     needs.iter().copied().collect()
+}
+
+/// A scripted tour of the homeostasis arena with the paper's sensors: wander under the blue
+/// lamp (charging), then under the red lamp (warming); returns the image and the number of
+/// ticks that learned. Needs (temperature, charge).
+pub fn homeostasis_tour<I: InternalImage + core::fmt::Debug>(
+    image: I,
+    learning: bool,
+) -> (I, usize) {
+    let mut config = paper::homeostasis_cdm_config();
+    config.learning.enabled = learning;
+    let mut ctl = CogsisController::new(
+        Scripted::always(NeedSet::EMPTY),
+        image,
+        Recording::default(),
+        config,
+    )
+    .unwrap();
+    let mut temp = HomeostaticVariable::new(presets::HOMEOSTASIS_TEMPERATURE).unwrap();
+    let mut charge = HomeostaticVariable::new(presets::HOMEOSTASIS_CHARGE).unwrap();
+    // Light along the tour: dark, blue lamp, dark, red lamp, dark (100 ticks each).
+    let light = |t: usize| -> [f32; 3] {
+        let bump = 150.0 * (core::f32::consts::PI * (t % 100) as f32 / 100.0).sin();
+        match t / 100 {
+            1 => [0.5, 0.5, bump],
+            3 => [bump, 0.5, 0.5],
+            _ => [0.5, 0.5, 0.5],
+        }
+    };
+    let mut learned_ticks = 0;
+    for t in 0..500 {
+        let rgb = light(t);
+        if t % paper::TICKS_PER_SENSOR_PERIOD as usize == 0 {
+            temp.step(Zone::HOMEOSTASIS_WARMING.contains(&rgb).unwrap())
+                .unwrap();
+            charge
+                .step(Zone::HOMEOSTASIS_CHARGING.contains(&rgb).unwrap())
+                .unwrap();
+        }
+        let rec = ctl
+            .tick(&TickInput::new([temp.value(), charge.value()], rgb, TICK))
+            .unwrap();
+        if !rec.learned_needs.is_empty() {
+            learned_ticks += 1;
+            // Only coincident events: the need that rose, the colour that was on.
+            if rec.learned_needs.contains(C) {
+                assert_eq!(rec.learned_colours, [false, false, true], "tick {t}");
+            }
+            if rec.learned_needs.contains(T) {
+                assert_eq!(rec.learned_colours, [true, false, false], "tick {t}");
+            }
+        }
+    }
+    (ctl.into_parts().1, learned_ticks)
 }
