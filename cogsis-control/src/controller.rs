@@ -57,33 +57,10 @@
 //! ```
 //! use core::time::Duration;
 //! use cogsis_control::{paper, CogsisController, Command, Goal, LastCommand, TickInput};
-//! # use cogsis_cmm::{ErrorType, InternalImage};
-//! # use core::convert::Infallible;
-//! # /// A 2×3 binary memory.
-//! # #[derive(Default)]
-//! # struct Tiny([[bool; 3]; 2]);
-//! # impl ErrorType for Tiny { type Error = Infallible; }
-//! # impl InternalImage for Tiny {
-//! #     fn motive_len(&self) -> usize { 2 }
-//! #     fn context_len(&self) -> usize { 3 }
-//! #     fn learn(&mut self, m: &[bool], c: &[bool]) -> Result<(), Infallible> {
-//! #         for (row, &on) in self.0.iter_mut().zip(m) { for (w, &x) in row.iter_mut().zip(c) { *w |= on && x; } }
-//! #         Ok(())
-//! #     }
-//! #     fn recall(&self, _: &[bool], _: &mut [bool]) -> Result<(), Infallible> { Ok(()) }
-//! #     fn recall_signed(&self, m: &[i8], out: &mut [i8]) -> Result<(), Infallible> {
-//! #         for (j, o) in out.iter_mut().enumerate() {
-//! #             let s: i32 = self.0.iter().zip(m).map(|(row, &q)| if row[j] { q as i32 } else { 0 }).sum();
-//! #             *o = s.signum() as i8;
-//! #         }
-//! #         Ok(())
-//! #     }
-//! # }
 //!
 //! // The paper's threshold arm in the homeostasis setup, needs (temperature, charge), with a
 //! // memory trained as after meeting both lamps (warmth -> red, charge -> blue).
-//! let mut image = Tiny::default();
-//! paper::train(&mut image, &paper::HOMEOSTASIS_ASSOCIATIONS)?;
+//! let image = paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS))?;
 //! let mut ctl = CogsisController::new(
 //!     paper::homeostasis_threshold(),
 //!     image,
