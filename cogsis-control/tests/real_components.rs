@@ -35,11 +35,14 @@ fn controller_overhead_is_small() {
 }
 
 /// DESIGN.md §5: a controller with a 15-agent fixed-capacity flock, 2 needs and 3 colours in
-/// at most 2 KiB. Currently 2488 B: the flock alone is 2224 B (its inline storage is sized
-/// for `MAX_ATTRACTORS` = 33 attractors); the controller adds 200 B of its own state and the
-/// CMM 40 B. Run with `cargo test -p cogsis-control --test real_components -- --ignored`.
+/// at most 2 KiB. With `cogsis-cdm` as merged in main at 602b558 the flock alone is 2,344 B
+/// (inline storage for `MAX_ATTRACTORS` = 33 attractors), so the controller is 2,608 B; the
+/// controller adds 200 B of its own state and the CMM 40 B. The `cdm` branch's later commit
+/// 2bffeba (attractor capacity as a const generic, default 3) brings the flock to 1,264 B and
+/// this test to 1,528 B, passing. Run it with
+/// `cargo test -p cogsis-control --test real_components -- --ignored`.
 #[test]
-#[ignore = "fails: cogsis_cdm::Flock<f32, 15> alone is 2224 B (> 2 KiB); un-ignore once the flock shrinks"]
+#[ignore = "fails with main's flock (2,344 B alone); passes (1,528 B) once cdm 2bffeba is merged: then remove this ignore"]
 fn size_of_the_paper_controller_is_at_most_2_kib() {
     let total = size_of::<paper::CdmController<LastCommand>>();
     assert!(
@@ -137,66 +140,109 @@ fn online_learning_into_the_cmm() {
     assert_eq!((cmm.motive_len(), cmm.context_len()), (2, 3));
 }
 
+/// Runs a seeded controller in the paper's arena (2.24 × 1.08 m, walls, lamps in metres) for
+/// the 29-minute cap or until a sensor fails; logs every tick's record with the sensor values.
+fn arena_run<D: cogsis_cdm::DecisionMaker>(
+    decision: D,
+    conflict: bool,
+    config: cogsis_control::ControllerConfig<2, 3>,
+) -> Vec<(cogsis_control::TickRecord<2, 3>, f32, f32)>
+where
+    D::Error: core::fmt::Debug,
+{
+    let (lamps, rows): (Vec<Lamp>, _) = if conflict {
+        (
+            vec![Lamp {
+                x: 0.0,
+                y: 0.98,
+                channel: 0,
+            }],
+            paper::CONFLICT_ASSOCIATIONS,
+        )
+    } else {
+        (
+            vec![
+                Lamp {
+                    x: 2.24,
+                    y: 0.58,
+                    channel: 2,
+                },
+                Lamp {
+                    x: 0.0,
+                    y: 0.98,
+                    channel: 0,
+                },
+            ],
+            paper::HOMEOSTASIS_ASSOCIATIONS,
+        )
+    };
+    let mut ctl = CogsisController::new(
+        decision,
+        paper::memory(Some(&rows)).unwrap(),
+        Recording::at(1.12, 0.54, 0.5),
+        config,
+    )
+    .unwrap();
+    let (tp, cp) = if conflict {
+        (presets::CONFLICT_TEMPERATURE, presets::CONFLICT_CHARGE)
+    } else {
+        (
+            presets::HOMEOSTASIS_TEMPERATURE,
+            presets::HOMEOSTASIS_CHARGE,
+        )
+    };
+    let mut temp = HomeostaticVariable::new(tp).unwrap();
+    let mut charge = HomeostaticVariable::new(cp).unwrap();
+    let mut log = Vec::new();
+    for t in 0..3866u32 {
+        let (x, y, h) = (ctl.actuator().x, ctl.actuator().y, ctl.actuator().heading);
+        let rgb = Lamp::light(&lamps, x, y);
+        if t % paper::TICKS_PER_SENSOR_PERIOD == 0 {
+            let (warm, charging) = if conflict {
+                (Zone::CONFLICT_HEATING, Zone::CONFLICT_CHARGING)
+            } else {
+                (Zone::HOMEOSTASIS_WARMING, Zone::HOMEOSTASIS_CHARGING)
+            };
+            let a = temp.step(warm.contains(&rgb).unwrap()).unwrap();
+            let b = charge.step(charging.contains(&rgb).unwrap()).unwrap();
+            if a == Status::Failed || b == Status::Failed {
+                break;
+            }
+        }
+        use core::f32::consts::{FRAC_PI_2, PI};
+        let walls = [
+            (x, PI),
+            (2.24 - x, 0.0),
+            (y, -FRAC_PI_2),
+            (1.08 - y, FRAC_PI_2),
+        ];
+        let (d, dir) = walls
+            .into_iter()
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .unwrap();
+        let mut input = TickInput::new([temp.value(), charge.value()], rgb, paper::TICK);
+        input.obstacle = Some(Obstacle::new(d.max(0.0), dir - h));
+        let rec = ctl.tick(&input).unwrap();
+        let a = ctl.actuator_mut();
+        a.x = a.x.clamp(0.0, 2.24);
+        a.y = a.y.clamp(0.0, 1.08);
+        log.push((rec, temp.value(), charge.value()));
+    }
+    log
+}
+
 /// The CDM arm in the homeostasis arena for the 29-minute cap (seeded): the flock's
-/// decisions drive the robot to both lamps, it dwells under them, every tick's record is
-/// consistent, and the run is reproducible bit for bit.
+/// decisions drive the robot to both lamps, it dwells under them, every tick's goal follows
+/// from the decision by the priority rule, and the run is reproducible bit for bit.
 #[test]
 fn cdm_arm_in_the_homeostasis_arena() {
     let run = |seed: u64| {
         let mut rng = rand_pcg::Pcg32::seed_from_u64(seed);
-        let blue = Lamp {
-            x: 2.24,
-            y: 0.58,
-            channel: 2,
-        };
-        let red = Lamp {
-            x: 0.0,
-            y: 0.98,
-            channel: 0,
-        };
-        let mut ctl = CogsisController::new(
+        arena_run(
             paper::flock(&mut rng).unwrap(),
-            paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
-            Recording::at(1.12, 0.54, 0.5),
+            false,
             paper::homeostasis_cdm_config(),
         )
-        .unwrap();
-        let mut temp = HomeostaticVariable::new(presets::HOMEOSTASIS_TEMPERATURE).unwrap();
-        let mut charge = HomeostaticVariable::new(presets::HOMEOSTASIS_CHARGE).unwrap();
-        let mut log = Vec::new();
-        for t in 0..3866u32 {
-            let (x, y, h) = (ctl.actuator().x, ctl.actuator().y, ctl.actuator().heading);
-            let rgb = Lamp::light(&[blue, red], x, y);
-            if t % paper::TICKS_PER_SENSOR_PERIOD == 0 {
-                let a = temp
-                    .step(Zone::HOMEOSTASIS_WARMING.contains(&rgb).unwrap())
-                    .unwrap();
-                let b = charge
-                    .step(Zone::HOMEOSTASIS_CHARGING.contains(&rgb).unwrap())
-                    .unwrap();
-                if a == Status::Failed || b == Status::Failed {
-                    break;
-                }
-            }
-            let walls = [
-                (x, core::f32::consts::PI),
-                (2.24 - x, 0.0),
-                (y, -core::f32::consts::FRAC_PI_2),
-                (1.08 - y, core::f32::consts::FRAC_PI_2),
-            ];
-            let (d, dir) = walls
-                .into_iter()
-                .min_by(|a, b| a.0.total_cmp(&b.0))
-                .unwrap();
-            let mut input = TickInput::new([temp.value(), charge.value()], rgb, paper::TICK);
-            input.obstacle = Some(Obstacle::new(d.max(0.0), dir - h));
-            let rec = ctl.tick(&input).unwrap();
-            let a = ctl.actuator_mut();
-            a.x = a.x.clamp(0.0, 2.24);
-            a.y = a.y.clamp(0.0, 1.08);
-            log.push((rec, temp.value(), charge.value()));
-        }
-        log
     };
     let log = run(11);
     assert_eq!(log, run(11), "same seed, same run");
@@ -206,12 +252,10 @@ fn cdm_arm_in_the_homeostasis_arena() {
         .filter(|(r, ..)| matches!(r.behaviour, Behaviour::Dwelling { .. }))
         .count();
     println!(
-        "survived {} ticks; seek red {} / blue {} ticks, dwell {dwell}, charge active {} ticks, warmth active {} ticks",
+        "homeostasis, CDM arm: {} ticks; seek red {} / blue {} ticks, dwell {dwell}",
         log.len(),
         seek(Goal::Seek(0)),
         seek(Goal::Seek(2)),
-        log.iter().filter(|(r, ..)| r.active.contains(C)).count(),
-        log.iter().filter(|(r, ..)| r.active.contains(T)).count(),
     );
     assert!(seek(Goal::Seek(0)) > 0, "never sought red (warmth)");
     assert!(seek(Goal::Seek(2)) > 0, "never sought blue (charge)");
@@ -224,4 +268,63 @@ fn cdm_arm_in_the_homeostasis_arena() {
         };
         assert_eq!(r.goal, want);
     }
+}
+
+/// Both arms in the conflict arena: the goal always follows from the decision (flee red for
+/// heat alone, seek red for charge alone, wander when both cancel or neither is active), the
+/// threshold arm acts exactly on its thresholds, and the runs are reproducible.
+#[test]
+fn both_arms_in_the_conflict_arena() {
+    let mut rng = rand_pcg::Pcg32::seed_from_u64(5);
+    let cdm = arena_run(
+        paper::flock(&mut rng).unwrap(),
+        true,
+        paper::conflict_cdm_config(),
+    );
+    let threshold = arena_run(
+        paper::conflict_threshold(),
+        true,
+        paper::conflict_threshold_config(),
+    );
+    assert_eq!(
+        threshold,
+        arena_run(
+            paper::conflict_threshold(),
+            true,
+            paper::conflict_threshold_config()
+        )
+    );
+    for (name, log) in [("CDM", &cdm), ("threshold", &threshold)] {
+        let count = |f: &dyn Fn(&cogsis_control::TickRecord<2, 3>) -> bool| {
+            log.iter().filter(|(r, ..)| f(r)).count()
+        };
+        println!(
+            "conflict, {name} arm: {} ticks; flee red {}, seek red {}, cancelled {}, dwell {}",
+            log.len(),
+            count(&|r| r.goal == Goal::Flee(0)),
+            count(&|r| r.goal == Goal::Seek(0)),
+            count(&|r| r.active.len() == 2),
+            count(&|r| matches!(r.behaviour, Behaviour::Dwelling { .. })),
+        );
+        for (r, ..) in log.iter() {
+            let want = match (r.active.contains(T), r.active.contains(C)) {
+                (true, false) => Goal::Flee(0),
+                (false, true) => Goal::Seek(0),
+                _ => Goal::Wander,
+            };
+            assert_eq!(r.goal, want, "{name}");
+        }
+    }
+    for (r, temp, charge) in &threshold {
+        assert_eq!(r.active.contains(T), *temp > 25.0);
+        assert_eq!(r.active.contains(C), *charge < 2.5);
+    }
+    assert!(
+        cdm.iter().any(|(r, ..)| r.goal == Goal::Flee(0)),
+        "CDM arm never fled heat"
+    );
+    assert!(
+        cdm.iter().any(|(r, ..)| r.goal == Goal::Seek(0)),
+        "CDM arm never sought charge"
+    );
 }
