@@ -13,6 +13,14 @@ pub fn cdm_step(flock: &mut cogsis_cdm::Flock<f32, 15>) -> u32 {
 pub use cogsis_cmm::ErrorKind as CmmErrorKind;
 pub use cogsis_control::{CogsisController, ThresholdControl};
 pub use cogsis_sensors::{HomeostaticVariable, UrgencyMapping};
+
+/// Instantiates a CogSis controller tick (CDM arm: flock, fixed CMM) so it links without std.
+pub fn control_tick(
+    c: &mut cogsis_control::paper::CdmController<cogsis_control::LastCommand>,
+    input: &cogsis_control::TickInput<2, 3>,
+) -> bool {
+    c.tick(input).is_ok()
+}
 pub type CmmFixed2x3 = cogsis_cmm::FixedCmm<2>;
 
 #[panic_handler]
