@@ -35,14 +35,9 @@ fn controller_overhead_is_small() {
 }
 
 /// DESIGN.md §5: a controller with a 15-agent fixed-capacity flock, 2 needs and 3 colours in
-/// at most 2 KiB. With `cogsis-cdm` as merged in main at 602b558 the flock alone is 2,344 B
-/// (inline storage for `MAX_ATTRACTORS` = 33 attractors), so the controller is 2,608 B; the
-/// controller adds 200 B of its own state and the CMM 40 B. The `cdm` branch's later commit
-/// 2bffeba (attractor capacity as a const generic, default 3) brings the flock to 1,264 B and
-/// this test to 1,528 B, passing. Run it with
-/// `cargo test -p cogsis-control --test real_components -- --ignored`.
+/// at most 2 KiB. Measured: 1,536 B = flock 1,272 B + CMM 40 B + `LastCommand` 24 B + the
+/// controller's own state 200 B.
 #[test]
-#[ignore = "fails with main's flock (2,344 B alone); passes (1,528 B) once cdm 2bffeba is merged: then remove this ignore"]
 fn size_of_the_paper_controller_is_at_most_2_kib() {
     let total = size_of::<paper::CdmController<LastCommand>>();
     assert!(
