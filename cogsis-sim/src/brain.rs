@@ -18,6 +18,9 @@ pub struct Senses<'a> {
     /// Distances to the walls along [`crate::world::PROXIMITY_ANGLES_DEG`], saturated at the
     /// sensor range.
     pub proximity: [f64; 8],
+    /// The nearest wall within the proximity range: distance (cm) and bearing relative to
+    /// the heading (radians, counter-clockwise positive), or `None` when none is in range.
+    pub nearest_wall: Option<(f64, f64)>,
     /// Internal variables, in need order.
     pub internals: &'a [f64],
     /// Per need: whether the robot is in the need's zone now (the charging contact, the

@@ -167,6 +167,18 @@ impl Need {
     }
 }
 
+/// How the robot turns away from a wall it comes within `wall_margin` of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WallTurn {
+    /// Mirror the heading off the wall like a billiard ball (the published simulation
+    /// reflects; the default).
+    #[default]
+    Reflect,
+    /// Turn to face directly away from the wall.
+    FaceAway,
+}
+
 /// The robot's body and its fixed reflexes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -177,6 +189,9 @@ pub struct Robot {
     pub probe_angle_deg: f64,
     /// Distance from a wall at which the robot turns away, cm. Reference 10.
     pub wall_margin: f64,
+    /// How it turns away. Reference: reflect.
+    #[serde(default)]
+    pub wall_turn: WallTurn,
     /// Range of the proximity (IR) sensors, cm; readings saturate there. Default 30.
     pub proximity_range: f64,
     /// Control ticks the robot stays put while a need is being met. Reference 10.
@@ -321,6 +336,7 @@ impl Config {
                 step: 5.0,
                 probe_angle_deg: 35.0,
                 wall_margin: 10.0,
+                wall_turn: WallTurn::Reflect,
                 proximity_range: 30.0,
                 dwell_ticks: 10,
                 start_half_width: 50.0,

@@ -7,11 +7,12 @@
 
 use core::fmt;
 
-use cogsis_cdm::{DecisionMaker, NeedSet};
+use cogsis_cdm::NeedSet;
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::brain::BrainError;
+use crate::cogsis::{self, CogsisBrain};
 use crate::config::{Channel, Config, ConfigError, Polarity, Setup};
 use crate::reference::{FixedDm, Inputs, ReferenceBrain, ThresholdDm};
 use crate::run::{RunResult, RunSpec, mix, run, start_pose, unit};
@@ -22,7 +23,8 @@ use crate::world::{Cause, Pose, World};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Experiment {
     /// Online learning in the homeostasis arena: does the robot learn charge→blue and
-    /// warmth→red?
+    /// warmth→red? The robot roams for the whole cap with failures ignored (training is not
+    /// a survival test; the paper's robot was taken out after roaming both lamps).
     Training,
     /// CDM vs threshold in the homeostasis setup.
     Homeostasis,
@@ -146,6 +148,30 @@ impl From<StatsError> for SimError {
     }
 }
 
+/// Which controller runs the robot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// `cogsis-control`'s [`CogsisController`](cogsis_control::CogsisController) (the
+    /// default): the crates under test.
+    #[default]
+    Cogsis,
+    /// The simulator's own transcription of the published simulation's loop
+    /// ([`ReferenceBrain`]): an independent implementation for comparison, which senses walls
+    /// through its eight proximity readings and learns with a simpler rule.
+    Reference,
+}
+
+impl ControllerKind {
+    /// Lower-case name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Cogsis => "cogsis",
+            ControllerKind::Reference => "reference",
+        }
+    }
+}
+
 /// Options of an experiment run.
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -157,6 +183,8 @@ pub struct Options {
     pub jobs: usize,
     /// Configuration; `None` takes the experiment's preset.
     pub config: Option<Config>,
+    /// The controller.
+    pub controller: ControllerKind,
 }
 
 /// One replicate's row of `survival.csv`.
@@ -255,10 +283,6 @@ pub struct TrainingRow {
     pub learned: bool,
     /// When the image first equalled the expected one, minutes (empty if never).
     pub learned_minutes: Option<f64>,
-    /// Survival, minutes (capped).
-    pub survival_minutes: f64,
-    /// `survived` or the failing need.
-    pub cause: String,
 }
 
 /// A training outcome.
@@ -333,42 +357,34 @@ pub fn replicate_seed(seed: u64, i: usize) -> u64 {
     mix(seed ^ mix(i as u64))
 }
 
-/// The CDM arm's decision maker for a replicate.
-///
-/// PLACEHOLDER until `cogsis-cdm`'s flock lands: an urgency threshold (need active while
-/// its urgency exceeds 1). Replaced by the flocking CDM seeded from `seed`.
-fn cdm_decider(config: &Config, _seed: u64) -> Result<impl DecisionMaker, SimError> {
-    Ok(UrgencyAboveOne(config.needs.len()))
+/// The seed of the CDM flock's start in replicate `seed` (a separate stream from the start
+/// pose).
+pub fn flock_seed(seed: u64) -> u64 {
+    mix(seed ^ 0xC0D5_15F1_0C4E_D00D)
 }
 
-#[derive(Debug)]
-struct UrgencyAboveOne(usize);
-impl cogsis_cdm::ErrorType for UrgencyAboveOne {
-    type Error = cogsis_cdm::DecisionError;
-}
-impl DecisionMaker for UrgencyAboveOne {
-    fn needs(&self) -> usize {
-        self.0
-    }
-    fn step(
-        &mut self,
-        u: &[f32],
-        _dt: core::time::Duration,
-    ) -> Result<NeedSet, cogsis_cdm::DecisionError> {
-        cogsis_cdm::check_urgencies(self.0, u)?;
-        Ok(u.iter()
-            .enumerate()
-            .filter(|(_, v)| **v > 1.0)
-            .map(|(i, _)| i)
-            .collect())
-    }
-}
-
-/// Runs one replicate of `arm`.
+/// Runs one replicate of `arm` with the `cogsis-control` controller.
 ///
 /// # Errors
 /// A controller error.
 pub fn run_arm(
+    config: &Config,
+    world: &World,
+    arm: Arm,
+    seed: u64,
+    record: bool,
+) -> Result<RunResult, SimError> {
+    run_arm_with(ControllerKind::Cogsis, config, world, arm, seed, record)
+}
+
+/// Runs one replicate of `arm` with the given controller: the CDM arm decides with the
+/// reference flock (its start seeded by [`flock_seed`]), the threshold arm with the paper's
+/// thresholds.
+///
+/// # Errors
+/// A controller error.
+pub fn run_arm_with(
+    kind: ControllerKind,
     config: &Config,
     world: &World,
     arm: Arm,
@@ -380,13 +396,23 @@ pub fn run_arm(
         record,
         ..RunSpec::default()
     };
-    let r = match arm {
-        Arm::Cdm => {
-            let dm = cdm_decider(config, mix(seed ^ 0xCD))?;
+    let r = match (kind, arm) {
+        (ControllerKind::Cogsis, Arm::Cdm) => {
+            let dm = cogsis::cdm(flock_seed(seed))?;
+            let mut b = CogsisBrain::with_urgencies(config, dm, false)?;
+            run(config, world, &mut b, pose, spec)?
+        }
+        (ControllerKind::Cogsis, Arm::Threshold) => {
+            let dm = cogsis::threshold(config)?;
+            let mut b = CogsisBrain::with_raw_values(config, dm)?;
+            run(config, world, &mut b, pose, spec)?
+        }
+        (ControllerKind::Reference, Arm::Cdm) => {
+            let dm = cogsis::cdm(flock_seed(seed))?;
             let mut b = ReferenceBrain::new(config, dm, Inputs::Urgency, false);
             run(config, world, &mut b, pose, spec)?
         }
-        Arm::Threshold => {
+        (ControllerKind::Reference, Arm::Threshold) => {
             let dm = ThresholdDm::new(config.needs.len());
             let mut b = ReferenceBrain::new(config, dm, Inputs::ThresholdMargin, false);
             run(config, world, &mut b, pose, spec)?
@@ -492,7 +518,8 @@ fn comparison(
     let results: Vec<Result<RunResult, SimError>> = jobs
         .par_iter()
         .map(|&(arm, i)| {
-            let r = run_arm(&config, &world, arm, replicate_seed(opts.seed, i), i == 0);
+            let seed = replicate_seed(opts.seed, i);
+            let r = run_arm_with(opts.controller, &config, &world, arm, seed, i == 0);
             progress();
             r
         })
@@ -584,14 +611,24 @@ fn training(
         .into_par_iter()
         .map(|i| {
             let seed = replicate_seed(opts.seed, i);
-            let dm = cdm_decider(&config, mix(seed ^ 0xCD))?;
-            let mut b = ReferenceBrain::new(&config, dm, Inputs::Urgency, true);
+            let dm = cogsis::cdm(flock_seed(seed))?;
             let spec = RunSpec {
                 record: i == 0,
                 learning: true,
+                ignore_failures: true,
                 ..RunSpec::default()
             };
-            let r = run(&config, &world, &mut b, start_pose(&config, seed), spec)?;
+            let pose = start_pose(&config, seed);
+            let r = match opts.controller {
+                ControllerKind::Cogsis => {
+                    let mut b = CogsisBrain::with_urgencies(&config, dm, true)?;
+                    run(&config, &world, &mut b, pose, spec)?
+                }
+                ControllerKind::Reference => {
+                    let mut b = ReferenceBrain::new(&config, dm, Inputs::Urgency, true);
+                    run(&config, &world, &mut b, pose, spec)?
+                }
+            };
             progress();
             Ok(r)
         })
@@ -608,8 +645,6 @@ fn training(
             seed: replicate_seed(opts.seed, i),
             learned: ok,
             learned_minutes: r.learned_at.map(|t| t / 60.0),
-            survival_minutes: r.seconds / 60.0,
-            cause: cause_name(&config, r.cause),
         });
         if i == 0 {
             recorded = Some(r);
@@ -694,11 +729,12 @@ fn traversal(
             let mut set = NeedSet::new();
             set.insert(need);
             let dm = FixedDm::new(config.needs.len(), set);
-            let mut b = ReferenceBrain::new(&config, dm, Inputs::Urgency, false);
+            let mut b = CogsisBrain::with_urgencies(&config, dm, false)?;
             let spec = RunSpec {
                 record: i == 0,
                 goal_zone: Some(need),
                 learning: false,
+                ignore_failures: true,
             };
             let r = run(
                 &config,

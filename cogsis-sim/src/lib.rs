@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 
 pub mod brain;
+pub mod cogsis;
 pub mod config;
 pub mod experiment;
 pub mod output;

@@ -3,14 +3,14 @@
 //! Bad input (an unknown experiment, a bad number, an unreadable configuration, an unwritable
 //! output folder) prints one line on stderr and exits with code 2; nothing is written then.
 
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use cogsis_sim::config::{Config, Setup};
-use cogsis_sim::experiment::{self, Experiment, Options, Outcome, SimError};
+use cogsis_sim::experiment::{self, ControllerKind, Experiment, Options, Outcome, SimError};
 use cogsis_sim::{output, report};
 
 /// Simulate CogSis (Stovold, O'Keefe & Timmis 2022): a robot balancing charge and
@@ -52,6 +52,11 @@ enum Command {
         /// Worker threads [default: all cores]. Results do not depend on it.
         #[arg(long, short = 'j', value_name = "J")]
         jobs: Option<usize>,
+        /// Controller: cogsis (cogsis-control's CogsisController, the crates under test) or
+        /// reference (the simulator's own transcription of the published simulation's loop,
+        /// an independent implementation for comparison).
+        #[arg(long, value_enum, value_name = "C", default_value = "cogsis")]
+        controller: ControllerArg,
     },
     /// Write a preset configuration (the paper's setup, every parameter) to a JSON file, to
     /// edit and pass back with `experiment --config`.
@@ -82,6 +87,12 @@ impl From<ExperimentArg> for Experiment {
             ExperimentArg::Traversal => Experiment::Traversal,
         }
     }
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum ControllerArg {
+    Cogsis,
+    Reference,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -125,6 +136,7 @@ fn main() -> ExitCode {
                         line = "invalid arguments".into();
                     }
                     if let Some(ContextValue::Strings(valid)) = e.get(ContextKind::ValidValue)
+                        && !valid.is_empty()
                         && !line.contains("possible values")
                     {
                         line = format!("{line} (expected one of: {})", valid.join(", "));
@@ -146,7 +158,12 @@ fn main() -> ExitCode {
             };
             match output::write_file(&out, text.as_bytes()) {
                 Ok(()) => {
-                    println!("wrote the {} preset to {}", setup.name(), out.display());
+                    let _ = writeln!(
+                        std::io::stdout(),
+                        "wrote the {} preset to {}",
+                        setup.name(),
+                        out.display()
+                    );
                     ExitCode::SUCCESS
                 }
                 Err(e) => fail(e),
@@ -159,7 +176,19 @@ fn main() -> ExitCode {
             out,
             config,
             jobs,
-        } => match run(experiment.into(), replicates, seed, out, config, jobs) {
+            controller,
+        } => match run(
+            experiment.into(),
+            replicates,
+            seed,
+            out,
+            config,
+            jobs,
+            match controller {
+                ControllerArg::Cogsis => ControllerKind::Cogsis,
+                ControllerArg::Reference => ControllerKind::Reference,
+            },
+        ) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => fail(e),
         },
@@ -173,6 +202,7 @@ fn run(
     out: Option<PathBuf>,
     config: Option<PathBuf>,
     jobs: Option<usize>,
+    controller: ControllerKind,
 ) -> Result<(), SimError> {
     let config = config.map(|p| Config::load(&p)).transpose()?;
     let opts = Options {
@@ -180,15 +210,11 @@ fn run(
         seed,
         jobs: jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
         config,
+        controller,
     };
     let dir = out.unwrap_or_else(|| PathBuf::from("results").join(experiment.name()));
     // Fail on an unusable output folder before spending time on the run.
-    if dir.exists() && !dir.is_dir() {
-        return Err(SimError::new(
-            experiment::SimErrorKind::Io,
-            format!("output folder {} is not a folder", dir.display()),
-        ));
-    }
+    output::check_writable(&dir)?;
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(experiment::total_runs(experiment, &opts) as u64);
         if let Ok(style) = indicatif::ProgressStyle::with_template(
@@ -213,8 +239,14 @@ fn run(
     }
     let files = output::render(&outcome)?;
     output::write_all(&dir, &files)?;
-    print!("{}", report::table(&outcome, elapsed, opts.jobs));
     let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
-    println!("wrote {} into {}", names.join(", "), dir.display());
+    // A closed stdout (`| head`) is not an error worth a panic: the files are written.
+    let mut stdout = std::io::stdout().lock();
+    let _ = write!(
+        stdout,
+        "{}",
+        report::table(&outcome, elapsed, opts.jobs, opts.controller.name())
+    );
+    let _ = writeln!(stdout, "wrote {} into {}", names.join(", "), dir.display());
     Ok(())
 }

@@ -67,9 +67,14 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                 "{}: survival, {} replicates per arm",
                 s.experiment, s.replicates
             );
+            let p = if s.mann_whitney_p < 0.001 {
+                format!("{:.1e}", s.mann_whitney_p)
+            } else {
+                format!("{:.3}", s.mann_whitney_p)
+            };
             let sub = format!(
-                "Mann–Whitney–Wilcoxon p = {:.3}, Vargha–Delaney A = {:.2} (95% CI {:.2}–{:.2}), seed {}",
-                s.mann_whitney_p, s.vargha_delaney_a, s.a_ci95[0], s.a_ci95[1], s.seed
+                "Mann–Whitney–Wilcoxon p = {p}, Vargha–Delaney A = {:.2} (95% CI {:.2}–{:.2}); seed {}; dashed: the cap",
+                s.vargha_delaney_a, s.a_ci95[0], s.a_ci95[1], s.seed
             );
             let runs: Vec<(String, &RunResult)> = c
                 .recorded
@@ -236,6 +241,49 @@ pub fn write_all(dir: &Path, files: &[File]) -> Result<(), SimError> {
         })?;
     }
     Ok(())
+}
+
+/// Checks, without leaving anything behind, that `dir` can be written: it is a folder (or
+/// does not exist yet and its nearest existing ancestor is a folder) and a temporary file can
+/// be created there. Used before a long run so that a bad `--out` fails at once.
+///
+/// # Errors
+/// [`SimErrorKind::Io`] naming the folder.
+pub fn check_writable(dir: &Path) -> Result<(), SimError> {
+    let mut probe = dir;
+    while !probe.exists() {
+        match probe.parent() {
+            Some(p) if !p.as_os_str().is_empty() => probe = p,
+            _ => {
+                probe = Path::new(".");
+                break;
+            }
+        }
+    }
+    if !probe.is_dir() {
+        return Err(SimError::new(
+            SimErrorKind::Io,
+            if probe == dir {
+                format!("output folder {} is not a folder", dir.display())
+            } else {
+                format!(
+                    "cannot create output folder {}: {} is not a folder",
+                    dir.display(),
+                    probe.display()
+                )
+            },
+        ));
+    }
+    tempfile::Builder::new()
+        .prefix(".cogsis-sim-probe.")
+        .tempfile_in(probe)
+        .map(drop)
+        .map_err(|e| {
+            SimError::new(
+                SimErrorKind::Io,
+                format!("cannot write to output folder {}: {e}", dir.display()),
+            )
+        })
 }
 
 /// Writes one file atomically (temporary file in the same folder, then rename).

@@ -88,6 +88,42 @@ pub fn boxplot_seconds(
     )
 }
 
+/// Tukey box statistics as R's `boxplot` draws them: quartiles (type 7), whiskers to the
+/// most extreme values within 1.5 IQR of the box, the values beyond as outliers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoxStats {
+    /// Lower quartile, median, upper quartile.
+    pub quartiles: [f64; 3],
+    /// Lower and upper whisker ends.
+    pub whiskers: [f64; 2],
+}
+
+impl BoxStats {
+    /// The statistics of `data` (`None` when empty).
+    pub fn new(data: &[f64]) -> Option<Self> {
+        if data.is_empty() {
+            return None;
+        }
+        let q = crate::stats::quartiles(data);
+        let iqr = q[2] - q[0];
+        let (lo_fence, hi_fence) = (q[0] - 1.5 * iqr, q[2] + 1.5 * iqr);
+        let lo = data
+            .iter()
+            .copied()
+            .filter(|&v| v >= lo_fence)
+            .fold(f64::INFINITY, f64::min);
+        let hi = data
+            .iter()
+            .copied()
+            .filter(|&v| v <= hi_fence)
+            .fold(f64::NEG_INFINITY, f64::max);
+        Some(BoxStats {
+            quartiles: q,
+            whiskers: [lo.min(q[0]), hi.max(q[2])],
+        })
+    }
+}
+
 fn boxplot_inner(
     title: &str,
     subtitle: &str,
@@ -100,69 +136,90 @@ fn boxplot_inner(
     register();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (520, 460)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (560, 460)).into_drawing_area();
         root.fill(&WHITE).map_err(err("boxplot"))?;
-        let (top, body) = root.split_vertically(44);
+        let (top, body) = root.split_vertically(46);
         top.draw_text(title, &(FAMILY, 19).into_font().color(&BLACK), (14, 6))
             .map_err(err("boxplot"))?;
-        top.draw_text(subtitle, &(FAMILY, 13).into_font().color(&GREY), (14, 27))
+        top.draw_text(subtitle, &(FAMILY, 12).into_font().color(&GREY), (14, 28))
             .map_err(err("boxplot"))?;
-        let names: Vec<&str> = arms.iter().map(|a| a.0).collect();
+        let n = arms.len().max(1);
         let ymax = if ymax.is_finite() { ymax.max(1.0) } else { 1.0 };
+        let names: Vec<String> = arms.iter().map(|a| a.0.to_string()).collect();
         let mut chart = ChartBuilder::on(&body)
             .margin(12)
-            .x_label_area_size(36)
-            .y_label_area_size(54)
-            .build_cartesian_2d(names.as_slice().into_segmented(), 0.0f32..ymax as f32)
+            .x_label_area_size(40)
+            .y_label_area_size(56)
+            .build_cartesian_2d(-0.5..n as f64 - 0.5, 0.0..ymax)
             .map_err(err("boxplot"))?;
+        let label = |x: &f64| {
+            let i = x.round();
+            if (x - i).abs() < 1e-6 && i >= 0.0 {
+                names.get(i as usize).cloned().unwrap_or_default()
+            } else {
+                String::new()
+            }
+        };
         chart
             .configure_mesh()
             .disable_x_mesh()
+            .x_labels(n * 2 + 1)
+            .x_label_formatter(&label)
             .y_desc(y_desc)
             .x_desc(x_desc)
             .label_style((FAMILY, 14))
             .axis_desc_style((FAMILY, 14))
             .draw()
             .map_err(err("boxplot"))?;
-        for (i, (name, data)) in arms.iter().enumerate() {
-            if data.is_empty() {
-                continue;
-            }
-            let colour = if i == 0 { DARK_BLUE } else { DARK_RED };
-            let q = Quartiles::new(data);
+        for &level in lines {
             chart
-                .draw_series(std::iter::once(
-                    Boxplot::new_vertical(SegmentValue::CenterOf(name), &q)
-                        .width(70)
-                        .whisker_width(0.5)
-                        .style(colour.stroke_width(2)),
+                .draw_series(DashedLineSeries::new(
+                    [(-0.5, level), (n as f64 - 0.5, level)],
+                    5,
+                    4,
+                    GREY.stroke_width(1),
                 ))
                 .map_err(err("boxplot"))?;
-            // The replicates as translucent dots on the box's axis.
+        }
+        for (i, (_, data)) in arms.iter().enumerate() {
+            let Some(b) = BoxStats::new(data) else {
+                continue;
+            };
+            let colour = if i == 0 { DARK_BLUE } else { DARK_RED };
+            let x = i as f64;
+            let (w, cap) = (0.28, 0.12);
+            let [q1, med, q3] = b.quartiles;
+            let [lo, hi] = b.whiskers;
+            // Replicates as faint dots, spread deterministically across the box.
             chart
-                .draw_series(data.iter().map(|&v| {
-                    Circle::new(
-                        (SegmentValue::CenterOf(name), v as f32),
-                        3,
-                        colour.mix(0.35).filled(),
-                    )
+                .draw_series(data.iter().enumerate().map(|(k, &v)| {
+                    let jitter = (((k as f64 * 0.618_034) % 1.0) - 0.5) * 1.6 * w;
+                    Circle::new((x + jitter, v), 2, colour.mix(0.4).filled())
                 }))
                 .map_err(err("boxplot"))?;
-        }
-        if let Some(first) = names.first() {
-            for &level in lines {
-                chart
-                    .draw_series(DashedLineSeries::new(
-                        [
-                            (SegmentValue::Exact(first), level as f32),
-                            (SegmentValue::Last, level as f32),
-                        ],
-                        5,
-                        4,
-                        GREY.stroke_width(1),
-                    ))
-                    .map_err(err("boxplot"))?;
-            }
+            chart
+                .draw_series([
+                    Rectangle::new([(x - w, q1), (x + w, q3)], colour.stroke_width(2)),
+                    Rectangle::new([(x - w, q1), (x + w, q3)], colour.mix(0.08).filled()),
+                ])
+                .map_err(err("boxplot"))?;
+            chart
+                .draw_series([
+                    PathElement::new(vec![(x - w, med), (x + w, med)], colour.stroke_width(4)),
+                    PathElement::new(vec![(x, q3), (x, hi)], colour.stroke_width(2)),
+                    PathElement::new(vec![(x, q1), (x, lo)], colour.stroke_width(2)),
+                    PathElement::new(vec![(x - cap, hi), (x + cap, hi)], colour.stroke_width(2)),
+                    PathElement::new(vec![(x - cap, lo), (x + cap, lo)], colour.stroke_width(2)),
+                ])
+                .map_err(err("boxplot"))?;
+            // Outliers, R style.
+            chart
+                .draw_series(
+                    data.iter()
+                        .filter(|&&v| v < lo || v > hi)
+                        .map(|&v| Circle::new((x, v), 4, colour.stroke_width(1))),
+                )
+                .map_err(err("boxplot"))?;
         }
         root.present().map_err(err("boxplot"))?;
     }
@@ -208,8 +265,8 @@ fn arena_panel(
     let mut chart = ChartBuilder::on(area)
         .caption(caption, (FAMILY, 15))
         .margin(8)
-        .x_label_area_size(28)
-        .y_label_area_size(36)
+        .x_label_area_size(30)
+        .y_label_area_size(48)
         .build_cartesian_2d(0.0..w, 0.0..h)
         .map_err(err("trace"))?;
     chart
@@ -437,7 +494,7 @@ pub fn timeline(
                 )
                 .margin(8)
                 .x_label_area_size(20)
-                .y_label_area_size(44)
+                .y_label_area_size(80)
                 .build_cartesian_2d(0.0..t_end, 0.0..vmax)
                 .map_err(err("timeline"))?;
             chart
@@ -475,10 +532,22 @@ pub fn timeline(
                 }
             }
             let n = config.needs.len();
+            let row_label = |y: &f64| {
+                let row = y - 0.5;
+                if (row - row.round()).abs() < 1e-6 && row >= 0.0 {
+                    config
+                        .needs
+                        .get(row.round() as usize)
+                        .map(|n| n.name.clone())
+                        .unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            };
             let mut chart = ChartBuilder::on(&lower)
                 .margin(8)
                 .x_label_area_size(30)
-                .y_label_area_size(44)
+                .y_label_area_size(80)
                 .build_cartesian_2d(0.0..t_end, 0.0..n as f64)
                 .map_err(err("timeline"))?;
             chart
@@ -487,8 +556,8 @@ pub fn timeline(
                 .label_style((FAMILY, 11))
                 .x_desc("time (simulated minutes)")
                 .y_desc("active")
-                .y_labels(n + 1)
-                .y_label_formatter(&|_| String::new())
+                .y_labels(2 * n + 1)
+                .y_label_formatter(&row_label)
                 .axis_desc_style((FAMILY, 12))
                 .draw()
                 .map_err(err("timeline"))?;

@@ -12,7 +12,8 @@
 //! (1 tick), probes 35° right (1 tick) and then takes the better branch (from the right
 //! branch: at once; to the left branch or turning about: 1 more tick back first). A probe
 //! therefore costs 3–5 ticks (1.35–2.25 s), where the published simulation probed inside one
-//! tick.
+//! tick. Near a wall (the nearest of the eight proximity readings, quantised to 45°) it
+//! turns away as configured ([`WallTurn`]).
 
 use core::f64::consts::PI;
 use core::time::Duration;
@@ -20,7 +21,7 @@ use core::time::Duration;
 use cogsis_cdm::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
 
 use crate::brain::{Act, Behaviour, Brain, BrainError, Senses};
-use crate::config::{Channel, Config, Need, Polarity};
+use crate::config::{Channel, Config, Need, Polarity, WallTurn};
 use crate::world::{Motion, PROXIMITY_ANGLES_DEG};
 
 /// The threshold arm (the paper's control): need `i` is active while its input is > 0. With
@@ -121,6 +122,7 @@ pub struct ReferenceBrain<D> {
     step: f64,
     probe: f64,
     wall_margin: f64,
+    wall_turn: WallTurn,
     dwell_ticks: u32,
     cdm_steps: u32,
     cdm_dt: Duration,
@@ -151,6 +153,7 @@ impl<D: DecisionMaker> ReferenceBrain<D> {
             step: config.robot.step,
             probe: config.robot.probe_angle_deg.to_radians(),
             wall_margin: config.robot.wall_margin,
+            wall_turn: config.robot.wall_turn,
             dwell_ticks: config.robot.dwell_ticks,
             cdm_steps: config.timing.cdm_steps_per_tick,
             cdm_dt: Duration::from_secs_f64(config.timing.cdm_step.max(0.0)),
@@ -324,9 +327,8 @@ impl<D: DecisionMaker> ReferenceBrain<D> {
         if front >= self.wall_margin {
             return None;
         }
-        // Bounce off the wall as a mirror (the published simulation reflects the heading): the
-        // nearest reading points along the wall's normal, at α from the heading; the
-        // reflected heading is π + 2α from the current one.
+        // The nearest reading points along the wall's normal, at α from the heading. Mirror
+        // reflection (the published simulation) turns by π + 2α; facing away by π + α.
         let mut nearest = 0;
         for (i, &d) in proximity.iter().enumerate() {
             if d < proximity[nearest] - 1e-9 {
@@ -334,8 +336,12 @@ impl<D: DecisionMaker> ReferenceBrain<D> {
             }
         }
         let alpha = PROXIMITY_ANGLES_DEG[nearest].to_radians();
+        let turn = match self.wall_turn {
+            WallTurn::Reflect => PI + 2.0 * alpha,
+            WallTurn::FaceAway => PI + alpha,
+        };
         Some(Motion {
-            turn: crate::world::wrap_angle(PI + 2.0 * alpha),
+            turn: crate::world::wrap_angle(turn),
             forward: self.step,
         })
     }
@@ -408,5 +414,95 @@ impl<D: DecisionMaker> Brain for ReferenceBrain<D> {
 
     fn memory(&self) -> Vec<[bool; 3]> {
         self.memory.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn senses<'a>(rgb: [f64; 3], internals: &'a [f64], in_zone: &'a [bool]) -> Senses<'a> {
+        Senses {
+            rgb,
+            proximity: [30.0; 8],
+            nearest_wall: None,
+            internals,
+            in_zone,
+            new_period: false,
+        }
+    }
+
+    #[test]
+    fn threshold_and_fixed_truth_tables() {
+        let dt = Duration::from_millis(225);
+        let mut t = ThresholdDm::new(2);
+        assert_eq!(t.step(&[0.0, 0.0], dt).unwrap(), NeedSet::EMPTY);
+        assert_eq!(t.step(&[0.1, 0.0], dt).unwrap(), NeedSet::from_bits(1));
+        assert_eq!(t.step(&[0.1, 2.0], dt).unwrap(), NeedSet::from_bits(3));
+        assert!(t.step(&[0.1], dt).is_err());
+        assert!(t.step(&[f32::NAN, 0.0], dt).is_err());
+        let mut f = FixedDm::new(2, NeedSet::from_bits(2));
+        assert_eq!(f.step(&[9.0, 0.0], dt).unwrap(), NeedSet::from_bits(2));
+    }
+
+    #[test]
+    fn low_charge_seeks_blue_then_dwells_in_the_zone() {
+        let c = Config::homeostasis();
+        let mut b = ReferenceBrain::new(&c, ThresholdDm::new(2), Inputs::ThresholdMargin, false);
+        // Warm enough (25 > 20), charge low (2 < 2.5): seek blue.
+        let act = b
+            .tick(&senses([0.0, 0.0, 5.0], &[25.0, 2.0], &[false, false]), 0.0)
+            .unwrap();
+        assert_eq!(act.behaviour, Behaviour::Seek(Channel::Blue));
+        assert_eq!(act.active, NeedSet::from_bits(2));
+        assert_eq!(act.motion.forward, 5.0);
+        // In the charging zone: stop for 10 ticks.
+        for _ in 0..10 {
+            let act = b
+                .tick(&senses([0.0, 0.0, 50.0], &[25.0, 2.0], &[false, true]), 0.0)
+                .unwrap();
+            assert_eq!(
+                (act.behaviour, act.motion),
+                (Behaviour::Dwell, Motion::default())
+            );
+        }
+    }
+
+    #[test]
+    fn conflict_cues_cancel_and_walls_reflect() {
+        let c = Config::conflict();
+        let mut b = ReferenceBrain::new(&c, ThresholdDm::new(2), Inputs::ThresholdMargin, false);
+        // Hot (30 > 25) and low charge (2 < 2.5): charge seeks red, heat flees red: cancel.
+        let act = b
+            .tick(&senses([15.0, 0.0, 0.0], &[30.0, 2.0], &[true, false]), 0.0)
+            .unwrap();
+        assert_eq!(act.active, NeedSet::from_bits(3));
+        assert_eq!(act.behaviour, Behaviour::Wander);
+        // A wall dead ahead: turn about (mirror at normal incidence).
+        let mut s = senses([0.0; 3], &[10.0, 5.0], &[false, false]);
+        s.proximity[0] = 4.0;
+        let act = b.tick(&s, 0.0).unwrap();
+        assert!((act.motion.turn.abs() - PI).abs() < 1e-9);
+        // A wall front-left at 45°: turn right by 90°.
+        let mut s = senses([0.0; 3], &[10.0, 5.0], &[false, false]);
+        s.proximity[1] = 5.0;
+        let act = b.tick(&s, 0.0).unwrap();
+        assert!(
+            (act.motion.turn + PI / 2.0).abs() < 1e-9,
+            "{}",
+            act.motion.turn
+        );
+    }
+
+    #[test]
+    fn learning_associates_rising_need_with_bright_colour() {
+        let c = Config::homeostasis();
+        let dm = FixedDm::new(2, NeedSet::EMPTY);
+        let mut b = ReferenceBrain::new(&c, dm, Inputs::Urgency, true);
+        assert_eq!(b.memory(), vec![[false; 3]; 2]);
+        let mut s = senses([0.0, 0.0, 80.0], &[10.0, 5.7], &[false, true]);
+        s.new_period = true;
+        b.tick(&s, 2.25).unwrap();
+        assert_eq!(b.memory(), vec![[false; 3], [false, false, true]]);
     }
 }

@@ -29,16 +29,18 @@ fn arm_line(out: &mut String, name: &str, minutes: &[f64], rows: &[Row], arm: &s
     );
 }
 
-/// The table for `outcome`, with the wall time of the run.
-pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
+/// The table for `outcome`, with the wall time of the run, its worker threads and the
+/// controller's name.
+pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize, controller: &str) -> String {
     let mut out = String::new();
     let secs = elapsed.as_secs_f64();
+    let jobs = format!("{jobs} jobs, {controller} controller");
     match outcome {
         Outcome::Comparison(c) => {
             let s = &c.summary;
             let _ = writeln!(
                 out,
-                "{}: {} replicates per arm, seed {}, cap {} min ({secs:.2} s wall, {jobs} jobs)",
+                "{}: {} replicates per arm, seed {}, cap {} min ({secs:.2} s wall, {jobs})",
                 s.experiment, s.replicates, s.seed, s.cap_minutes
             );
             let _ = writeln!(
@@ -82,7 +84,7 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             let s = &t.summary;
             let _ = writeln!(
                 out,
-                "training: {} replicates ({secs:.2} s wall, {jobs} jobs); memory rows charge, temperature; columns r g b",
+                "training: {} replicates ({secs:.2} s wall, {jobs}); memory rows charge, temperature; columns r g b",
                 s.replicates
             );
             let _ = writeln!(out, "  expected {:?}", s.expected);
@@ -92,12 +94,10 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
                     .map_or("never".to_string(), |m| format!("{m:.2} min"));
                 let _ = writeln!(
                     out,
-                    "  replicate {:>3}: {:?} {} (learned at {when}; run ended at {:.2} min, {})",
+                    "  replicate {:>3}: {:?} {} (learned at {when})",
                     r.replicate,
                     m,
                     if r.learned { "ok" } else { "WRONG" },
-                    r.survival_minutes,
-                    r.cause
                 );
             }
             let times: Vec<f64> = t.rows.iter().filter_map(|r| r.learned_minutes).collect();
@@ -112,7 +112,7 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             let s = &t.summary;
             let _ = writeln!(
                 out,
-                "traversal: {} replicates per lamp, seed {} ({secs:.2} s wall, {jobs} jobs)",
+                "traversal: {} replicates per lamp, seed {} ({secs:.2} s wall, {jobs})",
                 s.replicates, s.seed
             );
             let _ = writeln!(

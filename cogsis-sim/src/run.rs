@@ -44,6 +44,8 @@ pub struct RunSpec {
     pub goal_zone: Option<usize>,
     /// Track when the controller's internal image first equals the configured memory.
     pub learning: bool,
+    /// Keep running through failures (training roams the arena for the whole cap).
+    pub ignore_failures: bool,
 }
 
 /// The outcome of one run.
@@ -128,7 +130,7 @@ pub fn run<B: Brain>(
         let new_period = k > 0 && k % period == 0;
         if new_period {
             let failed = internals.update(&config.needs, &rgb);
-            if let (Some(need), None) = (failed, spec.goal_zone) {
+            if let (Some(need), None, false) = (failed, spec.goal_zone, spec.ignore_failures) {
                 return Ok(result(
                     t,
                     Cause::Failed(need),
@@ -162,6 +164,7 @@ pub fn run<B: Brain>(
         let senses = Senses {
             rgb,
             proximity: world.proximity(&pose),
+            nearest_wall: world.nearest_wall(&pose),
             internals: internals.values(),
             in_zone: &in_zone,
             new_period,

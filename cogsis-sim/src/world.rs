@@ -147,6 +147,27 @@ impl World {
         out
     }
 
+    /// The nearest wall within the proximity range: its distance (cm) and the bearing of the
+    /// nearest point on it relative to the heading (radians in (−π, π], counter-clockwise
+    /// positive).
+    pub fn nearest_wall(&self, pose: &Pose) -> Option<(f64, f64)> {
+        use core::f64::consts::{FRAC_PI_2, PI};
+        let walls = [
+            (pose.x, PI),
+            (self.width - pose.x, 0.0),
+            (pose.y, -FRAC_PI_2),
+            (self.height - pose.y, FRAC_PI_2),
+        ];
+        let mut best = walls[0];
+        for w in walls {
+            if w.0 < best.0 {
+                best = w;
+            }
+        }
+        (best.0 <= self.proximity_range)
+            .then(|| (best.0.max(0.0), wrap_angle(best.1 - pose.heading)))
+    }
+
     /// Applies `m` to `pose`: turn, then move straight, stopping at a wall.
     pub fn apply(&self, pose: &mut Pose, m: Motion) {
         let turn = if m.turn.is_finite() { m.turn } else { 0.0 };
@@ -247,6 +268,14 @@ mod tests {
             heading: core::f64::consts::PI,
         };
         let prox = w.proximity(&p);
+        let (d, bearing) = w.nearest_wall(&p).unwrap();
+        assert!((d - 5.0).abs() < 1e-9 && bearing.abs() < 1e-9); // dead ahead
+        let centre = Pose {
+            x: 112.0,
+            y: 54.0,
+            heading: 0.0,
+        };
+        assert_eq!(w.nearest_wall(&centre), None);
         assert!((prox[0] - 5.0).abs() < 1e-9); // wall ahead at 5 cm
         assert!((prox[4] - 30.0).abs() < 1e-9); // behind: saturated
         w.apply(

@@ -214,6 +214,32 @@ fn training_and_traversal_run() {
 }
 
 #[test]
+fn reference_controller_runs_and_says_so() {
+    let dir = scratch("reference");
+    let out = run(&[
+        "experiment",
+        "conflict",
+        "-n",
+        "2",
+        "--controller",
+        "reference",
+        "-o",
+        dir.join("r").to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("reference controller"));
+    assert_bad(
+        &run(&["experiment", "conflict", "--controller", "magic"]),
+        "invalid value 'magic'",
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn preset_round_trips_through_a_file() {
     let dir = scratch("preset");
     let file = dir.join("conflict.json");
@@ -293,6 +319,12 @@ fn bad_input_is_one_line_exit_2_and_writes_nothing() {
         "--frobnicate",
     );
     assert_bad(&run(&["bogus"]), "bogus");
+    assert_bad(
+        &run(&["experiment", "conflict", "-o", ""]),
+        "a value is required",
+    );
+    assert_bad(&run(&["experiment"]), "required");
+    assert_bad(&run(&[]), "a command is required");
     // Unreadable, malformed and invalid configurations.
     let missing = dir.join("missing.json");
     assert_bad(

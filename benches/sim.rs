@@ -1,0 +1,62 @@
+//! One replicate of the simulated conflict experiment (29-minute cap, 3,866 control ticks,
+//! 7,732 CDM steps), per arm, against a baseline in the same run: the same world loop
+//! driven by a controller that only steps forward (the cost of the world and the run loop
+//! alone).
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic, missing_docs)]
+
+use std::hint::black_box;
+
+use cogsis_sim::brain::{Act, Behaviour, Brain, BrainError, Senses};
+use cogsis_sim::config::Config;
+use cogsis_sim::experiment::{Arm, replicate_seed, run_arm};
+use cogsis_sim::run::{RunSpec, run, start_pose};
+use cogsis_sim::world::{Motion, World};
+use criterion::{Criterion, criterion_group, criterion_main};
+
+/// Baseline: straight ahead, turning about at walls.
+struct Forward;
+
+impl Brain for Forward {
+    fn tick(&mut self, s: &Senses<'_>, _now: f64) -> Result<Act, BrainError> {
+        let turn = if s.proximity[0] < 10.0 { 3.0 } else { 0.0 };
+        Ok(Act {
+            motion: Motion { turn, forward: 5.0 },
+            behaviour: Behaviour::Wander,
+            active: Default::default(),
+        })
+    }
+    fn memory(&self) -> Vec<[bool; 3]> {
+        Vec::new()
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    // A config whose runs all last the full 29 minutes: nothing fails.
+    let mut config = Config::conflict();
+    for n in &mut config.needs {
+        n.fail = None;
+    }
+    let world = World::new(&config);
+    let seed = replicate_seed(1, 0);
+    let mut g = c.benchmark_group("conflict replicate, 29 min");
+    g.sample_size(20);
+    g.bench_function("baseline: world + run loop, forward-only controller", |b| {
+        b.iter(|| {
+            let mut brain = Forward;
+            let pose = start_pose(&config, seed);
+            black_box(run(&config, &world, &mut brain, pose, RunSpec::default()).unwrap())
+        })
+    });
+    for arm in [Arm::Cdm, Arm::Threshold] {
+        g.bench_function(
+            format!("{} arm (cogsis-control controller)", arm.name()),
+            |b| {
+                b.iter(|| black_box(run_arm(&config, &world, arm, black_box(seed), false).unwrap()))
+            },
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -1,0 +1,353 @@
+//! The robot's controller in the simulator: `cogsis-control`'s [`CogsisController`] with a
+//! binary CMM from `cogsis-cmm` as its internal image and, as its decision maker, the
+//! flocking CDM of `cogsis-cdm` (CDM arm) or the paper's [`ThresholdControl`] (threshold
+//! arm), adapted to the simulator's [`Brain`] seam.
+//!
+//! Units: the world is in centimetres, the controller in metres (its step is 0.05 m, its
+//! wall distance 0.10 m); the adapter converts. The controller is told which needs are being
+//! met (`TickInput::met`): a need to restore while the robot is in its zone, a need to avoid
+//! while it is out of it. Its proximity input is the nearest wall (distance and bearing)
+//! within the configured sensor range.
+
+use core::time::Duration;
+
+use cogsis_cdm::{DecisionMaker, Flock, FlockConfig, NeedSet};
+use cogsis_cmm::FixedCmm;
+use cogsis_control::{
+    Behaviour as CtlBehaviour, ChromotaxisConfig, CogsisController, Command, ControllerConfig,
+    Goal, LastCommand, LearningConfig, NeedConfig, Obstacle, Polarity as CtlPolarity, Rule,
+    ThresholdControl, WallTurn as CtlWallTurn,
+};
+use cogsis_sensors::UrgencyMapping;
+use rand_core::SeedableRng;
+
+use crate::brain::{Act, Behaviour, Brain, BrainError, Senses};
+use crate::config::{Channel, Config, Polarity, WallTurn};
+use crate::experiment::{SimError, SimErrorKind};
+use crate::world::Motion;
+
+/// Needs the adapter serves (the paper's two).
+pub const NEEDS: usize = 2;
+/// Colour channels (red, green, blue).
+pub const COLOURS: usize = 3;
+/// Agents in the CDM flock (the reference model).
+pub const AGENTS: usize = 15;
+
+/// The internal image: a 2 × 3 binary CMM in one word, no heap.
+pub type Image = FixedCmm<2>;
+/// The flocking CDM of the reference model, `f32`, 15 agents.
+pub type Cdm = Flock<f32, AGENTS>;
+/// The controller the simulator runs.
+pub type Controller<D> = CogsisController<D, Image, LastCommand, NEEDS, COLOURS>;
+
+/// A [`CogsisController`] driving the simulated robot.
+#[derive(Debug, Clone)]
+pub struct CogsisBrain<D> {
+    ctl: Controller<D>,
+    polarity: [Polarity; NEEDS],
+    dt: Duration,
+}
+
+fn bad(msg: impl Into<String>) -> SimError {
+    SimError::new(SimErrorKind::Config, msg)
+}
+
+fn need_count(config: &Config) -> Result<(), SimError> {
+    if config.needs.len() == NEEDS {
+        Ok(())
+    } else {
+        Err(bad(format!(
+            "the CogSis controller is built for {NEEDS} needs (temperature, charge); the config has {}",
+            config.needs.len()
+        )))
+    }
+}
+
+fn controller_config(
+    config: &Config,
+    mapping: impl Fn(&crate::config::Need) -> UrgencyMapping,
+    learning: bool,
+) -> ControllerConfig<NEEDS, COLOURS> {
+    let need = |i: usize| {
+        let n = &config.needs[i];
+        let polarity = match n.polarity {
+            Polarity::Restore => CtlPolarity::Approach,
+            Polarity::Avoid => CtlPolarity::Avoid,
+        };
+        NeedConfig::new(mapping(n), polarity)
+    };
+    let cue = config.colour_event_threshold as f32;
+    ControllerConfig {
+        needs: [need(0), need(1)],
+        decision_steps: config.timing.cdm_steps_per_tick,
+        dwell_ticks: config.robot.dwell_ticks,
+        chromotaxis: ChromotaxisConfig {
+            step: (config.robot.step / 100.0) as f32,
+            probe_angle: config.robot.probe_angle_deg.to_radians() as f32,
+            wall_distance: (config.robot.wall_margin / 100.0) as f32,
+            wall_turn: match config.robot.wall_turn {
+                WallTurn::Reflect => CtlWallTurn::Reflect,
+                WallTurn::FaceAway => CtlWallTurn::FaceAway,
+            },
+        },
+        learning: LearningConfig {
+            enabled: learning,
+            cue_level: [cue; COLOURS],
+            ..LearningConfig::DEFAULT
+        },
+    }
+}
+
+fn image(config: &Config, learning: bool) -> Result<Image, SimError> {
+    let mut img = Image::new(NEEDS, COLOURS).map_err(|e| bad(format!("internal image: {e:?}")))?;
+    if !learning {
+        for (i, row) in config.memory.iter().enumerate() {
+            for (j, &on) in row.iter().enumerate() {
+                img.set(i, j, on)
+                    .map_err(|e| bad(format!("internal image: {e:?}")))?;
+            }
+        }
+    }
+    Ok(img)
+}
+
+fn polarity(config: &Config) -> [Polarity; NEEDS] {
+    [config.needs[0].polarity, config.needs[1].polarity]
+}
+
+fn dt(config: &Config) -> Duration {
+    Duration::from_secs_f64(config.timing.tick().max(0.0))
+}
+
+/// The flocking CDM of the reference model, its agents placed by `seed`.
+///
+/// # Errors
+/// The flock rejects its configuration (not expected for the reference).
+pub fn cdm(seed: u64) -> Result<Cdm, SimError> {
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+    Cdm::new(&FlockConfig::reference(), &mut rng).map_err(|e| bad(format!("CDM: {e:?}")))
+}
+
+/// The paper's threshold control for `config`'s needs: a restore need is active below its
+/// control threshold, an avoid need above it; a need without a threshold never is.
+///
+/// # Errors
+/// A threshold the control rejects.
+pub fn threshold(config: &Config) -> Result<ThresholdControl<NEEDS>, SimError> {
+    need_count(config)?;
+    let rule = |i: usize| {
+        let n = &config.needs[i];
+        match (n.control_threshold, n.polarity) {
+            (Some(t), Polarity::Restore) => Rule::below(t as f32),
+            (Some(t), Polarity::Avoid) => Rule::above(t as f32),
+            (None, _) => Rule::below(f32::MIN),
+        }
+    };
+    ThresholdControl::new([rule(0), rule(1)]).map_err(|e| bad(format!("threshold control: {e:?}")))
+}
+
+impl<D: DecisionMaker> CogsisBrain<D> {
+    /// The controller for the CDM arm (or any decision maker fed urgencies): each need's
+    /// urgency mapping from its polarity and baseline (DESIGN.md §4.2).
+    ///
+    /// # Errors
+    /// A configuration the controller rejects.
+    pub fn with_urgencies(config: &Config, dm: D, learning: bool) -> Result<Self, SimError> {
+        need_count(config)?;
+        let cfg = controller_config(
+            config,
+            |n| match n.polarity {
+                Polarity::Restore => UrgencyMapping::Deficit {
+                    baseline: n.baseline as f32,
+                },
+                Polarity::Avoid => UrgencyMapping::Excess {
+                    baseline: n.baseline as f32,
+                },
+            },
+            learning,
+        );
+        let ctl = CogsisController::new(dm, image(config, learning)?, LastCommand::default(), cfg)
+            .map_err(|e| bad(format!("controller: {e:?}")))?;
+        Ok(CogsisBrain {
+            ctl,
+            polarity: polarity(config),
+            dt: dt(config),
+        })
+    }
+
+    /// The controller for the threshold arm (or any decision maker fed raw values).
+    ///
+    /// # Errors
+    /// A configuration the controller rejects.
+    pub fn with_raw_values(config: &Config, dm: D) -> Result<Self, SimError> {
+        need_count(config)?;
+        let cfg = controller_config(config, |_| UrgencyMapping::Identity, false);
+        let ctl = CogsisController::new(dm, image(config, false)?, LastCommand::default(), cfg)
+            .map_err(|e| bad(format!("controller: {e:?}")))?;
+        Ok(CogsisBrain {
+            ctl,
+            polarity: polarity(config),
+            dt: dt(config),
+        })
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &Controller<D> {
+        &self.ctl
+    }
+}
+
+fn channel(i: usize) -> Channel {
+    match i {
+        0 => Channel::Red,
+        1 => Channel::Green,
+        _ => Channel::Blue,
+    }
+}
+
+impl<D: DecisionMaker> Brain for CogsisBrain<D> {
+    fn tick(&mut self, senses: &Senses<'_>, _now: f64) -> Result<Act, BrainError> {
+        let mut internal = [0.0f32; NEEDS];
+        for (d, &v) in internal.iter_mut().zip(senses.internals) {
+            *d = v as f32;
+        }
+        let colour = [
+            senses.rgb[0] as f32,
+            senses.rgb[1] as f32,
+            senses.rgb[2] as f32,
+        ];
+        let mut met = NeedSet::new();
+        for (i, (&z, p)) in senses.in_zone.iter().zip(&self.polarity).enumerate() {
+            let meeting = match p {
+                Polarity::Restore => z,
+                Polarity::Avoid => !z,
+            };
+            if meeting {
+                met.insert(i);
+            }
+        }
+        let obstacle = senses
+            .nearest_wall
+            .map(|(d, bearing)| Obstacle::new((d / 100.0) as f32, bearing as f32));
+        let input = cogsis_control::TickInput {
+            internal,
+            colour,
+            obstacle,
+            met: Some(met),
+            dt: self.dt,
+        };
+        let rec = self
+            .ctl
+            .tick(&input)
+            .map_err(|e| BrainError(e.to_string()))?;
+        let motion = match rec.command {
+            Command::Stop => Motion::default(),
+            Command::Move(m) => Motion {
+                turn: f64::from(m.turn),
+                forward: f64::from(m.forward) * 100.0,
+            },
+        };
+        let behaviour = match (rec.behaviour, rec.goal) {
+            (CtlBehaviour::Dwelling { .. }, _) => Behaviour::Dwell,
+            (_, Goal::Seek(c)) => Behaviour::Seek(channel(c)),
+            (_, Goal::Flee(c)) => Behaviour::Flee(channel(c)),
+            (_, Goal::Wander) => Behaviour::Wander,
+        };
+        Ok(Act {
+            motion,
+            behaviour,
+            active: rec.active,
+        })
+    }
+
+    fn memory(&self) -> Vec<[bool; 3]> {
+        let img = self.ctl.image();
+        (0..NEEDS)
+            .map(|i| {
+                let mut row = [false; 3];
+                for (j, r) in row.iter_mut().enumerate() {
+                    *r = img.get(i, j).unwrap_or(false);
+                }
+                row
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn senses<'a>(rgb: [f64; 3], internals: &'a [f64], in_zone: &'a [bool]) -> Senses<'a> {
+        Senses {
+            rgb,
+            proximity: [30.0; 8],
+            nearest_wall: None,
+            internals,
+            in_zone,
+            new_period: false,
+        }
+    }
+
+    #[test]
+    fn threshold_arm_seeks_blue_in_centimetres() {
+        let c = Config::homeostasis();
+        let mut b = CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+        assert_eq!(b.memory(), c.memory);
+        let act = b
+            .tick(&senses([0.0, 0.0, 5.0], &[25.0, 2.0], &[false, false]), 0.0)
+            .unwrap();
+        assert_eq!(act.behaviour, Behaviour::Seek(Channel::Blue));
+        assert_eq!(act.active, NeedSet::from_bits(2));
+        assert!((act.motion.forward - 5.0).abs() < 1e-5, "{:?}", act.motion);
+        let act = b
+            .tick(
+                &senses([0.0, 0.0, 50.0], &[25.0, 2.0], &[false, true]),
+                0.45,
+            )
+            .unwrap();
+        assert_eq!(
+            (act.behaviour, act.motion),
+            (Behaviour::Dwell, Motion::default())
+        );
+    }
+
+    #[test]
+    fn conflict_cue_cancels_and_bad_input_is_an_error() {
+        let c = Config::conflict();
+        let mut b = CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+        let act = b
+            .tick(&senses([15.0, 0.0, 0.0], &[30.0, 2.0], &[true, false]), 0.0)
+            .unwrap();
+        assert_eq!(act.active, NeedSet::from_bits(3));
+        assert_eq!(act.behaviour, Behaviour::Wander);
+        assert!(
+            b.tick(
+                &senses([f64::NAN, 0.0, 0.0], &[30.0, 2.0], &[true, false]),
+                0.0
+            )
+            .is_err()
+        );
+    }
+
+    #[test]
+    fn need_without_threshold_never_activates_and_counts_are_checked() {
+        let mut c = Config::homeostasis();
+        c.needs[0].control_threshold = None;
+        let mut t = threshold(&c).unwrap();
+        let a = t.step(&[0.0, 0.0], Duration::from_millis(225)).unwrap();
+        assert!(!a.contains(0) && a.contains(1));
+        let mut one = Config::homeostasis();
+        one.needs.pop();
+        one.memory.pop();
+        assert!(threshold(&one).is_err());
+        assert!(CogsisBrain::with_urgencies(&one, cdm(1).unwrap(), false).is_err());
+    }
+
+    #[test]
+    fn online_learning_starts_empty() {
+        let c = Config::homeostasis();
+        let b = CogsisBrain::with_urgencies(&c, cdm(3).unwrap(), true).unwrap();
+        assert_eq!(b.memory(), vec![[false; 3]; 2]);
+    }
+}
