@@ -379,15 +379,14 @@ impl<T: Real, const A: usize> Core<T, A> {
             let mut acc = Acc::default();
             match &grid {
                 Some(g) => {
-                    let (ranges, m) = g.block(qi, cells);
-                    for &(lo, hi) in &ranges[..m] {
+                    g.for_each_range(qi, cells, |lo, hi| {
                         for &j in &items[lo..hi] {
                             let j = j as usize;
                             if j != i {
                                 accumulate(&world, &lattice, r_sq, qi, pos[j], dir[j], &mut acc);
                             }
                         }
-                    }
+                    });
                 }
                 None => {
                     for (j, (&qj, &dj)) in pos.iter().zip(dir.iter()).enumerate() {

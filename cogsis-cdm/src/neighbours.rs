@@ -110,34 +110,33 @@ impl<T: Real> Grid<T> {
         cy * self.k + cx
     }
 
-    /// The ranges of `items` holding the agents in the 3 × 3 block of cells around `q` (a
-    /// superset of the agents within the radius of `q`, including the agent at `q` itself):
-    /// one range per row of the block, two where the row wraps. Returns the ranges and how
-    /// many are used.
-    #[inline]
-    pub(crate) fn block(&self, q: Vec2<T>, cells: &[u32]) -> ([(usize, usize); 6], usize) {
+    /// Calls `visit(lo, hi)` for the ranges of `items` holding the agents in the 3 × 3
+    /// block of cells around `q` (a superset of the agents within the radius of `q`,
+    /// including the agent at `q` itself): one range per row of the block, two where the row
+    /// wraps. Inlined into the caller's loop (no range array is built and copied back).
+    #[inline(always)]
+    pub(crate) fn for_each_range(
+        &self,
+        q: Vec2<T>,
+        cells: &[u32],
+        mut visit: impl FnMut(usize, usize),
+    ) {
         let (cx, cy) = self.cell(q);
         let k = self.k;
         let start = |c: usize| if c == 0 { 0 } else { cells[c - 1] as usize };
         let end = |c: usize| cells[c] as usize;
-        let mut out = [(0, 0); 6];
-        let mut m = 0;
         for dy in [k - 1, 0, 1] {
             let row = ((cy + dy) % k) * k;
             if cx >= 1 && cx + 1 < k {
-                out[m] = (start(row + cx - 1), end(row + cx + 1));
-                m += 1;
+                visit(start(row + cx - 1), end(row + cx + 1));
             } else if cx == 0 {
-                out[m] = (start(row), end(row + 1));
-                out[m + 1] = (start(row + k - 1), end(row + k - 1));
-                m += 2;
+                visit(start(row), end(row + 1));
+                visit(start(row + k - 1), end(row + k - 1));
             } else {
-                out[m] = (start(row), end(row));
-                out[m + 1] = (start(row + k - 2), end(row + k - 1));
-                m += 2;
+                visit(start(row), end(row));
+                visit(start(row + k - 2), end(row + k - 1));
             }
         }
-        (out, m)
     }
 
     /// Calls `visit(j)` for every agent j in the 3 × 3 block of cells around `q`.
@@ -149,12 +148,11 @@ impl<T: Real> Grid<T> {
         cells: &[u32],
         mut visit: impl FnMut(usize),
     ) {
-        let (ranges, m) = self.block(q, cells);
-        for &(a, b) in &ranges[..m] {
+        self.for_each_range(q, cells, |a, b| {
             for &j in &items[a..b] {
                 visit(j as usize);
             }
-        }
+        });
     }
 }
 
