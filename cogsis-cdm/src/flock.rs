@@ -349,17 +349,34 @@ impl<T: Real, const A: usize> Core<T, A> {
         let n = agents.len();
         let pos = &mut pos[..n];
         let dir = &mut dir[..n];
-        for ((a, p), d) in agents.iter().zip(pos.iter_mut()).zip(dir.iter_mut()) {
-            *p = a.position;
-            let h = a.heading + a.average_heading;
-            *d = [fix(h.x), fix(h.y)];
+        let items = &mut items[..n];
+        let grid = self.grid;
+        if let Some(g) = &grid {
+            // The snapshot itself in cell order (a counting sort): a cell's agents are
+            // contiguous in `pos`/`dir`, so the block scan reads consecutive memory;
+            // `items[slot]` is the agent at that slot.
+            g.count(agents.iter().map(|a| a.position), cells);
+            for (i, a) in agents.iter().enumerate() {
+                let s = g.take_slot(a.position, cells);
+                if let (Some(p), Some(d), Some(it)) =
+                    (pos.get_mut(s), dir.get_mut(s), items.get_mut(s))
+                {
+                    *p = a.position;
+                    let h = a.heading + a.average_heading;
+                    *d = [fix(h.x), fix(h.y)];
+                    *it = i as u32;
+                }
+            }
+        } else {
+            for ((a, p), d) in agents.iter().zip(pos.iter_mut()).zip(dir.iter_mut()) {
+                *p = a.position;
+                let h = a.heading + a.average_heading;
+                *d = [fix(h.x), fix(h.y)];
+            }
         }
         let pos: &[Vec2<T>] = pos;
         let dir: &[[i64; 2]] = dir;
-        let grid = self.grid;
-        if let Some(g) = &grid {
-            g.build(pos, items, cells);
-        }
+        let items: &[u32] = items;
         let recompute = self
             .steps
             .is_multiple_of(u64::from(self.motive.update_every));
@@ -374,30 +391,37 @@ impl<T: Real, const A: usize> Core<T, A> {
             return;
         }
         let mut pairs = 0u64;
-        for (i, a) in agents.iter_mut().enumerate() {
-            let qi = pos[i];
-            let mut acc = Acc::default();
-            match &grid {
-                Some(g) => {
+        match &grid {
+            Some(g) => {
+                // Agents in cell order: slot k holds agent items[k].
+                for (k, (&qi, &i)) in pos.iter().zip(items).enumerate() {
+                    let mut acc = Acc::default();
                     g.for_each_range(qi, cells, |lo, hi| {
-                        for &j in &items[lo..hi] {
-                            let j = j as usize;
-                            if j != i {
-                                accumulate(&world, &lattice, r_sq, qi, pos[j], dir[j], &mut acc);
+                        for (s, (&qj, &dj)) in (lo..hi).zip(pos[lo..hi].iter().zip(&dir[lo..hi])) {
+                            if s != k {
+                                accumulate(&world, &lattice, r_sq, qi, qj, dj, &mut acc);
                             }
                         }
                     });
+                    pairs += u64::from(acc.count);
+                    if let Some(a) = agents.get_mut(i as usize) {
+                        self.update_agent(a, qi, &acc, recompute, &mut cache);
+                    }
                 }
-                None => {
+            }
+            None => {
+                for (i, a) in agents.iter_mut().enumerate() {
+                    let qi = pos[i];
+                    let mut acc = Acc::default();
                     for (j, (&qj, &dj)) in pos.iter().zip(dir.iter()).enumerate() {
                         if j != i {
                             accumulate(&world, &lattice, r_sq, qi, qj, dj, &mut acc);
                         }
                     }
+                    pairs += u64::from(acc.count);
+                    self.update_agent(a, qi, &acc, recompute, &mut cache);
                 }
             }
-            pairs += u64::from(acc.count);
-            self.update_agent(a, qi, &acc, recompute, &mut cache);
         }
         self.pairs = pairs;
         self.steps += 1;

@@ -82,14 +82,14 @@ impl<T: Real> Grid<T> {
         (self.axis(p.x), self.axis(p.y))
     }
 
-    /// Counting sort of the agents into cells. Afterwards `items` lists agent indices cell
-    /// by cell and `cells[c]` is the end of cell c in `items`. `items` holds at least
-    /// `pos.len()` entries, `cells` at least `self.cells()`.
-    pub(crate) fn build(&self, pos: &[Vec2<T>], items: &mut [u32], cells: &mut [u32]) {
+    /// First half of the counting sort: afterwards `cells[c]` is the start of cell c in the
+    /// cell-ordered list of `positions` (the exclusive prefix sum of the cell counts).
+    /// `cells` holds at least `self.cells()` entries.
+    pub(crate) fn count(&self, positions: impl Iterator<Item = Vec2<T>>, cells: &mut [u32]) {
         let cells = &mut cells[..self.cells()];
         cells.fill(0);
-        for p in pos {
-            cells[self.index(*p)] += 1;
+        for p in positions {
+            cells[self.index(p)] += 1;
         }
         let mut running = 0u32;
         for c in cells.iter_mut() {
@@ -97,10 +97,27 @@ impl<T: Real> Grid<T> {
             *c = running;
             running += n;
         }
+    }
+
+    /// Second half, one agent at a time: the slot of the next agent at `p` in the
+    /// cell-ordered list. After every agent has taken its slot, `cells[c]` is the end of
+    /// cell c.
+    #[inline]
+    pub(crate) fn take_slot(&self, p: Vec2<T>, cells: &mut [u32]) -> usize {
+        let slot = &mut cells[self.index(p)];
+        let s = *slot as usize;
+        *slot += 1;
+        s
+    }
+
+    /// Counting sort of the agents into cells. Afterwards `items` lists agent indices cell
+    /// by cell and `cells[c]` is the end of cell c in `items`. `items` holds at least
+    /// `pos.len()` entries, `cells` at least `self.cells()`.
+    #[cfg(test)]
+    pub(crate) fn build(&self, pos: &[Vec2<T>], items: &mut [u32], cells: &mut [u32]) {
+        self.count(pos.iter().copied(), cells);
         for (i, p) in pos.iter().enumerate() {
-            let slot = &mut cells[self.index(*p)];
-            items[*slot as usize] = i as u32;
-            *slot += 1;
+            items[self.take_slot(*p, cells)] = i as u32;
         }
     }
 
