@@ -82,14 +82,14 @@ impl<T: Real> Grid<T> {
         (self.axis(p.x), self.axis(p.y))
     }
 
-    /// Counting sort of the agents into cells. Afterwards `items` lists agent indices cell
-    /// by cell and `cells[c]` is the end of cell c in `items`. `items` holds at least
-    /// `pos.len()` entries, `cells` at least `self.cells()`.
-    pub(crate) fn build(&self, pos: &[Vec2<T>], items: &mut [u32], cells: &mut [u32]) {
+    /// First half of the counting sort: afterwards `cells[c]` is the start of cell c in the
+    /// cell-ordered list of `positions` (the exclusive prefix sum of the cell counts).
+    /// `cells` holds at least `self.cells()` entries.
+    pub(crate) fn count(&self, positions: impl Iterator<Item = Vec2<T>>, cells: &mut [u32]) {
         let cells = &mut cells[..self.cells()];
         cells.fill(0);
-        for p in pos {
-            cells[self.index(*p)] += 1;
+        for p in positions {
+            cells[self.index(p)] += 1;
         }
         let mut running = 0u32;
         for c in cells.iter_mut() {
@@ -97,10 +97,27 @@ impl<T: Real> Grid<T> {
             *c = running;
             running += n;
         }
+    }
+
+    /// Second half, one agent at a time: the slot of the next agent at `p` in the
+    /// cell-ordered list. After every agent has taken its slot, `cells[c]` is the end of
+    /// cell c.
+    #[inline]
+    pub(crate) fn take_slot(&self, p: Vec2<T>, cells: &mut [u32]) -> usize {
+        let slot = &mut cells[self.index(p)];
+        let s = *slot as usize;
+        *slot += 1;
+        s
+    }
+
+    /// Counting sort of the agents into cells. Afterwards `items` lists agent indices cell
+    /// by cell and `cells[c]` is the end of cell c in `items`. `items` holds at least
+    /// `pos.len()` entries, `cells` at least `self.cells()`.
+    #[cfg(test)]
+    pub(crate) fn build(&self, pos: &[Vec2<T>], items: &mut [u32], cells: &mut [u32]) {
+        self.count(pos.iter().copied(), cells);
         for (i, p) in pos.iter().enumerate() {
-            let slot = &mut cells[self.index(*p)];
-            items[*slot as usize] = i as u32;
-            *slot += 1;
+            items[self.take_slot(*p, cells)] = i as u32;
         }
     }
 
@@ -110,34 +127,33 @@ impl<T: Real> Grid<T> {
         cy * self.k + cx
     }
 
-    /// The ranges of `items` holding the agents in the 3 × 3 block of cells around `q` (a
-    /// superset of the agents within the radius of `q`, including the agent at `q` itself):
-    /// one range per row of the block, two where the row wraps. Returns the ranges and how
-    /// many are used.
-    #[inline]
-    pub(crate) fn block(&self, q: Vec2<T>, cells: &[u32]) -> ([(usize, usize); 6], usize) {
+    /// Calls `visit(lo, hi)` for the ranges of `items` holding the agents in the 3 × 3
+    /// block of cells around `q` (a superset of the agents within the radius of `q`,
+    /// including the agent at `q` itself): one range per row of the block, two where the row
+    /// wraps. Inlined into the caller's loop (no range array is built and copied back).
+    #[inline(always)]
+    pub(crate) fn for_each_range(
+        &self,
+        q: Vec2<T>,
+        cells: &[u32],
+        mut visit: impl FnMut(usize, usize),
+    ) {
         let (cx, cy) = self.cell(q);
         let k = self.k;
         let start = |c: usize| if c == 0 { 0 } else { cells[c - 1] as usize };
         let end = |c: usize| cells[c] as usize;
-        let mut out = [(0, 0); 6];
-        let mut m = 0;
         for dy in [k - 1, 0, 1] {
             let row = ((cy + dy) % k) * k;
             if cx >= 1 && cx + 1 < k {
-                out[m] = (start(row + cx - 1), end(row + cx + 1));
-                m += 1;
+                visit(start(row + cx - 1), end(row + cx + 1));
             } else if cx == 0 {
-                out[m] = (start(row), end(row + 1));
-                out[m + 1] = (start(row + k - 1), end(row + k - 1));
-                m += 2;
+                visit(start(row), end(row + 1));
+                visit(start(row + k - 1), end(row + k - 1));
             } else {
-                out[m] = (start(row), end(row));
-                out[m + 1] = (start(row + k - 2), end(row + k - 1));
-                m += 2;
+                visit(start(row), end(row));
+                visit(start(row + k - 2), end(row + k - 1));
             }
         }
-        (out, m)
     }
 
     /// Calls `visit(j)` for every agent j in the 3 × 3 block of cells around `q`.
@@ -149,12 +165,11 @@ impl<T: Real> Grid<T> {
         cells: &[u32],
         mut visit: impl FnMut(usize),
     ) {
-        let (ranges, m) = self.block(q, cells);
-        for &(a, b) in &ranges[..m] {
+        self.for_each_range(q, cells, |a, b| {
             for &j in &items[a..b] {
                 visit(j as usize);
             }
-        }
+        });
     }
 }
 
