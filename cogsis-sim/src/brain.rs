@@ -7,7 +7,7 @@
 
 use cogsis_cdm::NeedSet;
 
-use crate::config::Channel;
+use crate::config::{Channel, channel_name};
 use crate::world::Motion;
 
 /// What the robot senses at the start of a control tick.
@@ -21,8 +21,8 @@ pub struct Senses<'a> {
     /// The nearest wall within the proximity range: distance (cm) and bearing relative to
     /// the heading (radians, counter-clockwise positive), or `None` when none is in range.
     pub nearest_wall: Option<(f64, f64)>,
-    /// Internal variables, in need order.
-    pub internals: &'a [f64],
+    /// Internal variables, in need order (`f32`, as `cogsis_sensors` keeps them).
+    pub internals: &'a [f32],
     /// Per need: whether the robot is in the need's zone now (the charging contact, the
     /// heat sensor).
     pub in_zone: &'a [bool],
@@ -37,9 +37,9 @@ pub enum Behaviour {
     /// Nothing to seek or flee: straight ahead.
     Wander,
     /// Climbing the gradient of a colour.
-    Seek(Channel),
+    Seek(#[serde(with = "crate::config::channel_format")] Channel),
     /// Descending the gradient of a colour.
-    Flee(Channel),
+    Flee(#[serde(with = "crate::config::channel_format")] Channel),
     /// Stopped while a need is being met.
     Dwell,
 }
@@ -49,8 +49,8 @@ impl Behaviour {
     pub fn label(self) -> String {
         match self {
             Behaviour::Wander => "wander".into(),
-            Behaviour::Seek(c) => format!("seek {}", c.name()),
-            Behaviour::Flee(c) => format!("flee {}", c.name()),
+            Behaviour::Seek(c) => format!("seek {}", channel_name(c)),
+            Behaviour::Flee(c) => format!("flee {}", channel_name(c)),
             Behaviour::Dwell => "dwell".into(),
         }
     }
@@ -89,4 +89,21 @@ pub trait Brain {
 
     /// The internal image's contents, one row per need, columns red, green, blue.
     fn memory(&self) -> Vec<[bool; 3]>;
+}
+
+/// Senses in open space (no wall within range, not a new period), for unit tests.
+#[cfg(test)]
+pub(crate) fn test_senses<'a>(
+    rgb: [f64; 3],
+    internals: &'a [f32],
+    in_zone: &'a [bool],
+) -> Senses<'a> {
+    Senses {
+        rgb,
+        proximity: [30.0; 8],
+        nearest_wall: None,
+        internals,
+        in_zone,
+        new_period: false,
+    }
 }

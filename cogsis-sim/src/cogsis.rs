@@ -22,7 +22,7 @@ use cogsis_sensors::UrgencyMapping;
 use rand_core::SeedableRng;
 
 use crate::brain::{Act, Behaviour, Brain, BrainError, Senses};
-use crate::config::{Channel, Config, Polarity, WallTurn};
+use crate::config::{Channel, Config, Need, Polarity, WallTurn};
 use crate::experiment::{SimError, SimErrorKind};
 use crate::world::Motion;
 
@@ -65,7 +65,7 @@ fn need_count(config: &Config) -> Result<(), SimError> {
 
 fn controller_config(
     config: &Config,
-    mapping: impl Fn(&crate::config::Need) -> UrgencyMapping,
+    mapping: impl Fn(&Need) -> UrgencyMapping,
     learning: bool,
 ) -> ControllerConfig<NEEDS, COLOURS> {
     let need = |i: usize| {
@@ -138,8 +138,8 @@ pub fn threshold(config: &Config) -> Result<ThresholdControl<NEEDS>, SimError> {
     let rule = |i: usize| {
         let n = &config.needs[i];
         match (n.control_threshold, n.polarity) {
-            (Some(t), Polarity::Restore) => Rule::below(t as f32),
-            (Some(t), Polarity::Avoid) => Rule::above(t as f32),
+            (Some(t), Polarity::Restore) => Rule::below(t),
+            (Some(t), Polarity::Avoid) => Rule::above(t),
             (None, _) => Rule::below(f32::MIN),
         }
     };
@@ -148,24 +148,13 @@ pub fn threshold(config: &Config) -> Result<ThresholdControl<NEEDS>, SimError> {
 
 impl<D: DecisionMaker> CogsisBrain<D> {
     /// The controller for the CDM arm (or any decision maker fed urgencies): each need's
-    /// urgency mapping from its polarity and baseline (DESIGN.md §4.2).
+    /// urgency mapping from its polarity and baseline ([`Need::urgency_mapping`]).
     ///
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_urgencies(config: &Config, dm: D, learning: bool) -> Result<Self, SimError> {
         need_count(config)?;
-        let cfg = controller_config(
-            config,
-            |n| match n.polarity {
-                Polarity::Restore => UrgencyMapping::Deficit {
-                    baseline: n.baseline as f32,
-                },
-                Polarity::Avoid => UrgencyMapping::Excess {
-                    baseline: n.baseline as f32,
-                },
-            },
-            learning,
-        );
+        let cfg = controller_config(config, Need::urgency_mapping, learning);
         let ctl = CogsisController::new(dm, image(config, learning)?, LastCommand::default(), cfg)
             .map_err(|e| bad(format!("controller: {e:?}")))?;
         Ok(CogsisBrain {
@@ -198,18 +187,14 @@ impl<D: DecisionMaker> CogsisBrain<D> {
 }
 
 fn channel(i: usize) -> Channel {
-    match i {
-        0 => Channel::Red,
-        1 => Channel::Green,
-        _ => Channel::Blue,
-    }
+    Channel::from_index(i).unwrap_or(Channel::Blue)
 }
 
 impl<D: DecisionMaker> Brain for CogsisBrain<D> {
     fn tick(&mut self, senses: &Senses<'_>, _now: f64) -> Result<Act, BrainError> {
         let mut internal = [0.0f32; NEEDS];
         for (d, &v) in internal.iter_mut().zip(senses.internals) {
-            *d = v as f32;
+            *d = v;
         }
         let colour = [
             senses.rgb[0] as f32,
@@ -277,17 +262,7 @@ impl<D: DecisionMaker> Brain for CogsisBrain<D> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn senses<'a>(rgb: [f64; 3], internals: &'a [f64], in_zone: &'a [bool]) -> Senses<'a> {
-        Senses {
-            rgb,
-            proximity: [30.0; 8],
-            nearest_wall: None,
-            internals,
-            in_zone,
-            new_period: false,
-        }
-    }
+    use crate::brain::test_senses as senses;
 
     #[test]
     fn threshold_arm_seeks_blue_in_centimetres() {

@@ -15,40 +15,40 @@
 use core::fmt;
 use std::path::Path;
 
+use cogsis_sensors::{
+    FailPoint, HomeostaticConfig, HomeostaticVariable, SensorError, UrgencyMapping, Zone, presets,
+};
 use serde::{Deserialize, Serialize};
 
-/// A colour channel of the robot's RGB sensor.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Channel {
-    /// Red (index 0).
-    Red,
-    /// Green (index 1).
-    Green,
-    /// Blue (index 2).
-    Blue,
+/// A colour channel of the robot's RGB sensor: `cogsis_sensors`' channel (red 0, green 1,
+/// blue 2), written lower-case (`"red"`) in files.
+pub use cogsis_sensors::Channel;
+
+/// The lower-case name of a channel (`red`, `green`, `blue`), as in files and outputs.
+pub const fn channel_name(c: Channel) -> &'static str {
+    match c {
+        Channel::Red => "red",
+        Channel::Green => "green",
+        Channel::Blue => "blue",
+    }
 }
 
-impl Channel {
-    /// All channels in sensor order.
-    pub const ALL: [Channel; 3] = [Channel::Red, Channel::Green, Channel::Blue];
+/// The file format of a [`Channel`]: its lower-case name.
+pub(crate) mod channel_format {
+    use super::{Channel, channel_name};
+    use serde::{Deserialize, Deserializer, Serializer, de::Error};
 
-    /// Index into an RGB triple.
-    pub const fn index(self) -> usize {
-        match self {
-            Channel::Red => 0,
-            Channel::Green => 1,
-            Channel::Blue => 2,
-        }
+    #[allow(clippy::trivially_copy_pass_by_ref)] // the signature serde's `with` requires
+    pub(crate) fn serialize<S: Serializer>(c: &Channel, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(channel_name(*c))
     }
 
-    /// Lower-case name.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Channel::Red => "red",
-            Channel::Green => "green",
-            Channel::Blue => "blue",
-        }
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Channel, D::Error> {
+        let name = <&str>::deserialize(d)?;
+        Channel::ALL
+            .into_iter()
+            .find(|&c| channel_name(c) == name)
+            .ok_or_else(|| D::Error::unknown_variant(name, &["red", "green", "blue"]))
     }
 }
 
@@ -90,6 +90,7 @@ pub struct Lamp {
     /// Position `[x, y]`, cm (may lie on a wall).
     pub position: [f64; 2],
     /// The colour channel it lights.
+    #[serde(with = "channel_format")]
     pub channel: Channel,
     /// Light at the lamp itself. Reference 159.6.
     pub peak: f64,
@@ -109,61 +110,151 @@ pub enum Polarity {
     Avoid,
 }
 
-/// Which side of the fail point is failure.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FailPoint {
-    /// The fail value.
-    pub value: f64,
-    /// `true`: failure when the variable is `>= value`; `false`: when it is `< value`.
-    pub at_or_above: bool,
-}
-
 /// One homeostatic need: its internal variable, the zone that acts on it, its polarity and
 /// the calibrations of both decision arms.
+///
+/// The variable's fields (`start`, `rise`, `fall`, `min`, `max`, `fail`) are one
+/// [`cogsis_sensors::HomeostaticConfig`] ([`Need::homeostatic`]); the zone is a
+/// [`cogsis_sensors::Zone`] ([`Need::zone`]); polarity and baseline give the CDM arm's
+/// [`cogsis_sensors::UrgencyMapping`] ([`Need::urgency_mapping`]). In a file the fail point
+/// is written `{"value": 55.0, "at_or_above": true}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Need {
     /// Short name (`temperature`, `charge`), used in outputs and failure causes.
     pub name: String,
     /// Value at the start of a run.
-    pub start: f64,
+    pub start: f32,
     /// Added per sensor period while the robot is in the need's zone.
-    pub rise: f64,
+    pub rise: f32,
     /// Subtracted every sensor period (also while in the zone).
-    pub fall: f64,
+    pub fall: f32,
     /// Lower limit the value saturates at.
-    pub min: f64,
+    pub min: f32,
     /// Upper limit the value saturates at.
-    pub max: f64,
+    pub max: f32,
     /// Failure point, if the need has one.
+    #[serde(with = "fail_format")]
     pub fail: Option<FailPoint>,
     /// The zone: where the light of `zone_channel` exceeds `zone_threshold`.
+    #[serde(with = "channel_format")]
     pub zone_channel: Channel,
     /// Light level above which the robot is in the zone.
-    pub zone_threshold: f64,
+    pub zone_threshold: f32,
     /// Restore a deficit or avoid an excess.
     pub polarity: Polarity,
     /// Calibration baseline of the urgency mapping (45 for temperature, 20 for charge).
-    pub baseline: f64,
+    pub baseline: f32,
     /// The threshold arm: a restore need is active while the value is below this, an avoid
     /// need while it is above. `None`: the threshold arm never activates the need.
-    pub control_threshold: Option<f64>,
+    pub control_threshold: Option<f32>,
+}
+
+/// The file format of a fail point: `{"value": v, "at_or_above": bool}` (`true`: failure at
+/// or above `v`; `false`: below it).
+mod fail_format {
+    use cogsis_sensors::{FailDirection, FailPoint};
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    #[derive(Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct File {
+        value: f32,
+        at_or_above: bool,
+    }
+
+    #[allow(clippy::ref_option)] // the signature serde's `with` requires
+    pub(super) fn serialize<S: Serializer>(
+        fail: &Option<FailPoint>,
+        s: S,
+    ) -> Result<S::Ok, S::Error> {
+        fail.map(|f| File {
+            value: f.value,
+            at_or_above: f.direction == FailDirection::AtOrAbove,
+        })
+        .serialize(s)
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> Result<Option<FailPoint>, D::Error> {
+        Ok(Option::<File>::deserialize(d)?.map(|f| FailPoint {
+            value: f.value,
+            direction: if f.at_or_above {
+                FailDirection::AtOrAbove
+            } else {
+                FailDirection::Below
+            },
+        }))
+    }
 }
 
 impl Need {
-    /// The CDM urgency of `value` (DESIGN.md §4.2); finite and non-negative for finite
-    /// input (a value ≤ 0 of a restore need saturates at the urgency of the smallest
-    /// positive value, 1e-9); a NaN or infinite value gives 0.
-    pub fn urgency(&self, value: f64) -> f64 {
-        if !value.is_finite() {
-            return 0.0;
+    /// A need from a `cogsis-sensors` variable preset and zone.
+    fn from_preset(
+        name: &str,
+        variable: HomeostaticConfig,
+        zone: Zone,
+        polarity: Polarity,
+        baseline: f32,
+        control_threshold: f32,
+    ) -> Need {
+        Need {
+            name: name.into(),
+            start: variable.start,
+            rise: variable.rise,
+            fall: variable.fall,
+            min: variable.min,
+            max: variable.max,
+            fail: variable.fail,
+            zone_channel: Channel::from_index(zone.channel).unwrap_or(Channel::Red),
+            zone_threshold: zone.above,
+            polarity,
+            baseline,
+            control_threshold: Some(control_threshold),
         }
-        let u = match self.polarity {
-            Polarity::Restore => self.baseline / (2.0 * value.max(1e-9)) - 1.0,
-            Polarity::Avoid => value / self.baseline - 1.0,
-        };
-        if u.is_finite() { u.max(0.0) } else { 0.0 }
+    }
+
+    /// The internal variable's parameters, for a [`HomeostaticVariable`].
+    pub fn homeostatic(&self) -> HomeostaticConfig {
+        HomeostaticConfig {
+            start: self.start,
+            rise: self.rise,
+            fall: self.fall,
+            min: self.min,
+            max: self.max,
+            fail: self.fail,
+        }
+    }
+
+    /// The internal variable at its start value.
+    ///
+    /// # Errors
+    /// The parameters are invalid (see [`HomeostaticConfig::validate`]).
+    pub fn variable(&self) -> Result<HomeostaticVariable, SensorError> {
+        HomeostaticVariable::new(self.homeostatic())
+    }
+
+    /// The need's zone: light in `zone_channel` above `zone_threshold`.
+    pub fn zone(&self) -> Zone {
+        Zone {
+            channel: self.zone_channel.index(),
+            above: self.zone_threshold,
+        }
+    }
+
+    /// The CDM arm's urgency mapping (DESIGN.md §4.2): a restore need is a
+    /// [`UrgencyMapping::Deficit`], an avoid need an [`UrgencyMapping::Excess`], with the
+    /// need's baseline.
+    pub fn urgency_mapping(&self) -> UrgencyMapping {
+        match self.polarity {
+            Polarity::Restore => UrgencyMapping::Deficit {
+                baseline: self.baseline,
+            },
+            Polarity::Avoid => UrgencyMapping::Excess {
+                baseline: self.baseline,
+            },
+        }
     }
 }
 
@@ -370,37 +461,22 @@ impl Config {
             },
         ];
         let needs = vec![
-            Need {
-                name: "temperature".into(),
-                start: 10.0,
-                rise: 1.8,
-                fall: 0.5,
-                min: 10.0,
-                max: 60.0,
-                fail: None,
-                zone_channel: Channel::Red,
-                zone_threshold: 20.0,
-                polarity: Polarity::Restore,
-                baseline: 45.0,
-                control_threshold: Some(20.0),
-            },
-            Need {
-                name: "charge".into(),
-                start: 5.0,
-                rise: 0.8,
-                fall: 0.1,
-                min: 0.01,
-                max: 15.0,
-                fail: Some(FailPoint {
-                    value: 0.1,
-                    at_or_above: false,
-                }),
-                zone_channel: Channel::Blue,
-                zone_threshold: 30.0,
-                polarity: Polarity::Restore,
-                baseline: 20.0,
-                control_threshold: Some(2.5),
-            },
+            Need::from_preset(
+                "temperature",
+                presets::HOMEOSTASIS_TEMPERATURE,
+                Zone::HOMEOSTASIS_WARMING,
+                Polarity::Restore,
+                45.0,
+                20.0,
+            ),
+            Need::from_preset(
+                "charge",
+                presets::HOMEOSTASIS_CHARGE,
+                Zone::HOMEOSTASIS_CHARGING,
+                Polarity::Restore,
+                20.0,
+                2.5,
+            ),
         ];
         Config::base(
             Setup::Homeostasis,
@@ -420,40 +496,22 @@ impl Config {
             spread: SPREAD,
         }];
         let needs = vec![
-            Need {
-                name: "temperature".into(),
-                start: 10.0,
-                rise: 1.3,
-                fall: 0.8,
-                min: 10.0,
-                max: 60.0,
-                fail: Some(FailPoint {
-                    value: 55.0,
-                    at_or_above: true,
-                }),
-                zone_channel: Channel::Red,
-                zone_threshold: 10.0,
-                polarity: Polarity::Avoid,
-                baseline: 45.0,
-                control_threshold: Some(25.0),
-            },
-            Need {
-                name: "charge".into(),
-                start: 5.0,
-                rise: 0.3,
-                fall: 0.1,
-                min: 0.01,
-                max: 15.0,
-                fail: Some(FailPoint {
-                    value: 0.1,
-                    at_or_above: false,
-                }),
-                zone_channel: Channel::Red,
-                zone_threshold: 20.0,
-                polarity: Polarity::Restore,
-                baseline: 20.0,
-                control_threshold: Some(2.5),
-            },
+            Need::from_preset(
+                "temperature",
+                presets::CONFLICT_TEMPERATURE,
+                Zone::CONFLICT_HEATING,
+                Polarity::Avoid,
+                45.0,
+                25.0,
+            ),
+            Need::from_preset(
+                "charge",
+                presets::CONFLICT_CHARGE,
+                Zone::CONFLICT_CHARGING,
+                Polarity::Restore,
+                20.0,
+                2.5,
+            ),
         ];
         Config::base(
             Setup::Conflict,
@@ -508,25 +566,13 @@ impl Config {
         }
         for (i, n) in self.needs.iter().enumerate() {
             let p = format!("needs[{i}]");
-            for (f, v) in [
-                ("start", n.start),
-                ("rise", n.rise),
-                ("fall", n.fall),
-                ("min", n.min),
-                ("max", n.max),
-                ("zone_threshold", n.zone_threshold),
-            ] {
-                fin(&format!("{p}.{f}"), v)?;
-            }
-            pos(&format!("{p}.baseline"), n.baseline)?;
-            if n.min > n.max {
-                return bad(format!("{p}: min {} exceeds max {}", n.min, n.max));
-            }
-            if let Some(f) = n.fail {
-                fin(&format!("{p}.fail.value"), f.value)?;
-            }
+            n.homeostatic()
+                .validate()
+                .or_else(|e| bad(format!("{p} ({}): {e}", n.name)))?;
+            fin(&format!("{p}.zone_threshold"), f64::from(n.zone_threshold))?;
+            pos(&format!("{p}.baseline"), f64::from(n.baseline))?;
             if let Some(t) = n.control_threshold {
-                fin(&format!("{p}.control_threshold"), t)?;
+                fin(&format!("{p}.control_threshold"), f64::from(t))?;
             }
         }
         fin("colour_event_threshold", self.colour_event_threshold)?;
@@ -632,15 +678,51 @@ mod tests {
     }
 
     #[test]
-    fn urgencies_follow_design() {
+    fn needs_are_the_sensor_presets() {
+        use cogsis_sensors::Urgency;
         let c = Config::conflict();
         let (heat, charge) = (&c.needs[0], &c.needs[1]);
-        assert_eq!(heat.urgency(30.0), 0.0);
-        assert!((heat.urgency(54.0) - 0.2).abs() < 1e-12);
-        assert!((charge.urgency(5.0) - 1.0).abs() < 1e-12);
-        assert!((charge.urgency(2.5) - 3.0).abs() < 1e-12);
-        assert!(charge.urgency(0.0).is_finite());
-        assert_eq!(charge.urgency(f64::NAN), 0.0);
+        assert_eq!(heat.homeostatic(), presets::CONFLICT_TEMPERATURE);
+        assert_eq!(charge.homeostatic(), presets::CONFLICT_CHARGE);
+        assert_eq!(heat.zone(), Zone::CONFLICT_HEATING);
+        assert_eq!(charge.zone(), Zone::CONFLICT_CHARGING);
+        let h = Config::homeostasis();
+        assert_eq!(h.needs[0].homeostatic(), presets::HOMEOSTASIS_TEMPERATURE);
+        assert_eq!(h.needs[1].homeostatic(), presets::HOMEOSTASIS_CHARGE);
+        assert_eq!(h.needs[0].zone(), Zone::HOMEOSTASIS_WARMING);
+        assert_eq!(h.needs[1].zone(), Zone::HOMEOSTASIS_CHARGING);
+        // Polarity and baseline give the paper's mappings (DESIGN.md §4.2).
+        for (need, paper) in [
+            (heat, UrgencyMapping::HEAT),
+            (charge, UrgencyMapping::CHARGE),
+            (&h.needs[0], UrgencyMapping::WARMTH),
+        ] {
+            for v in [0.5f32, 2.5, 5.0, 30.0, 54.0] {
+                assert_eq!(
+                    need.urgency_mapping().urgency(v).unwrap(),
+                    paper.urgency(v).unwrap()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn fail_point_file_format() {
+        let json = Config::conflict().to_json().unwrap();
+        assert!(json.contains("\"at_or_above\": true"), "{json}");
+        assert!(json.contains("\"at_or_above\": false"), "{json}");
+        assert!(
+            json.contains("\"fall\": 0.1,"),
+            "f32 written shortest: {json}"
+        );
+        let mut c = Config::conflict();
+        c.needs[1].start = 20.0; // above max 15
+        let e = c.validate().unwrap_err();
+        assert_eq!(e.kind(), ConfigErrorKind::Invalid);
+        assert!(e.to_string().contains("needs[1] (charge)"), "{e}");
+        let mut c = Config::conflict();
+        c.needs[0].rise = -1.0;
+        assert!(c.validate().is_err());
     }
 
     #[test]

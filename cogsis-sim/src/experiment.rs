@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use crate::brain::BrainError;
 use crate::cogsis::{self, CogsisBrain};
-use crate::config::{Channel, Config, ConfigError, Polarity, Setup};
+use crate::config::{Channel, Config, ConfigError, Polarity, Setup, channel_name};
 use crate::reference::{FixedDm, Inputs, ReferenceBrain, ThresholdDm};
 use crate::run::{RunResult, RunSpec, mix, run, start_pose, unit};
 use crate::stats::{self, Bootstrap, StatsError};
@@ -304,6 +304,7 @@ pub struct TraversalArm {
     /// The need whose zone is the goal.
     pub need: String,
     /// The lamp's colour.
+    #[serde(with = "crate::config::channel_format")]
     pub channel: Channel,
     /// Seconds to reach the zone per replicate (the cap when not reached).
     pub traversal_seconds: Vec<f64>,
@@ -710,7 +711,7 @@ fn traversal(
                     SimErrorKind::Config,
                     format!(
                         "no need to restore has its zone in lamp {li}'s {} light",
-                        lamp.channel.name()
+                        channel_name(lamp.channel)
                     ),
                 )
             })?;

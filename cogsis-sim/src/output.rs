@@ -142,7 +142,7 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                 .iter()
                 .map(|a| {
                     (
-                        format!("to {} ({})", a.channel.name(), a.need),
+                        format!("to {} ({})", crate::config::channel_name(a.channel), a.need),
                         a.traversal_seconds.as_slice(),
                     )
                 })

@@ -484,7 +484,7 @@ pub fn timeline(
             let vmax = config
                 .needs
                 .iter()
-                .map(|n| n.fail.map_or(n.max, |f| f.value.max(n.start)))
+                .map(|n| f64::from(n.fail.map_or(n.max, |f| f.value.max(n.start))))
                 .fold(1.0f64, f64::max)
                 * 1.05;
             let mut chart = ChartBuilder::on(&upper)
@@ -516,8 +516,8 @@ pub fn timeline(
                 // Fail point and control threshold, dashed.
                 let need = config.needs.get(i);
                 for (level, alpha) in [
-                    (need.and_then(|n| n.fail.map(|f| f.value)), 0.9),
-                    (need.and_then(|n| n.control_threshold), 0.4),
+                    (need.and_then(|n| n.fail.map(|f| f64::from(f.value))), 0.9),
+                    (need.and_then(|n| n.control_threshold.map(f64::from)), 0.4),
                 ] {
                     if let Some(level) = level {
                         chart

@@ -19,6 +19,7 @@ use core::f64::consts::PI;
 use core::time::Duration;
 
 use cogsis_cdm::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
+use cogsis_sensors::{SensorError, Urgency, UrgencyMapping};
 
 use crate::brain::{Act, Behaviour, Brain, BrainError, Senses};
 use crate::config::{Channel, Config, Need, Polarity, WallTurn};
@@ -131,7 +132,8 @@ pub struct ReferenceBrain<D> {
     target: Option<(Channel, bool)>,
     active: NeedSet,
     buf: Vec<f32>,
-    last_values: Vec<f64>,
+    last_values: Vec<f32>,
+    mappings: Vec<UrgencyMapping>,
 }
 
 impl<D: DecisionMaker> ReferenceBrain<D> {
@@ -165,6 +167,7 @@ impl<D: DecisionMaker> ReferenceBrain<D> {
             active: NeedSet::new(),
             buf: vec![0.0; n],
             last_values: config.needs.iter().map(|n| n.start).collect(),
+            mappings: config.needs.iter().map(Need::urgency_mapping).collect(),
         }
     }
 
@@ -173,15 +176,20 @@ impl<D: DecisionMaker> ReferenceBrain<D> {
         &self.dm
     }
 
-    fn input(inputs: Inputs, need: &Need, v: f64) -> f64 {
-        match inputs {
-            Inputs::Urgency => need.urgency(v),
+    fn input(
+        inputs: Inputs,
+        need: &Need,
+        mapping: &UrgencyMapping,
+        v: f32,
+    ) -> Result<f32, SensorError> {
+        Ok(match inputs {
+            Inputs::Urgency => mapping.urgency(v)?,
             Inputs::ThresholdMargin => match (need.control_threshold, need.polarity) {
                 (Some(t), Polarity::Restore) => (t - v).max(0.0),
                 (Some(t), Polarity::Avoid) => (v - t).max(0.0),
                 (None, _) => 0.0,
             },
-        }
+        })
     }
 
     fn learn(&mut self, senses: &Senses<'_>) {
@@ -193,7 +201,7 @@ impl<D: DecisionMaker> ReferenceBrain<D> {
             .zip(self.last_values.iter_mut())
             .enumerate()
         {
-            if v > *last + 1e-12
+            if v > *last
                 && let Some(row) = self.memory.get_mut(i)
             {
                 for (m, &c) in row.iter_mut().zip(&senses.rgb) {
@@ -352,12 +360,14 @@ impl<D: DecisionMaker> Brain for ReferenceBrain<D> {
         if self.learning && senses.new_period {
             self.learn(senses);
         }
-        for (b, (need, &v)) in self
+        for ((b, (need, mapping)), &v) in self
             .buf
             .iter_mut()
-            .zip(self.needs.iter().zip(senses.internals))
+            .zip(self.needs.iter().zip(&self.mappings))
+            .zip(senses.internals)
         {
-            *b = Self::input(self.inputs, need, v) as f32;
+            *b = Self::input(self.inputs, need, mapping, v)
+                .map_err(|e| BrainError(format!("urgency of {}: {e}", need.name)))?;
         }
         for _ in 0..self.cdm_steps {
             self.active = self
@@ -420,17 +430,7 @@ impl<D: DecisionMaker> Brain for ReferenceBrain<D> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn senses<'a>(rgb: [f64; 3], internals: &'a [f64], in_zone: &'a [bool]) -> Senses<'a> {
-        Senses {
-            rgb,
-            proximity: [30.0; 8],
-            nearest_wall: None,
-            internals,
-            in_zone,
-            new_period: false,
-        }
-    }
+    use crate::brain::test_senses as senses;
 
     #[test]
     fn threshold_and_fixed_truth_tables() {

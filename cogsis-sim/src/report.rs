@@ -124,7 +124,11 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize, controller: &str
                 let _ = writeln!(
                     out,
                     "  {:<22} {:>7.1} {:>7.1} {:>7.1} {:>4}/{}",
-                    format!("{} lamp ({})", a.channel.name(), a.need),
+                    format!(
+                        "{} lamp ({})",
+                        crate::config::channel_name(a.channel),
+                        a.need
+                    ),
                     a.quartiles[0],
                     a.quartiles[1],
                     a.quartiles[2],

@@ -99,7 +99,8 @@ pub fn start_pose(config: &Config, seed: u64) -> Pose {
 /// the run ends at the cap.
 ///
 /// # Errors
-/// A controller error ends the run with it.
+/// A controller error ends the run with it; invalid need parameters (not in a validated
+/// configuration) end it before it starts.
 pub fn run<B: Brain>(
     config: &Config,
     world: &World,
@@ -110,7 +111,8 @@ pub fn run<B: Brain>(
     let tick = config.timing.tick();
     let period = u64::from(config.timing.ticks_per_sensor_period.max(1));
     let cap_ticks = config.timing.cap_ticks();
-    let mut internals = Internals::new(&config.needs);
+    let mut internals = Internals::new(&config.needs)
+        .map_err(|e| BrainError(format!("internal variables: {e}")))?;
     let mut in_zone = vec![false; config.needs.len()];
     let mut trace = Vec::new();
     let mut timeline = Vec::new();
@@ -128,8 +130,11 @@ pub fn run<B: Brain>(
         let t = k as f64 * tick;
         let rgb = world.light(pose.x, pose.y);
         let new_period = k > 0 && k % period == 0;
+        for (z, n) in in_zone.iter_mut().zip(&config.needs) {
+            *z = World::in_zone(n, &rgb);
+        }
         if new_period {
-            let failed = internals.update(&config.needs, &rgb);
+            let failed = internals.update(&in_zone);
             if let (Some(need), None, false) = (failed, spec.goal_zone, spec.ignore_failures) {
                 return Ok(result(
                     t,
@@ -141,9 +146,6 @@ pub fn run<B: Brain>(
                     timeline,
                 ));
             }
-        }
-        for (z, n) in in_zone.iter_mut().zip(&config.needs) {
-            *z = World::in_zone(n, &rgb);
         }
         if let Some(g) = spec.goal_zone
             && in_zone.get(g).copied().unwrap_or(false)
@@ -184,7 +186,7 @@ pub fn run<B: Brain>(
             if new_period || k == 0 {
                 timeline.push(TimelinePoint {
                     t,
-                    values: internals.values().to_vec(),
+                    values: internals.values().iter().map(|&v| f64::from(v)).collect(),
                     active: act.active.bits(),
                 });
             }

@@ -5,6 +5,8 @@
 //! lamp light per colour channel at its position, and the distance to the walls along eight
 //! directions (a ring of proximity sensors, saturating at the configured range).
 
+use cogsis_sensors::{HomeostaticVariable, SensorError, Status};
+
 use crate::config::{Config, Need};
 
 /// Directions of the proximity sensors relative to the heading: 0°, ±45°, ±90°, ±135°, 180°
@@ -111,10 +113,12 @@ impl World {
         rgb
     }
 
-    /// Whether light `rgb` puts the robot in `need`'s zone.
+    /// Whether light `rgb` puts the robot in `need`'s zone ([`Need::zone`], compared in
+    /// `f32` as a robot's colour sensor reads it); a NaN reading is in no zone.
     pub fn in_zone(need: &Need, rgb: &[f64; 3]) -> bool {
-        rgb.get(need.zone_channel.index())
-            .is_some_and(|&v| v > need.zone_threshold)
+        need.zone()
+            .contains(&rgb.map(|v| v as f32))
+            .unwrap_or(false)
     }
 
     /// Distance from (x, y) along unit direction (dx, dy) to the nearest wall.
@@ -196,44 +200,50 @@ pub enum Cause {
     Failed(usize),
 }
 
-/// The internal (homeostatic) variables of the robot, one per need, updated once per sensor
-/// period (DESIGN.md §4.4): `v ← clamp(v − fall + rise·[in zone], min, max)`, then the fail
-/// point is checked.
+/// The internal (homeostatic) variables of the robot, one
+/// [`cogsis_sensors::HomeostaticVariable`] per need, stepped once per sensor period
+/// (DESIGN.md §4.4) with whether the robot is in the need's zone.
 #[derive(Debug, Clone)]
 pub struct Internals {
-    values: Vec<f64>,
+    variables: Vec<HomeostaticVariable>,
+    values: Vec<f32>,
 }
 
 impl Internals {
     /// Every variable at its start value.
-    pub fn new(needs: &[Need]) -> Self {
-        Internals {
-            values: needs.iter().map(|n| n.start).collect(),
-        }
+    ///
+    /// # Errors
+    /// A need's variable parameters are invalid.
+    pub fn new(needs: &[Need]) -> Result<Self, SensorError> {
+        let variables = needs
+            .iter()
+            .map(Need::variable)
+            .collect::<Result<Vec<_>, _>>()?;
+        let values = variables.iter().map(HomeostaticVariable::value).collect();
+        Ok(Internals { variables, values })
     }
 
     /// Current values, in need order.
-    pub fn values(&self) -> &[f64] {
+    pub fn values(&self) -> &[f32] {
         &self.values
     }
 
-    /// One sensor period with the robot seeing `rgb`; returns the first failed need.
-    pub fn update(&mut self, needs: &[Need], rgb: &[f64; 3]) -> Option<usize> {
+    /// One sensor period, `in_zone[i]` saying whether the robot is in need `i`'s zone;
+    /// returns the first need that has failed.
+    pub fn update(&mut self, in_zone: &[bool]) -> Option<usize> {
         let mut failed = None;
-        for (i, (v, n)) in self.values.iter_mut().zip(needs).enumerate() {
-            let gain = if World::in_zone(n, rgb) { n.rise } else { 0.0 };
-            *v = (*v - n.fall + gain).clamp(n.min, n.max);
-            if failed.is_none()
-                && let Some(f) = n.fail
-            {
-                let dead = if f.at_or_above {
-                    *v >= f.value
-                } else {
-                    *v < f.value
-                };
-                if dead {
-                    failed = Some(i);
-                }
+        for (i, ((var, value), &z)) in self
+            .variables
+            .iter_mut()
+            .zip(&mut self.values)
+            .zip(in_zone)
+            .enumerate()
+        {
+            // A boolean step of a validated variable cannot fail.
+            let status = var.step(z).unwrap_or(Status::Alive);
+            *value = var.value();
+            if failed.is_none() && status == Status::Failed {
+                failed = Some(i);
             }
         }
         failed
@@ -299,21 +309,34 @@ mod tests {
     #[test]
     fn internals_follow_table_and_fail() {
         let c = Config::conflict();
-        let mut s = Internals::new(&c.needs);
-        let dark = [0.0; 3];
-        for _ in 0..48 {
-            assert_eq!(s.update(&c.needs, &dark), None);
+        let mut s = Internals::new(&c.needs).unwrap();
+        let zones = |rgb: &[f64; 3]| {
+            [
+                World::in_zone(&c.needs[0], rgb),
+                World::in_zone(&c.needs[1], rgb),
+            ]
+        };
+        let dark = zones(&[0.0; 3]);
+        assert_eq!(dark, [false, false]);
+        // Charge 5.0 drains 0.1 per period and fails below 0.1 (in f32 after 49 periods).
+        let mut periods = 0;
+        while s.update(&dark).is_none() {
+            periods += 1;
+            assert!(periods < 100);
         }
-        assert!((s.values()[1] - 0.2).abs() < 1e-9);
+        assert_eq!(s.update(&dark), Some(1));
+        assert!((48..=49).contains(&periods), "{periods}");
         assert_eq!(s.values()[0], 10.0); // clamped at the lower limit
-        assert_eq!(s.update(&c.needs, &dark), None); // 0.1 is not < 0.1
-        assert_eq!(s.update(&c.needs, &dark), Some(1));
         // Under the lamp: charge +0.3 - 0.1, temperature +1.3 - 0.8.
-        let mut s = Internals::new(&c.needs);
-        let lit = [159.6, 0.0, 0.0];
-        s.update(&c.needs, &lit);
-        assert!((s.values()[1] - 5.2).abs() < 1e-9);
-        assert!((s.values()[0] - 10.5).abs() < 1e-9);
+        let mut s = Internals::new(&c.needs).unwrap();
+        let lit = zones(&[159.6, 0.0, 0.0]);
+        assert_eq!(lit, [true, true]);
+        s.update(&lit);
+        assert!((s.values()[1] - 5.2).abs() < 1e-6);
+        assert!((s.values()[0] - 10.5).abs() < 1e-6);
+        let mut bad = c.needs.clone();
+        bad[0].min = 70.0;
+        assert!(Internals::new(&bad).is_err());
     }
 
     #[test]
