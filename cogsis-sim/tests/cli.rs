@@ -433,6 +433,64 @@ fn bad_input_is_one_line_exit_2_and_writes_nothing() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// An output folder that cannot be created, also for root (who ignores permissions, as CI
+/// runs): `--out` below a regular file, so creating the folder fails with ENOTDIR. Every
+/// experiment exits 2 with one line on stderr and writes nothing.
+#[test]
+fn output_folder_below_a_file_fails_for_root_too() {
+    let dir = scratch("below-file");
+    let file = dir.join("plain-file");
+    std::fs::write(&file, "keep me").unwrap();
+    // As the OS sees it: creating a folder under a file is refused (ENOTDIR), root or not.
+    let os = std::fs::create_dir_all(file.join("x")).unwrap_err();
+    assert_eq!(os.raw_os_error(), Some(20), "ENOTDIR expected: {os}");
+    for experiment in ["conflict", "homeostasis", "training", "traversal"] {
+        for out in [file.join("results"), file.join("a").join("b")] {
+            assert_bad(
+                &run(&[
+                    "experiment",
+                    experiment,
+                    "-n",
+                    "1",
+                    "-o",
+                    out.to_str().unwrap(),
+                ]),
+                "cannot create output folder",
+            );
+        }
+    }
+    assert_eq!(
+        files_in(&dir),
+        ["plain-file"],
+        "nothing written beside the file"
+    );
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A folder nobody can write to, root included: `/proc` refuses new files.
+#[cfg(target_os = "linux")]
+#[test]
+fn output_folder_in_proc_fails_for_root_too() {
+    let proc_dir = Path::new("/proc/self");
+    if !proc_dir.is_dir() {
+        return; // no procfs mounted: nothing to check against
+    }
+    let out = proc_dir.join("cogsis-results");
+    assert_bad(
+        &run(&[
+            "experiment",
+            "conflict",
+            "-n",
+            "1",
+            "-o",
+            out.to_str().unwrap(),
+        ]),
+        "cannot write to output folder",
+    );
+    assert!(!out.exists());
+}
+
 #[cfg(unix)]
 #[test]
 fn read_only_output_folder_leaves_nothing() {
@@ -441,7 +499,8 @@ fn read_only_output_folder_leaves_nothing() {
     let ro = dir.join("ro");
     std::fs::create_dir(&ro).unwrap();
     std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o555)).unwrap();
-    // Root ignores permissions; only check when the folder is really read-only.
+    // Root ignores permissions: only check when the folder is really read-only (the two
+    // tests above fail for root too).
     if std::fs::write(ro.join("probe"), "x").is_err() {
         assert_bad(
             &run(&[
