@@ -15,6 +15,7 @@
 use core::fmt;
 use std::path::Path;
 
+use cogsis_control::paper;
 use cogsis_sensors::{
     FailPoint, HomeostaticConfig, HomeostaticVariable, SensorError, UrgencyMapping, Zone, presets,
 };
@@ -190,15 +191,20 @@ mod fail_format {
 }
 
 impl Need {
-    /// A need from a `cogsis-sensors` variable preset and zone.
+    /// A need from a `cogsis-sensors` variable preset, zone and paper urgency mapping
+    /// (`Deficit`: a need to restore; `Excess`: one to avoid), and its control threshold.
     fn from_preset(
         name: &str,
         variable: HomeostaticConfig,
         zone: Zone,
-        polarity: Polarity,
-        baseline: f32,
+        mapping: UrgencyMapping,
         control_threshold: f32,
     ) -> Need {
+        let (polarity, baseline) = match mapping {
+            UrgencyMapping::Excess { baseline } => (Polarity::Avoid, baseline),
+            UrgencyMapping::Deficit { baseline } => (Polarity::Restore, baseline),
+            UrgencyMapping::Identity | UrgencyMapping::Custom(_) => (Polarity::Restore, 1.0),
+        };
         Need {
             name: name.into(),
             start: variable.start,
@@ -465,17 +471,15 @@ impl Config {
                 "temperature",
                 presets::HOMEOSTASIS_TEMPERATURE,
                 Zone::HOMEOSTASIS_WARMING,
-                Polarity::Restore,
-                45.0,
-                20.0,
+                UrgencyMapping::WARMTH,
+                paper::CONTROL_WARMTH,
             ),
             Need::from_preset(
                 "charge",
                 presets::HOMEOSTASIS_CHARGE,
                 Zone::HOMEOSTASIS_CHARGING,
-                Polarity::Restore,
-                20.0,
-                2.5,
+                UrgencyMapping::CHARGE,
+                paper::CONTROL_CHARGE,
             ),
         ];
         Config::base(
@@ -500,17 +504,15 @@ impl Config {
                 "temperature",
                 presets::CONFLICT_TEMPERATURE,
                 Zone::CONFLICT_HEATING,
-                Polarity::Avoid,
-                45.0,
-                25.0,
+                UrgencyMapping::HEAT,
+                paper::CONTROL_HEAT,
             ),
             Need::from_preset(
                 "charge",
                 presets::CONFLICT_CHARGE,
                 Zone::CONFLICT_CHARGING,
-                Polarity::Restore,
-                20.0,
-                2.5,
+                UrgencyMapping::CHARGE,
+                paper::CONTROL_CHARGE,
             ),
         ];
         Config::base(
@@ -691,6 +693,14 @@ mod tests {
         assert_eq!(h.needs[1].homeostatic(), presets::HOMEOSTASIS_CHARGE);
         assert_eq!(h.needs[0].zone(), Zone::HOMEOSTASIS_WARMING);
         assert_eq!(h.needs[1].zone(), Zone::HOMEOSTASIS_CHARGING);
+        assert_eq!(heat.control_threshold, Some(25.0));
+        assert_eq!(charge.control_threshold, Some(2.5));
+        assert_eq!(h.needs[0].control_threshold, Some(20.0));
+        assert_eq!((heat.polarity, heat.baseline), (Polarity::Avoid, 45.0));
+        assert_eq!(
+            (charge.polarity, charge.baseline),
+            (Polarity::Restore, 20.0)
+        );
         // Polarity and baseline give the paper's mappings (DESIGN.md §4.2).
         for (need, paper) in [
             (heat, UrgencyMapping::HEAT),
