@@ -6,6 +6,9 @@
 //! difference `f(x + 1, y) − f(x − 1, y)` (and along y; not halved) times the context
 //! multiplier, sampled as chosen by [`ContextSampling`].
 
+use crate::lanes::{LaneExt, Lanes};
+#[cfg(test)]
+use crate::lanes::LANES;
 use crate::scalar::{Real, Vec2};
 use crate::world::World;
 
@@ -66,56 +69,6 @@ fn gauss<T: Real>(x: T) -> T {
         T::ZERO
     } else {
         x.exp()
-    }
-}
-
-/// Attractors whose central-difference factors [`DiffCache`] holds (the rest are computed).
-const CACHED_ATTRACTORS: usize = 4;
-/// Slots per attractor in [`DiffCache`] (direct mapped by the integer part of the offset).
-const CACHE_SLOTS: usize = 16;
-
-/// A per-step cache of the central-difference factors `A − 1/A`, `A = e^{−2 d w}`, keyed by
-/// attractor and coordinate offset `d`. With lattice sampling and integer attractor centres
-/// the offsets are integers and a compact flock shares a handful of them, so most agents need
-/// one exponential per attractor instead of three. Lives on the stack for one step
-/// (`2 · 4 · 16` scalars); valid only while the attractors' centres and spreads are unchanged.
-pub(crate) struct DiffCache<T> {
-    key: [[T; CACHE_SLOTS]; CACHED_ATTRACTORS],
-    value: [[T; CACHE_SLOTS]; CACHED_ATTRACTORS],
-}
-
-impl<T: Real> DiffCache<T> {
-    /// An empty cache (NaN keys never match).
-    #[inline]
-    pub(crate) fn new() -> Self {
-        DiffCache {
-            key: [[T::from_f64(f64::NAN); CACHE_SLOTS]; CACHED_ATTRACTORS],
-            value: [[T::ZERO; CACHE_SLOTS]; CACHED_ATTRACTORS],
-        }
-    }
-
-    /// `A − 1/A` for attractor `k`, offset `d` and `ax = 2 d w`.
-    #[inline(always)]
-    fn get(&mut self, k: usize, d: T, ax: T) -> T {
-        let compute = || {
-            let a = (-ax).exp();
-            a - T::ONE / a
-        };
-        // Saturating cast (NaN → 0); only the low bits choose the slot.
-        let slot = (d.to_f64() as i64 as usize) % CACHE_SLOTS;
-        match (self.key.get_mut(k), self.value.get_mut(k)) {
-            (Some(keys), Some(values)) => {
-                if keys[slot] == d {
-                    values[slot]
-                } else {
-                    let v = compute();
-                    keys[slot] = d;
-                    values[slot] = v;
-                    v
-                }
-            }
-            _ => compute(),
-        }
     }
 }
 
@@ -204,6 +157,84 @@ impl<T: Real, const A: usize> Field<T, A> {
         f
     }
 
+    /// The context sample for [`LANES`] agents at once, as the step evaluates it: the field
+    /// value (for habituation) and its unscaled slope at each agent's sampling point (its
+    /// position rounded to the integer lattice, its position, or the analytic gradient there,
+    /// as `sampling` says). Straight-line lane code, exponentials by [`Real::exp_fast`];
+    /// agents within one unit of the half-world seam of an attractor take the five-point
+    /// formula (the cheap one assumes no wrap between `x − 1` and `x + 1`).
+    #[inline(never)]
+    pub(crate) fn context_lanes(
+        &self,
+        world: &World<T>,
+        sampling: ContextSampling,
+        qx: T::Lanes,
+        qy: T::Lanes,
+    ) -> (T::Lanes, T::Lanes, T::Lanes) {
+        let s = <T::Lanes as Lanes<T>>::splat;
+        let (px, py) = if sampling == ContextSampling::Lattice {
+            (qx.round(), qy.round())
+        } else {
+            (qx, qy)
+        };
+        let zero = s(T::ZERO);
+        let one = s(T::ONE);
+        let half = s(world.size() * T::from_f64(0.5));
+        let size = s(world.size());
+        // The minimum image of a coordinate difference (as `World::image1`).
+        let image = |d: T::Lanes| {
+            let d2 = T::Lanes::select(d.lt(zero - half), d + size, d);
+            T::Lanes::select(d.gt(half), d - size, d2)
+        };
+        let min_normal = s(T::EXP_MIN_NORMAL);
+        let gauss = |x: T::Lanes| T::Lanes::select(x.lt(min_normal), zero, x.exp_fast());
+        let limit = s(T::from_f64(40.0));
+        let edge = s(world.size() * T::from_f64(0.5) - T::ONE);
+        let mut f = zero;
+        let mut gx = zero;
+        let mut gy = zero;
+        for k in 0..self.len {
+            let peak = self.peak[k];
+            // An attractor of strength 0 contributes exactly 0.
+            if peak == T::ZERO {
+                continue;
+            }
+            let pk = s(peak);
+            let w = s(self.inv_two_var[k]);
+            let two_w = w + w;
+            let c = self.centre[k];
+            let dx = image(px - s(c.x));
+            let dy = image(py - s(c.y));
+            if sampling == ContextSampling::Analytic {
+                let e = pk * gauss(zero - (dx * dx + dy * dy) * w);
+                f = f + e;
+                // d/dx exp(-|d|² w) = -2 w dx e; times 2 for the unhalved scale.
+                let four_w = two_w + two_w;
+                gx = gx - dx * (four_w * e);
+                gy = gy - dy * (four_w * e);
+                continue;
+            }
+            // f(x ± 1, y) = e0 · e^{−w} · e^{∓2 w dx}: three exponentials for five samples.
+            let (ax, ay) = (dx * two_w, dy * two_w);
+            let cheap = ax.abs().lt(limit) & ay.abs().lt(limit) & dx.abs().le(edge) & dy.abs().le(edge);
+            let e0 = pk * gauss(zero - (dx * dx + dy * dy) * w);
+            let ec = e0 * s(self.exp_neg_w[k]);
+            let a = (zero - ax).exp_fast();
+            let b = (zero - ay).exp_fast();
+            f = f + e0;
+            gx = T::Lanes::select(cheap, gx + ec * (a - one / a), gx);
+            gy = T::Lanes::select(cheap, gy + ec * (b - one / b), gy);
+            if T::Lanes::any(!cheap) {
+                let e = |dx: T::Lanes, dy: T::Lanes| pk * gauss(zero - (dx * dx + dy * dy) * w);
+                let sx = e(image(dx + one), dy) - e(image(dx - one), dy);
+                let sy = e(dx, image(dy + one)) - e(dx, image(dy - one));
+                gx = T::Lanes::select(cheap, gx, gx + sx);
+                gy = T::Lanes::select(cheap, gy, gy + sy);
+            }
+        }
+        (f, gx, gy)
+    }
+
     /// The field and its (unhalved) central-difference slope at `p`.
     ///
     /// Five samples per attractor, but three exponentials: with `d = p − μ` and
@@ -212,7 +243,16 @@ impl<T: Real, const A: usize> Field<T, A> {
     /// would wrap across the seam, or A could leave the normal range, the five samples are
     /// evaluated directly. An attractor whose centre sample `g(d)` is 0 (flushed or of
     /// strength 0) contributes exactly 0 and is skipped.
-    #[inline]
+    #[cfg(test)]
+    fn attractor_for_test(&self, k: usize) -> Attractor<T> {
+        Attractor {
+            centre: self.centre[k],
+            sigma: self.sigma[k],
+            strength: self.strength[k],
+        }
+    }
+
+    #[cfg(test)]
     pub(crate) fn value_and_difference(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
         self.value_and_difference_with(world, p, |_, _, ax| {
             let a = (-ax).exp();
@@ -223,17 +263,7 @@ impl<T: Real, const A: usize> Field<T, A> {
     /// [`value_and_difference`](Self::value_and_difference) with the factors `A − 1/A`
     /// looked up in `cache` (bit-identical: the factor depends only on the attractor and the
     /// coordinate difference, and is computed by the same expression on a miss).
-    #[inline]
-    pub(crate) fn value_and_difference_cached(
-        &self,
-        world: &World<T>,
-        p: Vec2<T>,
-        cache: &mut DiffCache<T>,
-    ) -> (T, Vec2<T>) {
-        self.value_and_difference_with(world, p, |k, d, ax| cache.get(k, d, ax))
-    }
-
-    #[inline(always)]
+    #[cfg(test)]
     fn value_and_difference_with<F: FnMut(usize, T, T) -> T>(
         &self,
         world: &World<T>,
@@ -292,7 +322,7 @@ impl<T: Real, const A: usize> Field<T, A> {
     }
 
     /// The field and twice its analytic gradient at `p`.
-    #[inline]
+    #[cfg(test)]
     pub(crate) fn value_and_gradient(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
         let mut f = T::ZERO;
         let mut g = Vec2::ZERO;
@@ -357,40 +387,73 @@ mod tests {
     }
 
     #[test]
-    fn cached_difference_is_bit_identical() {
+    fn lanes_match_the_scalar_samples() {
+        // f64 (exponentials by libm in both): the lanes are the scalar formulas exactly.
         let (w, f) = reference_field();
-        let mut cache = DiffCache::new();
-        for x in -3..63 {
-            for y in 0..60 {
-                for p in [
-                    Vec2::new(x as f64, y as f64),
-                    Vec2::new(x as f64 + 0.37, 59.0 - y as f64 * 0.99),
-                ] {
-                    let p = w.wrap(p);
-                    let a = f.value_and_difference(&w, p);
-                    let b = f.value_and_difference_cached(&w, p, &mut cache);
-                    assert_eq!(a.0.to_bits(), b.0.to_bits(), "{p:?}");
-                    assert_eq!(a.1.x.to_bits(), b.1.x.to_bits(), "{p:?}");
-                    assert_eq!(a.1.y.to_bits(), b.1.y.to_bits(), "{p:?}");
-                }
-            }
-        }
-        // More attractors than the cache holds: the rest are computed. (A cache is only valid
-        // for one field: a fresh one here.)
-        let mut cache = DiffCache::new();
         let many: Field<f64, 6> = Field::new(
             &w,
             20.0,
             (0..6).map(|k| Attractor::new(5.0 + 9.0 * k as f64, 30.0, 7.0, 1.0)),
         );
-        for x in 0..60 {
-            let p = Vec2::new(x as f64, 28.0);
-            let a = many.value_and_difference(&w, p);
-            let b = many.value_and_difference_cached(&w, p, &mut cache);
-            assert_eq!(
-                (a.0.to_bits(), a.1.x.to_bits()),
-                (b.0.to_bits(), b.1.x.to_bits())
-            );
+        let mut pts = std::vec::Vec::new();
+        for x in -3..63 {
+            for y in 0..60 {
+                pts.push(w.wrap(Vec2::new(x as f64, y as f64)));
+                pts.push(w.wrap(Vec2::new(x as f64 + 0.37, 59.0 - y as f64 * 0.99)));
+            }
+        }
+        type V = <f64 as Real>::Lanes;
+        let run = |f: &Field<f64, 6>, sampling, qx: [f64; LANES], qy: [f64; LANES]| {
+            let (v, gx, gy) = f.context_lanes(&w, sampling, V::from_array(qx), V::from_array(qy));
+            (v.to_array(), gx.to_array(), gy.to_array())
+        };
+        let f6: Field<f64, 6> = Field::new(&w, 20.0, (0..3).map(|k| f.attractor_for_test(k)));
+        for chunk in pts.chunks_exact(LANES) {
+            let qx: [f64; LANES] = core::array::from_fn(|l| chunk[l].x);
+            let qy: [f64; LANES] = core::array::from_fn(|l| chunk[l].y);
+            let pos = run(&f6, ContextSampling::Position, qx, qy);
+            let lat = run(&f6, ContextSampling::Lattice, qx, qy);
+            let ana = run(&f6, ContextSampling::Analytic, qx, qy);
+            let six = run(&many, ContextSampling::Position, qx, qy);
+            for (l, p) in chunk.iter().enumerate() {
+                let r = Vec2::new(p.x.round(), p.y.round());
+                for ((v, g), got) in [
+                    (f.value_and_difference(&w, *p), (pos.0[l], pos.1[l], pos.2[l])),
+                    (f.value_and_difference(&w, r), (lat.0[l], lat.1[l], lat.2[l])),
+                    (f.value_and_gradient(&w, *p), (ana.0[l], ana.1[l], ana.2[l])),
+                    (many.value_and_difference(&w, *p), (six.0[l], six.1[l], six.2[l])),
+                ] {
+                    assert_eq!((v, g.x, g.y), got, "{p:?}");
+                }
+            }
+        }
+        // f32 (the lanes' own exponential): within a few ulp of the field's scale.
+        let wf = World::new(60.0f32).unwrap();
+        let ff: Field<f32, 3> = Field::new(
+            &wf,
+            20.0,
+            [
+                Attractor::new(30.0, 15.0, 7.0, 1.0),
+                Attractor::new(30.0, 45.0, 7.0, 2.0),
+                Attractor::new(30.0, 30.0, 15.0, 0.5),
+            ]
+            .into_iter(),
+        );
+        let scale = 2.0 * 20.0 / (7.0 * (2.0 * core::f32::consts::PI).sqrt());
+        type W = <f32 as Real>::Lanes;
+        for chunk in pts.chunks_exact(LANES) {
+            let qx: [f32; LANES] = core::array::from_fn(|l| chunk[l].x as f32);
+            let qy: [f32; LANES] = core::array::from_fn(|l| chunk[l].y as f32);
+            let (v, gx, gy) =
+                ff.context_lanes(&wf, ContextSampling::Lattice, W::from_array(qx), W::from_array(qy));
+            let (v, gx, gy) = (v.to_array(), gx.to_array(), gy.to_array());
+            for l in 0..LANES {
+                let r = Vec2::new(qx[l].round(), qy[l].round());
+                let (v0, g0) = ff.value_and_difference(&wf, r);
+                for (a, b) in [(v[l], v0), (gx[l], g0.x), (gy[l], g0.y)] {
+                    assert!((a - b).abs() <= 8.0 * f32::EPSILON * scale, "{a} vs {b} at {r:?}");
+                }
+            }
         }
     }
 

@@ -35,12 +35,13 @@ use rand_core::Rng;
 
 #[cfg(feature = "alloc")]
 use crate::attractor::MAX_ATTRACTORS;
-use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, DiffCache, Field};
-use crate::config::{ConfigError, ConfigErrorKind, FlockConfig, MotionConfig};
+use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, Field};
+use crate::config::{ConfigError, ConfigErrorKind, FlockConfig, LatticeConfig, MotionConfig};
 use crate::decision::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
 use crate::habituation::Habituation;
+use crate::lanes::{LANES, LaneExt, Lanes};
 use crate::lattice::LatticeForce;
-use crate::motive::{Motive, circular_mean};
+use crate::motive::Motive;
 use crate::neighbours::{AUTO_GRID_MIN_AGENTS, Grid, NeighbourSearch};
 use crate::scalar::{Real, Vec2};
 use crate::world::World;
@@ -98,7 +99,8 @@ impl<T: Real> Agent<T> {
     }
 }
 
-/// Exact (order-independent) accumulator for the neighbour sums: 32.32 fixed point.
+/// Exact (order-independent) accumulator for the neighbour sums: integer sums of terms each
+/// rounded toward zero to a multiple of 2⁻ᵏ (see [`FixedPoint`]).
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Acc {
     fg: [i64; 2],
@@ -106,40 +108,78 @@ pub(crate) struct Acc {
     count: u32,
 }
 
-const FIX: f64 = 4_294_967_296.0; // 2^32
-const UNFIX: f64 = 1.0 / FIX;
+/// Fraction bits of a heading-sum term (`θ_j + φ_j`, each coordinate within ±2): `TILE`
+/// terms of up to 2 · 2²⁴ still fit an `i32` lane.
+const HEADING_BITS: i32 = 24;
+
 /// 1.5 · 2^52: adding it to an f64 below 2^51 in magnitude leaves the value rounded to an
-/// integer in the low mantissa bits (branch-free round-to-nearest-even conversion).
+/// integer in the low mantissa bits (branch-free conversion).
 const MAGIC: f64 = 6_755_399_441_055_744.0;
 
-#[inline]
-fn fix<T: Real>(v: T) -> i64 {
-    // Terms are bounded (|φ_α n_ij| ≤ b · min(r, 1/√ε), heading sums ≤ 2) and in practice
-    // far below the 2^19 this conversion is exact for; the branch-free clamp (min/max
-    // instructions, NaN → the lower bound) keeps even absurd configurations in range.
-    #[allow(clippy::manual_clamp)] // max/min map NaN to a bound; clamp would keep the NaN
-    let x = (v.to_f64() * FIX).max(-1.0e15).min(1.0e15);
-    ((x + MAGIC).to_bits() as i64) - (MAGIC.to_bits() as i64)
+/// The fixed point of the neighbour sums. Each term is multiplied by 2ᵏ and truncated to an
+/// `i32`; the integers are summed exactly, so the sums do not depend on the order the
+/// neighbours are visited in (the grid and all-pairs searches, and any permutation of the
+/// agents' storage, give bit-identical states). `k` is the largest that keeps `TILE` lattice
+/// terms within an `i32` lane: `|φ_α n_ij| < b/√ε` (|φ| ≤ max(a, b), |n_ij| < 1/√ε), so
+/// `k = ⌊log₂(2³¹ / (TILE · b/√ε))⌋`, 23 in the reference model (quantum 1.2 × 10⁻⁷, below
+/// an `f32` ulp of any force above 2). Headings use [`HEADING_BITS`].
+#[derive(Clone, Copy, Debug)]
+struct FixedPoint<T> {
+    force_scale: T,
+    force_unit: f64,
+    heading_scale: T,
 }
 
-#[inline]
-fn unfix<T: Real>(v: [i64; 2]) -> Vec2<T> {
-    Vec2::new(
-        T::from_f64(v[0] as f64 * UNFIX),
-        T::from_f64(v[1] as f64 * UNFIX),
-    )
+impl<T: Real> FixedPoint<T> {
+    fn new(lattice: &LatticeConfig<T>) -> Self {
+        let bound = lattice.b.to_f64().max(lattice.a.to_f64()) / lattice.epsilon.to_f64().sqrt();
+        let room = 2_147_483_648.0 / (TILE as f64 * bound);
+        let k = if room.is_finite() && room >= 1.0 {
+            libm::floor(libm::log2(room)).min(40.0)
+        } else {
+            0.0
+        };
+        let scale = libm::exp2(k);
+        FixedPoint {
+            force_scale: T::from_f64(scale),
+            force_unit: 1.0 / scale,
+            heading_scale: T::from_f64(libm::exp2(f64::from(HEADING_BITS))),
+        }
+    }
 }
 
-/// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is within the
-/// neighbourhood radius.
+/// `x` (already scaled) toward zero to an `i32` (saturating; NaN to 0), as the lanes'
+/// [`Lanes::trunc_i32`] does for every in-range value.
+#[inline(always)]
+fn to_fixed<T: Real>(x: T) -> i32 {
+    x.to_f64() as i32
+}
+
+/// A fixed-point sum back to `T`: `v · unit`, exact to `f64` while |v| < 2^51 (the
+/// magic-number conversion; `i64 as f64` has no vector instruction before AVX-512).
+#[inline]
+fn unfix<T: Real>(v: i64, unit: f64) -> T {
+    let x = f64::from_bits((MAGIC.to_bits() as i64).wrapping_add(v) as u64) - MAGIC;
+    T::from_f64(x * unit)
+}
+
+/// Agents per snapshot tile of the all-pairs search (stack arrays of `TILE + LANES`; the
+/// reference flock fits in one).
+const TILE: usize = 32;
+
+
+/// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is within
+/// the neighbourhood radius (the grid search's pair, one at a time; the same arithmetic as
+/// the all-pairs lanes).
 #[inline(always)]
 fn accumulate<T: Real>(
     world: &World<T>,
     lattice: &LatticeForce<T>,
+    force_scale: T,
     r_sq: T,
     qi: Vec2<T>,
     qj: Vec2<T>,
-    dj: [i64; 2],
+    dj: [i32; 2],
     acc: &mut Acc,
 ) {
     let z = world.delta(qi, qj);
@@ -147,12 +187,12 @@ fn accumulate<T: Real>(
     if z_sq <= r_sq {
         // Beyond the lattice range the force is exactly 0: only the heading sum counts.
         if z_sq <= lattice.range_sq() {
-            let f = lattice.pair_force(z);
-            acc.fg[0] += fix(f.x);
-            acc.fg[1] += fix(f.y);
+            let (fx, fy) = lattice.pair_term(z.x, z.y);
+            acc.fg[0] += i64::from(to_fixed(fx * force_scale));
+            acc.fg[1] += i64::from(to_fixed(fy * force_scale));
         }
-        acc.dir[0] += dj[0];
-        acc.dir[1] += dj[1];
+        acc.dir[0] += i64::from(dj[0]);
+        acc.dir[1] += i64::from(dj[1]);
         acc.count += 1;
     }
 }
@@ -177,6 +217,7 @@ pub(crate) struct Core<T, const A: usize> {
     quorum: u32,
     max_strength: T,
     grid: Option<Grid<T>>,
+    fixed: FixedPoint<T>,
     steps: u64,
     occupancy: [u32; A],
     active: NeedSet,
@@ -242,6 +283,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             quorum,
             max_strength: cfg.max_strength,
             grid,
+            fixed: FixedPoint::new(&cfg.lattice),
             steps: 0,
             occupancy: [0; A],
             active: NeedSet::new(),
@@ -321,27 +363,14 @@ impl<T: Real, const A: usize> Core<T, A> {
         Ok(())
     }
 
-    /// The context sample: field value (for habituation) and slope (unscaled).
-    #[inline]
-    fn context(&self, q: Vec2<T>, cache: &mut DiffCache<T>) -> (T, Vec2<T>) {
-        match self.sampling {
-            ContextSampling::Lattice => self.field.value_and_difference_cached(
-                &self.world,
-                Vec2::new(q.x.round(), q.y.round()),
-                cache,
-            ),
-            ContextSampling::Position => self.field.value_and_difference(&self.world, q),
-            ContextSampling::Analytic => self.field.value_and_gradient(&self.world, q),
-        }
-    }
-
     /// One synchronous step over the given storage (all slices at least `agents.len()` long;
-    /// `cells` at least the grid's cell count).
+    /// `cells` at least the grid's cell count; `acc`, for the all-pairs search, at least
+    /// `agents.len()`).
     fn step(
         &mut self,
         agents: &mut [Agent<T>],
         pos: &mut [Vec2<T>],
-        dir: &mut [[i64; 2]],
+        dir: &mut [[i32; 2]],
         items: &mut [u32],
         cells: &mut [u32],
         acc: Option<&mut [Acc]>,
@@ -351,6 +380,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let dir = &mut dir[..n];
         let items = &mut items[..n];
         let grid = self.grid;
+        let hs = self.fixed.heading_scale;
         if let Some(g) = &grid {
             // The snapshot itself in cell order (a counting sort): a cell's agents are
             // contiguous in `pos`/`dir`, so the block scan reads consecutive memory;
@@ -363,7 +393,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 {
                     *p = a.position;
                     let h = a.heading + a.average_heading;
-                    *d = [fix(h.x), fix(h.y)];
+                    *d = [to_fixed(h.x * hs), to_fixed(h.y * hs)];
                     *it = i as u32;
                 }
             }
@@ -371,11 +401,11 @@ impl<T: Real, const A: usize> Core<T, A> {
             for ((a, p), d) in agents.iter().zip(pos.iter_mut()).zip(dir.iter_mut()) {
                 *p = a.position;
                 let h = a.heading + a.average_heading;
-                *d = [fix(h.x), fix(h.y)];
+                *d = [to_fixed(h.x * hs), to_fixed(h.y * hs)];
             }
         }
         let pos: &[Vec2<T>] = pos;
-        let dir: &[[i64; 2]] = dir;
+        let dir: &[[i32; 2]] = dir;
         let items: &[u32] = items;
         let recompute = self
             .steps
@@ -383,208 +413,335 @@ impl<T: Real, const A: usize> Core<T, A> {
         let world = self.world;
         let r_sq = self.r_sq;
         let lattice = self.lattice;
-        let mut cache = DiffCache::new();
-        if let (None, Some(acc)) = (&grid, acc) {
-            self.pairs_once(agents, pos, dir, acc, recompute, &mut cache);
-            self.steps += 1;
-            self.count(agents);
-            return;
-        }
+        let fs = self.fixed.force_scale;
+        let mut occupancy = [0u32; A];
         let mut pairs = 0u64;
-        match &grid {
-            Some(g) => {
-                // Agents in cell order: slot k holds agent items[k].
-                for (k, (&qi, &i)) in pos.iter().zip(items).enumerate() {
-                    let mut acc = Acc::default();
-                    g.for_each_range(qi, cells, |lo, hi| {
-                        for (s, (&qj, &dj)) in (lo..hi).zip(pos[lo..hi].iter().zip(&dir[lo..hi])) {
-                            if s != k {
-                                accumulate(&world, &lattice, r_sq, qi, qj, dj, &mut acc);
-                            }
-                        }
-                    });
-                    pairs += u64::from(acc.count);
-                    if let Some(a) = agents.get_mut(i as usize) {
-                        self.update_agent(a, qi, &acc, recompute, &mut cache);
+        match (&grid, acc) {
+            (None, Some(acc)) => {
+                // All pairs: every unordered pair once into the per-agent accumulators, then
+                // the agents, `LANES` at a time.
+                let acc = &mut acc[..n];
+                acc.fill(Acc::default());
+                self.pair_tiles(pos, dir, acc);
+                for (chunk, accs) in agents.chunks_mut(LANES).zip(acc.chunks(LANES)) {
+                    let mut block = [Acc::default(); LANES];
+                    for (b, a) in block.iter_mut().zip(accs) {
+                        *b = *a;
+                        pairs += u64::from(a.count);
                     }
+                    let idx: [usize; LANES] = core::array::from_fn(|l| l);
+                    let count = chunk.len();
+                    self.update_lanes(chunk, &idx, &block, count, recompute, &mut occupancy);
                 }
             }
-            None => {
-                for (i, a) in agents.iter_mut().enumerate() {
-                    let qi = pos[i];
-                    let mut acc = Acc::default();
-                    for (j, (&qj, &dj)) in pos.iter().zip(dir.iter()).enumerate() {
-                        if j != i {
-                            accumulate(&world, &lattice, r_sq, qi, qj, dj, &mut acc);
+            (grid, _) => {
+                // Blocks of `LANES` slots (cell order with the grid): their neighbour sums from
+                // the snapshot, then their update. Without a grid (and without accumulators)
+                // every other agent is a candidate.
+                for (b, its) in (0..n).step_by(LANES).zip(items.chunks(LANES)) {
+                    let mut block = [Acc::default(); LANES];
+                    for (o, k) in block.iter_mut().zip(b..(b + LANES).min(n)) {
+                        let qi = pos[k];
+                        let mut visit = |lo: usize, hi: usize| {
+                            for (s, (&qj, &dj)) in
+                                (lo..hi).zip(pos[lo..hi].iter().zip(&dir[lo..hi]))
+                            {
+                                if s != k {
+                                    accumulate(&world, &lattice, fs, r_sq, qi, qj, dj, o);
+                                }
+                            }
+                        };
+                        match grid {
+                            Some(g) => g.for_each_range(qi, cells, visit),
+                            None => visit(0, n),
                         }
+                        pairs += u64::from(o.count);
                     }
-                    pairs += u64::from(acc.count);
-                    self.update_agent(a, qi, &acc, recompute, &mut cache);
+                    let idx: [usize; LANES] = core::array::from_fn(|l| match grid {
+                        Some(_) => its.get(l).map_or(0, |&i| i as usize),
+                        None => b + l,
+                    });
+                    let count = (n - b).min(LANES);
+                    self.update_lanes(agents, &idx, &block, count, recompute, &mut occupancy);
                 }
             }
         }
         self.pairs = pairs;
         self.steps += 1;
-        self.count(agents);
-    }
-
-    /// The all-pairs search visiting each unordered pair once: `φ_α(‖z‖_σ) n_ij` is
-    /// antisymmetric (the term for j is exactly the negated term for i, and the fixed-point
-    /// conversion is odd), and each agent's heading sum is added to the other, so the exact
-    /// sums are the same as visiting every ordered pair. Agent i's sums are complete once the
-    /// outer loop reaches it (pairs with earlier agents were added to its accumulator before),
-    /// so it is updated right away; later agents read the snapshot `pos`/`dir`.
-    fn pairs_once(
-        &mut self,
-        agents: &mut [Agent<T>],
-        pos: &[Vec2<T>],
-        dir: &[[i64; 2]],
-        acc: &mut [Acc],
-        recompute: bool,
-        cache: &mut DiffCache<T>,
-    ) {
-        let n = agents.len();
-        let acc = &mut acc[..n];
-        acc.fill(Acc::default());
-        let world = self.world;
-        let r_sq = self.r_sq;
-        let lattice = self.lattice;
-        let range_sq = lattice.range_sq();
-        let mut pairs = 0u64;
-        for (i, a) in agents.iter_mut().enumerate() {
-            let qi = pos[i];
-            let di = dir[i];
-            let (head, tail) = acc.split_at_mut(i + 1);
-            let mut own = head[i].fg;
-            let mut own_dir = head[i].dir;
-            let mut own_count = head[i].count;
-            for ((&qj, &dj), other) in pos[i + 1..].iter().zip(&dir[i + 1..]).zip(tail) {
-                let z = world.delta(qi, qj);
-                let z_sq = z.norm_sq();
-                if z_sq <= r_sq {
-                    if z_sq <= range_sq {
-                        let f = lattice.pair_force(z);
-                        let (fx, fy) = (fix(f.x), fix(f.y));
-                        own[0] += fx;
-                        own[1] += fy;
-                        other.fg[0] -= fx;
-                        other.fg[1] -= fy;
-                    }
-                    own_dir[0] += dj[0];
-                    own_dir[1] += dj[1];
-                    other.dir[0] += di[0];
-                    other.dir[1] += di[1];
-                    own_count += 1;
-                    other.count += 1;
-                }
-            }
-            let done = Acc {
-                fg: own,
-                dir: own_dir,
-                count: own_count,
-            };
-            pairs += u64::from(own_count);
-            self.update_agent(a, qi, &done, recompute, cache);
-        }
-        self.pairs = pairs;
-    }
-
-    #[inline]
-    fn update_agent(
-        &self,
-        a: &mut Agent<T>,
-        qi: Vec2<T>,
-        acc: &Acc,
-        recompute: bool,
-        cache: &mut DiffCache<T>,
-    ) {
-        let isolated = acc.count == 0;
-        if !isolated {
-            if let Some(m) = circular_mean(unfix::<T>(acc.dir)) {
-                a.average_heading = m;
-            }
-            if recompute {
-                a.goal_offset = a.average_heading * self.motive.distance;
-            }
-        }
-        let (value, slope) = self.context(qi, cache);
-        let mult = match &self.habituation {
-            Some(h) => {
-                a.divisor = h.update(a.divisor, value);
-                h.multiplier(self.ctx_mult, a.divisor)
-            }
-            None => self.ctx_mult,
-        };
-        let mut u = slope * mult;
-        if !isolated {
-            u += unfix::<T>(acc.fg);
-            u += a.goal_offset * (-self.motive.c1);
-        }
-        let m = &self.motion;
-        let h = a.heading;
-        // Scale u by its largest component first, so neither tiny nor huge forces lose the
-        // unit length of the heading to underflow or overflow of |u|².
-        let big = if u.x.abs() > u.y.abs() {
-            u.x.abs()
-        } else {
-            u.y.abs()
-        };
-        let (heading, un) = if big > T::ZERO && big.is_finite() {
-            let v = u * (T::ONE / big);
-            let vn = v.norm();
-            let un = big * vn;
-            if h.dot(v) >= vn * self.cos_turn {
-                (v * (T::ONE / vn), un)
-            } else {
-                let s = if h.cross(v) >= T::ZERO {
-                    self.sin_turn
-                } else {
-                    -self.sin_turn
-                };
-                let c = self.cos_turn;
-                let r = Vec2::new(h.x * c - h.y * s, h.x * s + h.y * c);
-                (r.normalized().unwrap_or(h), un)
-            }
-        } else {
-            (h, T::ZERO)
-        };
-        let lo = if isolated {
-            m.min_step_isolated
-        } else {
-            m.min_step
-        };
-        let mut len = m.step_gain * un;
-        if len < lo {
-            len = lo;
-        }
-        if len > m.max_step {
-            len = m.max_step;
-        }
-        let step = heading * len;
-        a.heading = heading;
-        a.position = self.world.wrap(qi + step);
-        a.goal_offset -= step;
-    }
-
-    /// Per-attractor occupancy and the active needs.
-    fn count(&mut self, agents: &[Agent<T>]) {
         let mut active = NeedSet::new();
-        for k in 0..self.field.len() {
-            let c = match self.field.centre(k) {
-                Some(c) => c,
-                None => break,
-            };
-            let r_sq = self.decision_r_sq;
-            let occ = agents
-                .iter()
-                .filter(|a| self.world.distance_sq(c, a.position) <= r_sq)
-                .count() as u32;
-            self.occupancy[k] = occ;
-            if k < self.needs && occ >= self.quorum {
+        for (k, &occ) in occupancy.iter().enumerate().take(self.needs) {
+            if occ >= self.quorum {
                 active.insert(k);
             }
         }
+        self.occupancy = occupancy;
         self.active = active;
+    }
+
+    /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
+    /// (the term for j is exactly the negated term for i, and the fixed-point conversion is
+    /// odd), and each agent's heading sum is added to the other, so the exact sums are those
+    /// of visiting every ordered pair. The snapshot is taken `TILE` agents at a time into
+    /// padded stack arrays; agent i meets the tile's later agents `LANES` at a time in
+    /// straight-line code (every lane evaluated, out-of-range lanes masked), so the pair loop
+    /// vectorises.
+    fn pair_tiles(&self, pos: &[Vec2<T>], dir: &[[i32; 2]], acc: &mut [Acc]) {
+        type V<T> = <T as Real>::Lanes;
+        let n = pos.len().min(dir.len());
+        let lattice = self.lattice;
+        let s = <V<T> as Lanes<T>>::splat;
+        let zero = s(T::ZERO);
+        let half = s(self.world.size() * T::from_f64(0.5));
+        let size = s(self.world.size());
+        let image = |d: V<T>| {
+            let d2 = V::<T>::select(d.lt(zero - half), d + size, d);
+            V::<T>::select(d.gt(half), d - size, d2)
+        };
+        let r_sq = s(self.r_sq);
+        let range_sq = s(lattice.range_sq());
+        let force_scale = s(self.fixed.force_scale);
+        let lane_index: [T; LANES] = core::array::from_fn(|l| T::from_f64(l as f64));
+        let lane_index = V::<T>::from_array(lane_index);
+        let mut ts = 0;
+        while ts < n {
+            let te = (ts + TILE).min(n);
+            let m = te - ts;
+            let mut tx = [T::ZERO; TILE + LANES];
+            let mut ty = [T::ZERO; TILE + LANES];
+            let mut thx = [0i32; TILE + LANES];
+            let mut thy = [0i32; TILE + LANES];
+            for (k, (p, d)) in pos[ts..te].iter().zip(&dir[ts..te]).enumerate() {
+                tx[k] = p.x;
+                ty[k] = p.y;
+                thx[k] = d[0];
+                thy[k] = d[1];
+            }
+            // Rows (earlier agents and the tile's own) in blocks of `TILE`, so that what a
+            // tile agent receives within a block (at most `TILE` terms) fits its i32 lane.
+            let mut rs = 0;
+            while rs < te {
+                let re = (rs + TILE).min(te);
+                let mut ofx = [0i32; TILE + LANES];
+                let mut ofy = [0i32; TILE + LANES];
+                let mut odx = [0i32; TILE + LANES];
+                let mut ody = [0i32; TILE + LANES];
+                let mut ocount = [0i32; TILE + LANES];
+                for (i, (&qi, &di)) in (rs..re).zip(pos[rs..re].iter().zip(&dir[rs..re])) {
+                    let mut c = (i + 1).saturating_sub(ts);
+                    let mut own = [[0i32; LANES]; 5];
+                    let (qx, qy) = (s(qi.x), s(qi.y));
+                    while c < m {
+                        let (Some(xs), Some(ys), Some(hx), Some(hy)) = (
+                            tx[c..].first_chunk::<LANES>(),
+                            ty[c..].first_chunk::<LANES>(),
+                            thx[c..].first_chunk::<LANES>(),
+                            thy[c..].first_chunk::<LANES>(),
+                        ) else {
+                            break;
+                        };
+                        let zx = image(V::<T>::from_array(*xs) - qx);
+                        let zy = image(V::<T>::from_array(*ys) - qy);
+                        let z_sq = zx * zx + zy * zy;
+                        let valid = lane_index.lt(s(T::from_f64((m - c) as f64)));
+                        let near = valid & z_sq.le(r_sq);
+                        let lat = near & z_sq.le(range_sq);
+                        let (fx, fy) = lattice.pair_term_lanes(zx, zy);
+                        let fxi = (fx * force_scale).trunc_i32();
+                        let fyi = (fy * force_scale).trunc_i32();
+                        let lat = V::<T>::mask_to_i32(lat);
+                        let near = V::<T>::mask_to_i32(near);
+                        let (Some(fx_out), Some(fy_out), Some(dx_out), Some(dy_out), Some(n_out)) = (
+                            ofx[c..].first_chunk_mut::<LANES>(),
+                            ofy[c..].first_chunk_mut::<LANES>(),
+                            odx[c..].first_chunk_mut::<LANES>(),
+                            ody[c..].first_chunk_mut::<LANES>(),
+                            ocount[c..].first_chunk_mut::<LANES>(),
+                        ) else {
+                            break;
+                        };
+                        for l in 0..LANES {
+                            let (fxl, fyl) = (fxi[l] & lat[l], fyi[l] & lat[l]);
+                            own[0][l] += fxl;
+                            own[1][l] += fyl;
+                            own[2][l] += hx[l] & near[l];
+                            own[3][l] += hy[l] & near[l];
+                            own[4][l] -= near[l];
+                            fx_out[l] -= fxl;
+                            fy_out[l] -= fyl;
+                            dx_out[l] += di[0] & near[l];
+                            dy_out[l] += di[1] & near[l];
+                            n_out[l] -= near[l];
+                        }
+                        c += LANES;
+                    }
+                    if let Some(a) = acc.get_mut(i) {
+                        let sum = |v: &[i32; LANES]| v.iter().map(|&x| i64::from(x)).sum::<i64>();
+                        a.fg[0] += sum(&own[0]);
+                        a.fg[1] += sum(&own[1]);
+                        a.dir[0] += sum(&own[2]);
+                        a.dir[1] += sum(&own[3]);
+                        a.count += own[4].iter().sum::<i32>() as u32;
+                    }
+                }
+                for (k, a) in acc[ts..te].iter_mut().enumerate() {
+                    a.fg[0] += i64::from(ofx[k]);
+                    a.fg[1] += i64::from(ofy[k]);
+                    a.dir[0] += i64::from(odx[k]);
+                    a.dir[1] += i64::from(ody[k]);
+                    a.count += ocount[k] as u32;
+                }
+                rs = re;
+            }
+            ts = te;
+        }
+    }
+
+    /// Updates up to [`LANES`] agents, `agents[idx[l]]` for `l < count`, from their
+    /// neighbour sums `acc[l]` (positions are still the snapshot's), and counts them at the
+    /// attractors afterwards. Straight-line lane code: every case of the model is computed
+    /// and selected per lane; padding lanes are computed and dropped.
+    #[inline(always)]
+    fn update_lanes(
+        &self,
+        agents: &mut [Agent<T>],
+        idx: &[usize; LANES],
+        acc: &[Acc; LANES],
+        count: usize,
+        recompute: bool,
+        occupancy: &mut [u32; A],
+    ) {
+        type M<T> = <<T as Real>::Lanes as Lanes<T>>::Mask;
+        let pad = Agent::new(Vec2::ZERO, Vec2::new(T::ONE, T::ZERO));
+        let a: [Agent<T>; LANES] = core::array::from_fn(|l| {
+            if l < count {
+                agents.get(idx[l]).copied().unwrap_or(pad)
+            } else {
+                pad
+            }
+        });
+        let s = <T::Lanes as Lanes<T>>::splat;
+        let lanes = |f: &dyn Fn(&Agent<T>) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&a[l])));
+        let qx = lanes(&|g| g.position.x);
+        let qy = lanes(&|g| g.position.y);
+        let hx = lanes(&|g| g.heading.x);
+        let hy = lanes(&|g| g.heading.y);
+        let from_acc = |f: &dyn Fn(&Acc) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&acc[l])));
+        let isolated_b: [bool; LANES] = core::array::from_fn(|l| acc[l].count == 0);
+        let one_if = |b: &[bool; LANES]| {
+            T::Lanes::from_array(core::array::from_fn(|l| if b[l] { T::ONE } else { T::ZERO }))
+        };
+        let zero = s(T::ZERO);
+        let one = s(T::ONE);
+        let isolated: M<T> = one_if(&isolated_b).gt(zero);
+        let social = !isolated;
+        let fu = self.fixed.force_unit;
+        let hu = libm::exp2(-f64::from(HEADING_BITS));
+        // 1. Average heading: the normalised heading sum.
+        let sx = from_acc(&|c| unfix::<T>(c.dir[0], hu));
+        let sy = from_acc(&|c| unfix::<T>(c.dir[1], hu));
+        let sn = (sx * sx + sy * sy).sqrt();
+        let mean_ok = social & sn.gt(zero) & sn.finite();
+        let inv_sn = one / sn;
+        let avx = T::Lanes::select(mean_ok, sx * inv_sn, lanes(&|g| g.average_heading.x));
+        let avy = T::Lanes::select(mean_ok, sy * inv_sn, lanes(&|g| g.average_heading.y));
+        // 2. Virtual goal, re-projected on update steps.
+        let (gx, gy) = (lanes(&|g| g.goal_offset.x), lanes(&|g| g.goal_offset.y));
+        let (gx, gy) = if recompute {
+            let d = s(self.motive.distance);
+            (T::Lanes::select(social, avx * d, gx), T::Lanes::select(social, avy * d, gy))
+        } else {
+            (gx, gy)
+        };
+        // 3. Habituation and the context force.
+        let (value, slx, sly) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
+        let ctx = s(self.ctx_mult);
+        let divisor = lanes(&|g| g.divisor);
+        let (divisor, mult) = match &self.habituation {
+            Some(h) => {
+                let up = divisor + s(h.rise);
+                let up = T::Lanes::select(up.gt(s(h.max)), s(h.max), up);
+                let down = divisor - s(h.decay);
+                let down = T::Lanes::select(down.lt(zero), zero, down);
+                let d = T::Lanes::select(value.ge(s(h.threshold)), up, down);
+                (d, T::Lanes::select(d.ge(s(h.engage)), ctx / d, ctx))
+            }
+            None => (divisor, ctx),
+        };
+        // 4. u = f_g + f_γ + f_context (f_context alone for an isolated agent).
+        let ux = slx * mult;
+        let uy = sly * mult;
+        let pull = s(-self.motive.c1);
+        let fgx = from_acc(&|c| unfix::<T>(c.fg[0], fu));
+        let fgy = from_acc(&|c| unfix::<T>(c.fg[1], fu));
+        let ux = T::Lanes::select(social, ux + fgx + gx * pull, ux);
+        let uy = T::Lanes::select(social, uy + fgy + gy * pull, uy);
+        // 5. Turn toward u by at most max_turn, step along the new heading. u is scaled by
+        // its largest component first, so neither tiny nor huge forces lose the unit length
+        // of the heading to underflow or overflow of |u|².
+        let big = T::Lanes::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
+        let moving = big.gt(zero) & big.finite();
+        let inv_big = one / big;
+        let (vx, vy) = (ux * inv_big, uy * inv_big);
+        let vn = (vx * vx + vy * vy).sqrt();
+        let un = big * vn;
+        let inv_vn = one / vn;
+        let cos = s(self.cos_turn);
+        let within = (hx * vx + hy * vy).ge(vn * cos);
+        let sin = T::Lanes::select(
+            (hx * vy - hy * vx).ge(zero),
+            s(self.sin_turn),
+            s(-self.sin_turn),
+        );
+        let (rx, ry) = (hx * cos - hy * sin, hx * sin + hy * cos);
+        let rn = (rx * rx + ry * ry).sqrt();
+        let inv_rn = one / rn;
+        let rot_ok = rn.gt(zero) & rn.finite();
+        let tx = T::Lanes::select(rot_ok, rx * inv_rn, hx);
+        let ty = T::Lanes::select(rot_ok, ry * inv_rn, hy);
+        let nx = T::Lanes::select(within, vx * inv_vn, tx);
+        let ny = T::Lanes::select(within, vy * inv_vn, ty);
+        let nx = T::Lanes::select(moving, nx, hx);
+        let ny = T::Lanes::select(moving, ny, hy);
+        let un = T::Lanes::select(moving, un, zero);
+        let m = &self.motion;
+        let lo = T::Lanes::select(isolated, s(m.min_step_isolated), s(m.min_step));
+        let len = s(m.step_gain) * un;
+        let len = T::Lanes::select(len.lt(lo), lo, len);
+        let len = T::Lanes::select(len.gt(s(m.max_step)), s(m.max_step), len);
+        let (stx, sty) = (nx * len, ny * len);
+        // Wrap onto the torus (as `World::wrap1`).
+        let size = s(self.world.size());
+        let wrap = |x: T::Lanes| {
+            let r = x - size * (x / size).floor();
+            let r = T::Lanes::select(r.ge(zero) & r.lt(size), r, zero);
+            T::Lanes::select(x.ge(zero) & x.lt(size), x, r)
+        };
+        let px = wrap(qx + stx).to_array();
+        let py = wrap(qy + sty).to_array();
+        let (nx, ny) = (nx.to_array(), ny.to_array());
+        let (avx, avy) = (avx.to_array(), avy.to_array());
+        let (gx, gy) = ((gx - stx).to_array(), (gy - sty).to_array());
+        let divisor = divisor.to_array();
+        // Occupancy after the move.
+        for k in 0..self.field.len() {
+            if let (Some(c), Some(occ)) = (self.field.centre(k), occupancy.get_mut(k)) {
+                let d_sq = |l: usize| self.world.distance_sq(c, Vec2::new(px[l], py[l]));
+                *occ += (0..count.min(LANES))
+                    .filter(|&l| d_sq(l) <= self.decision_r_sq)
+                    .count() as u32;
+            }
+        }
+        for (l, &i) in idx.iter().enumerate().take(count) {
+            if let Some(ag) = agents.get_mut(i) {
+                *ag = Agent {
+                    position: Vec2::new(px[l], py[l]),
+                    heading: Vec2::new(nx[l], ny[l]),
+                    average_heading: Vec2::new(avx[l], avy[l]),
+                    goal_offset: Vec2::new(gx[l], gy[l]),
+                    divisor: divisor[l],
+                };
+            }
+        }
     }
 
     fn attractor(&self, k: usize) -> Option<Attractor<T>> {
@@ -750,7 +907,7 @@ pub struct Flock<
     core: Core<T, ATTRACTORS>,
     agents: [Agent<T>; N],
     pos: [Vec2<T>; N],
-    dir: [[i64; 2]; N],
+    dir: [[i32; 2]; N],
     items: [u32; N],
     cells: [u32; CELLS],
 }
@@ -829,7 +986,7 @@ pub struct DynFlock<T: Real> {
     core: Core<T, MAX_ATTRACTORS>,
     agents: alloc::vec::Vec<Agent<T>>,
     pos: alloc::vec::Vec<Vec2<T>>,
-    dir: alloc::vec::Vec<[i64; 2]>,
+    dir: alloc::vec::Vec<[i32; 2]>,
     items: alloc::vec::Vec<u32>,
     cells: alloc::vec::Vec<u32>,
     /// Per-agent accumulators of the all-pairs search (empty with the grid).

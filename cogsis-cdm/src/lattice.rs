@@ -8,6 +8,7 @@
 //! - `φ(z) = ½[(a + b) σ₁(z + c) + (a − b)]`, `σ₁(z) = z/√(1 + z²)`, `c = |a − b|/√(4ab)`;
 //! - `φ_α(z) = ρ_h(z / r_α) φ(z − d_α)`, `r_α = ‖r‖_σ`, `d_α = ‖d‖_σ`.
 
+use crate::lanes::Lanes;
 use crate::scalar::{Real, Vec2};
 
 /// σ-norm of a vector whose squared length is `z_sq`.
@@ -19,10 +20,10 @@ pub fn sigma_norm<T: Real>(z_sq: T, epsilon: T) -> T {
 /// The bump function ρ_h.
 ///
 /// Inside the band `[h, 1]`, `½[1 + cos(π t)]` with `t = (z − h)/(1 − h)` is evaluated as
-/// `½[1 − sin(u)]`, `u = π (t − ½) ∈ [−π/2, π/2]`, with the Taylor series of the sine to
-/// degree 21 in `f64` (truncation error below 1.2 × 10⁻¹⁸, so the result is the correctly
-/// rounded value up to an ulp or two of `f64` rounding): no range reduction, no libm call, in
-/// the one place the step needs a trigonometric function.
+/// `½[1 − sin(u)]`, `u = π (t − ½) ∈ [−π/2, π/2]`, with the Taylor polynomial of the sine
+/// ([`Real::bump_band`]: degree 21 in `f64`, 13 in `f32`, truncation error far below the
+/// type's rounding): no range reduction, no libm call, in the one place the step needs a
+/// trigonometric function.
 #[inline]
 pub fn bump<T: Real>(z: T, h: T) -> T {
     if z >= h && z <= T::ONE {
@@ -39,41 +40,10 @@ fn bump_outside<T: Real>(z: T, h: T) -> T {
     if z < h { T::ONE } else { T::ZERO }
 }
 
-/// ρ_h inside the band at `t = (z − h)/(1 − h) ∈ [0, 1]`.
+/// ρ_h inside the band at `t = (z − h)/(1 − h) ∈ [0, 1]` ([`Real::bump_band`]).
 #[inline]
 fn bump_band<T: Real>(t: T) -> T {
-    let u = core::f64::consts::PI * (t.to_f64() - 0.5);
-    T::from_f64(0.5 * (1.0 - sin_half_pi(u)))
-}
-
-/// sin(u) for `|u| ≤ π/2` (Taylor series to u²¹).
-#[inline]
-fn sin_half_pi(u: f64) -> f64 {
-    // 1/(2k+1)! for k = 1..=10, alternating signs.
-    const C: [f64; 10] = [
-        -1.0 / 6.0,
-        1.0 / 120.0,
-        -1.0 / 5_040.0,
-        1.0 / 362_880.0,
-        -1.0 / 39_916_800.0,
-        1.0 / 6_227_020_800.0,
-        -1.0 / 1_307_674_368_000.0,
-        1.0 / 355_687_428_096_000.0,
-        -1.0 / 121_645_100_408_832_000.0,
-        1.0 / 51_090_942_171_709_440_000.0,
-    ];
-    // Estrin's scheme (same polynomial as Horner's, a third of its dependency chain).
-    let x = u * u;
-    let x2 = x * x;
-    let x4 = x2 * x2;
-    let x8 = x4 * x4;
-    let q0 = C[0] + C[1] * x;
-    let q1 = C[2] + C[3] * x;
-    let q2 = C[4] + C[5] * x;
-    let q3 = C[6] + C[7] * x;
-    let q4 = C[8] + C[9] * x;
-    let p = (q0 + q1 * x2) + (q2 + q3 * x2) * x4 + q4 * x8;
-    u + u * x * p
+    T::bump_band(t)
 }
 
 /// The uneven sigmoid φ with parameters `a`, `b` (`0 < a ≤ b`) and `c = |a − b|/√(4ab)`.
@@ -89,8 +59,6 @@ pub fn phi<T: Real>(z: T, a: T, b: T, c: T) -> T {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct LatticeForce<T> {
     epsilon: T,
-    a: T,
-    b: T,
     c: T,
     h: T,
     r_alpha: T,
@@ -102,6 +70,9 @@ pub struct LatticeForce<T> {
     inv_band: T,
     /// `r²`: pairs farther than the interaction range `r` contribute nothing.
     r_sq: T,
+    /// `½(a + b)` and `½(a − b)`.
+    half_apb: T,
+    half_amb: T,
 }
 
 impl<T: Real> LatticeForce<T> {
@@ -112,8 +83,6 @@ impl<T: Real> LatticeForce<T> {
         let r_alpha = sigma_norm(r * r, epsilon);
         LatticeForce {
             epsilon,
-            a,
-            b,
             c,
             h,
             r_alpha,
@@ -122,6 +91,8 @@ impl<T: Real> LatticeForce<T> {
             inv_epsilon: T::ONE / epsilon,
             inv_band: T::ONE / (T::ONE - h),
             r_sq: r * r,
+            half_apb: T::from_f64(0.5) * (a + b),
+            half_amb: T::from_f64(0.5) * (a - b),
         }
     }
 
@@ -138,21 +109,10 @@ impl<T: Real> LatticeForce<T> {
     /// The action function φ_α at σ-distance `z`.
     #[inline]
     pub fn phi_alpha(&self, z: T) -> T {
-        bump(z * self.inv_r_alpha, self.h) * phi(z - self.d_alpha, self.a, self.b, self.c)
-    }
-
-    /// [`phi_alpha`](Self::phi_alpha) with the band's division replaced by a multiplication
-    /// by `1/(1 − h)` (identical when `1 − h` is a power of two, as in the reference model's
-    /// h = 0.5; otherwise within an ulp of the band variable).
-    #[inline]
-    fn phi_alpha_fast(&self, z: T) -> T {
-        let zr = z * self.inv_r_alpha;
-        let rho = if zr >= self.h && zr <= T::ONE {
-            bump_band((zr - self.h) * self.inv_band)
-        } else {
-            bump_outside(zr, self.h)
-        };
-        rho * phi(z - self.d_alpha, self.a, self.b, self.c)
+        let s = z - self.d_alpha + self.c;
+        let sigma1 = s / (T::ONE + s * s).sqrt();
+        // ½[(a + b) σ₁ + (a − b)], the halves precomputed (exact: ½ is a power of two).
+        bump(z * self.inv_r_alpha, self.h) * (self.half_apb * sigma1 + self.half_amb)
     }
 
     /// `r²`, the squared interaction range: pairs farther apart feel no lattice force.
@@ -165,14 +125,65 @@ impl<T: Real> LatticeForce<T> {
     /// `φ_α(‖z‖_σ) n_ij`. Zero (without evaluating anything) beyond the range r.
     #[inline]
     pub fn pair_force(&self, z: Vec2<T>) -> Vec2<T> {
-        let z_sq = z.norm_sq();
-        if z_sq > self.r_sq {
+        if z.norm_sq() > self.r_sq {
             return Vec2::ZERO;
         }
+        let (x, y) = self.pair_term(z.x, z.y);
+        Vec2::new(x, y)
+    }
+
+    /// [`pair_force`](Self::pair_force) for an offset within the range r, as straight-line
+    /// code (the bump's cases are selects) so that a loop over pairs vectorises; the step
+    /// evaluates every pair through this one function, so lanes and single pairs agree bit
+    /// for bit. Beyond r the value is meaningless (the caller masks it).
+    ///
+    /// With `s = √(1 + ε‖z‖²)`: `‖z‖_σ = (s − 1)/ε`, `n_ij = z/s` and, with
+    /// `x = ‖z‖_σ − d_α + c` and `q = √(1 + x²)`, `φ = ½[(a + b) x/q + (a − b)]`, so the
+    /// force is `z · ρ_h · ½[(a + b) x + (a − b) q] / (q s)`: two square roots, one division.
+    #[inline(always)]
+    pub(crate) fn pair_term(&self, zx: T, zy: T) -> (T, T) {
+        let z_sq = zx * zx + zy * zy;
         let s = (T::ONE + self.epsilon * z_sq).sqrt();
         // `· 1/ε` for `/ ε`: identical for the reference ε = 0.5 (a power of two).
         let zs = (s - T::ONE) * self.inv_epsilon;
-        z * (self.phi_alpha_fast(zs) / s)
+        let zr = zs * self.inv_r_alpha;
+        let t = (zr - self.h) * self.inv_band;
+        let t = if t < T::ZERO { T::ZERO } else { t };
+        let t = if t > T::ONE { T::ONE } else { t };
+        let band = T::bump_band(t);
+        let rho = if zr < self.h {
+            T::ONE
+        } else if zr <= T::ONE {
+            band
+        } else {
+            T::ZERO
+        };
+        let x = zs - self.d_alpha + self.c;
+        let q = (T::ONE + x * x).sqrt();
+        let w = rho * (self.half_apb * x + self.half_amb * q) / (q * s);
+        (zx * w, zy * w)
+    }
+
+    /// [`pair_term`](Self::pair_term) for [`LANES`](crate::lanes::LANES) offsets at once:
+    /// the same operations in the same order, so each lane is bit-identical to it.
+    #[inline(always)]
+    pub(crate) fn pair_term_lanes(&self, zx: T::Lanes, zy: T::Lanes) -> (T::Lanes, T::Lanes) {
+        let v = <T::Lanes as Lanes<T>>::splat;
+        let one = v(T::ONE);
+        let zero = v(T::ZERO);
+        let z_sq = zx * zx + zy * zy;
+        let s = (one + v(self.epsilon) * z_sq).sqrt();
+        let zs = (s - one) * v(self.inv_epsilon);
+        let zr = zs * v(self.inv_r_alpha);
+        let t = (zr - v(self.h)) * v(self.inv_band);
+        let t = T::Lanes::select(t.lt(zero), zero, t);
+        let t = T::Lanes::select(t.gt(one), one, t);
+        let band = t.bump_band();
+        let rho = T::Lanes::select(zr.lt(v(self.h)), one, T::Lanes::select(zr.le(one), band, zero));
+        let x = zs - v(self.d_alpha) + v(self.c);
+        let q = (one + x * x).sqrt();
+        let w = rho * (v(self.half_apb) * x + v(self.half_amb) * q) / (q * s);
+        (zx * w, zy * w)
     }
 }
 
@@ -213,7 +224,10 @@ mod tests {
     fn band_sine_matches_libm() {
         for k in 0..=1000 {
             let u = -core::f64::consts::FRAC_PI_2 + core::f64::consts::PI * k as f64 / 1000.0;
-            assert!((sin_half_pi(u) - u.sin()).abs() < 4e-16, "u = {u}");
+            let t = u / core::f64::consts::PI + 0.5;
+            let want = 0.5 * (1.0 - u.sin());
+            assert!((f64::bump_band(t) - want).abs() < 4e-16, "u = {u}");
+            assert!((f32::bump_band(t as f32) - want as f32).abs() <= 2.0 * f32::EPSILON, "u = {u}");
         }
         for k in 0..=100 {
             let z = 0.5 + 0.5 * k as f64 / 100.0;

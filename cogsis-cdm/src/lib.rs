@@ -12,6 +12,7 @@ pub mod config;
 pub mod decision;
 pub mod flock;
 pub mod habituation;
+pub mod lanes;
 pub mod lattice;
 pub mod motive;
 pub mod neighbours;

@@ -64,10 +64,32 @@ pub trait Real:
     fn abs(self) -> Self;
     /// Neither NaN nor infinite.
     fn is_finite(self) -> bool;
+    /// e^self as the step's hot loops evaluate it: straight-line code that a loop over
+    /// agents can vectorise, deterministic (plain IEEE operations, no fused multiply-add) and
+    /// identical with and without `std`. For `f32` a Cephes-style reduction and degree-6
+    /// polynomial, within 2 ulp of the correctly rounded value on `[−87.3, 88]` (tested
+    /// against `libm`); arguments below [`EXP_MIN_NORMAL`](Self::EXP_MIN_NORMAL) give 0,
+    /// above 88 saturate at e^88. The default (used for `f64`) is [`exp`](Self::exp).
+    #[inline]
+    fn exp_fast(self) -> Self {
+        self.exp()
+    }
+    /// The step's lane type ([`LANES`](crate::lanes::LANES) values evaluated together);
+    /// internal.
+    #[doc(hidden)]
+    type Lanes: crate::lanes::Lanes<Self>;
+    /// The lattice bump inside its band, `½[1 + cos(π t)]` for `t ∈ [0, 1]`, evaluated as
+    /// `½[1 − sin(π (t − ½))]` by the sine's Taylor polynomial (degree 21 in `f64`, degree 13
+    /// in `f32`: truncation errors below 1.2 × 10⁻¹⁸ and 6.6 × 10⁻¹⁰): no range reduction, no
+    /// call, no branch. (The default widens to `f64`.)
+    #[inline]
+    fn bump_band(t: Self) -> Self {
+        Self::from_f64(bump_band_f64(t.to_f64()))
+    }
 }
 
 macro_rules! impl_real {
-    ($t:ty, $min:expr, $sqrt:path, $exp:path, $cos:path, $sin:path, $floor:path, $round:path) => {
+    ($t:ty, $int:ty, $int_limit:expr, $min:expr, $sqrt:path, $exp:path, $cos:path, $sin:path, $band:path, $($extra:tt)*) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -90,7 +112,16 @@ macro_rules! impl_real {
             }
             #[inline]
             fn sqrt(self) -> Self {
-                $sqrt(self)
+                // Correctly rounded by IEEE 754 either way: `std`'s is an LLVM intrinsic that
+                // loops vectorise (`sqrtps`), `libm`'s is inline assembly they cannot.
+                #[cfg(feature = "std")]
+                {
+                    <$t>::sqrt(self)
+                }
+                #[cfg(not(feature = "std"))]
+                {
+                    $sqrt(self)
+                }
             }
             #[inline]
             fn exp(self) -> Self {
@@ -106,11 +137,18 @@ macro_rules! impl_real {
             }
             #[inline]
             fn floor(self) -> Self {
-                $floor(self)
+                // Exact and branch-free (a loop over agents vectorises it); identical to
+                // `libm`'s floor for every input, signed zeros and NaN included.
+                let t = self.trunc_small();
+                let f = if t > self { t - 1.0 } else { t };
+                if self.abs() < $int_limit { f.copysign(self) } else { self }
             }
             #[inline]
             fn round(self) -> Self {
-                $round(self)
+                // Halves away from zero, exact and branch-free; identical to `libm`'s round.
+                let t = self.trunc_small();
+                let r = if (self - t).abs() >= 0.5 { t + self.signum() } else { t };
+                if self.abs() < $int_limit { r.copysign(self) } else { self }
             }
             #[inline]
             fn abs(self) -> Self {
@@ -120,30 +158,158 @@ macro_rules! impl_real {
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)
             }
+            #[inline]
+            fn bump_band(t: Self) -> Self {
+                $band(t)
+            }
+            $($extra)*
+        }
+
+        impl TruncSmall for $t {
+            /// Truncation toward zero for `|self| <` the type's integer limit (exact there;
+            /// the caller keeps `self` beyond it).
+            #[inline]
+            fn trunc_small(self) -> Self {
+                (self as $int) as $t
+            }
         }
     };
 }
 
+/// Truncation through an integer conversion (internal to `floor`/`round`).
+trait TruncSmall {
+    fn trunc_small(self) -> Self;
+}
+
 impl_real!(
     f32,
+    i32,
+    8_388_608.0, // 2^23: from here on every f32 is an integer
     -87.33,
     libm::sqrtf,
     libm::expf,
     libm::cosf,
     libm::sinf,
-    libm::floorf,
-    libm::roundf
+    bump_band_f32,
+    type Lanes = crate::lanes::F32x8;
+    #[inline]
+    fn exp_fast(self) -> Self {
+        exp_f32(self)
+    }
 );
 impl_real!(
     f64,
+    i64,
+    4_503_599_627_370_496.0, // 2^52
     -708.39,
     libm::sqrt,
     libm::exp,
     libm::cos,
     libm::sin,
-    libm::floor,
-    libm::round
+    bump_band_f64,
+    type Lanes = crate::lanes::Arr<f64>;
 );
+
+/// Constants of the `f32` exponential (shared by the scalar and the lane versions).
+pub(crate) mod exp32 {
+    pub(crate) const LOG2E: f32 = core::f32::consts::LOG2_E;
+    /// ln 2 split so that n · LN2_HI is exact for |n| < 2^9.
+    pub(crate) const LN2_HI: f32 = 0.693_359_4;
+    pub(crate) const LN2_LO: f32 = -2.121_944_4e-4;
+    pub(crate) const P: [f32; 6] = [
+        1.987_569_1e-4,
+        1.398_2e-3,
+        8.333_452e-3,
+        4.166_579_6e-2,
+        1.666_666_5e-1,
+        5.000_000_1e-1,
+    ];
+    /// 1.5 · 2^23: adding it rounds to an integer held in the low mantissa bits.
+    pub(crate) const ROUND: f32 = 12_582_912.0;
+    /// Argument range kept: e^88 is finite, and from the smallest normal's exponent −87.33
+    /// down the result is flushed to 0 anyway. Clamping there (rather than lower) keeps
+    /// `y · 2^n` a normal number in the lanes that are discarded: a subnormal product costs
+    /// a microcode assist of a hundred cycles or more.
+    pub(crate) const HI: f32 = 88.0;
+    pub(crate) const LO: f32 = -87.33;
+}
+
+/// Coefficients of the `f32` bump polynomial: 1/(2k+1)! for k = 1..=6, alternating signs.
+pub(crate) mod band32 {
+    pub(crate) const C: [f32; 6] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5_040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+    ];
+}
+
+/// e^x in `f32` without branches (Cephes `expf`: x = n ln 2 + r, |r| ≤ ½ ln 2, degree-6
+/// polynomial for e^r, then the exponent bits of 2^n). The lane version
+/// ([`Lanes::exp_fast`](crate::lanes::Lanes::exp_fast)) is the same sequence of operations.
+#[inline(always)]
+fn exp_f32(x: f32) -> f32 {
+    use exp32::*;
+    let c = if x > HI { HI } else { x };
+    let c = if c < LO { LO } else { c };
+    let t = c * LOG2E + ROUND;
+    let n = t - ROUND;
+    let bits = t
+        .to_bits()
+        .wrapping_sub(ROUND.to_bits())
+        .wrapping_add(127);
+    let scale = f32::from_bits(bits << 23);
+    let r = c - n * LN2_HI - n * LN2_LO;
+    let z = r * r;
+    let p = ((((P[0] * r + P[1]) * r + P[2]) * r + P[3]) * r + P[4]) * r + P[5];
+    let y = p * z + r + 1.0;
+    // NaN passes every comparison above unchanged and comes out as NaN.
+    if x < f32::EXP_MIN_NORMAL { 0.0 } else { y * scale }
+}
+
+/// [`Real::bump_band`] for `f64`.
+#[inline(always)]
+fn bump_band_f64(t: f64) -> f64 {
+    // 1/(2k+1)! for k = 1..=10, alternating signs.
+    const C: [f64; 10] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5_040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+        -1.0 / 121_645_100_408_832_000.0,
+        1.0 / 51_090_942_171_709_440_000.0,
+    ];
+    let u = core::f64::consts::PI * (t - 0.5);
+    // Estrin's scheme (same polynomial as Horner's, a third of its dependency chain).
+    let x = u * u;
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let q0 = C[0] + C[1] * x;
+    let q1 = C[2] + C[3] * x;
+    let q2 = C[4] + C[5] * x;
+    let q3 = C[6] + C[7] * x;
+    let q4 = C[8] + C[9] * x;
+    let p = (q0 + q1 * x2) + (q2 + q3 * x2) * x4 + q4 * x8;
+    0.5 * (1.0 - (u + u * x * p))
+}
+
+/// [`Real::bump_band`] for `f32` (the lane version is the same sequence of operations).
+#[inline(always)]
+fn bump_band_f32(t: f32) -> f32 {
+    use band32::C;
+    let u = core::f32::consts::PI * (t - 0.5);
+    let x = u * u;
+    let x2 = x * x;
+    let p = (C[0] + C[1] * x) + (C[2] + C[3] * x) * x2 + (C[4] + C[5] * x) * (x2 * x2);
+    0.5 * (1.0 - (u + u * x * p))
+}
 
 /// A 2-D vector or point of the flock's world. Converts to and from `nalgebra::Vector2`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

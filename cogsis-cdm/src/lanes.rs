@@ -1,0 +1,416 @@
+//! Lanes: eight values of the flock's scalar evaluated together, for the step's hot loops.
+//!
+//! The step updates agents and evaluates pair forces [`LANES`] at a time in straight-line
+//! code: every case of the model is computed and the right one selected per lane. For `f32`
+//! the lanes are [`wide::f32x8`] (SSE2/AVX on x86-64, NEON on aarch64, simd128 on wasm, plain
+//! arrays elsewhere); for `f64` they are plain arrays ([`Arr`]), which the compiler may or
+//! may not vectorise. Every operation is an exact IEEE operation (or, for
+//! [`Lanes::exp_fast`] and [`Lanes::bump_band`], the same sequence of them as the scalar
+//! [`Real::exp_fast`] and [`Real::bump_band`]), never a fused multiply-add or an
+//! approximate reciprocal, so a lane gives bit for bit what the scalar code gives, on every
+//! target and with or without `std` (tested).
+
+use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
+
+use crate::scalar::Real;
+
+/// Values per lane group.
+pub const LANES: usize = 8;
+
+/// A group of [`LANES`] values of `T` (internal to the step; public only because
+/// [`Real`] names it).
+#[doc(hidden)]
+pub trait Lanes<T>:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+{
+    /// A per-lane condition.
+    type Mask: Copy + BitAnd<Output = Self::Mask> + BitOr<Output = Self::Mask> + Not<Output = Self::Mask>;
+    /// Every lane `v`.
+    fn splat(v: T) -> Self;
+    /// From an array.
+    fn from_array(a: [T; LANES]) -> Self;
+    /// To an array.
+    fn to_array(self) -> [T; LANES];
+    /// Square root (correctly rounded).
+    fn sqrt(self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// Truncation toward zero (exact).
+    fn trunc(self) -> Self;
+    /// `self < o`.
+    fn lt(self, o: Self) -> Self::Mask;
+    /// `self <= o`.
+    fn le(self, o: Self) -> Self::Mask;
+    /// `self > o`.
+    fn gt(self, o: Self) -> Self::Mask;
+    /// `self >= o`.
+    fn ge(self, o: Self) -> Self::Mask;
+    /// `t` where `m`, else `f`.
+    fn select(m: Self::Mask, t: Self, f: Self) -> Self;
+    /// Whether any lane of `m` holds.
+    fn any(m: Self::Mask) -> bool;
+    /// `m` as booleans.
+    fn mask_to_array(m: Self::Mask) -> [bool; LANES];
+    /// Truncation toward zero to `i32` (for values within the `i32` range).
+    fn trunc_i32(self) -> [i32; LANES];
+    /// `m` as `i32` lanes: −1 (all bits) where it holds, else 0.
+    fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
+    /// [`Real::exp_fast`] lane by lane.
+    fn exp_fast(self) -> Self;
+    /// [`Real::bump_band`] lane by lane.
+    fn bump_band(self) -> Self;
+}
+
+/// Lane helpers built from the [`Lanes`] operations.
+pub(crate) trait LaneExt<T: Real>: Lanes<T> {
+    /// Largest integer not above (exact, as [`Real::floor`] for finite values).
+    #[inline(always)]
+    fn floor(self) -> Self {
+        let t = self.trunc();
+        Self::select(t.gt(self), t - Self::splat(T::ONE), t)
+    }
+
+    /// Nearest integer, halves away from zero (as [`Real::round`], up to the sign of zero).
+    #[inline(always)]
+    fn round(self) -> Self {
+        let t = self.trunc();
+        let half = (self - t).abs().ge(Self::splat(T::from_f64(0.5)));
+        let step = Self::select(self.lt(Self::splat(T::ZERO)), Self::splat(-T::ONE), Self::splat(T::ONE));
+        Self::select(half, t + step, t)
+    }
+
+    /// Neither NaN nor infinite.
+    #[inline(always)]
+    fn finite(self) -> Self::Mask {
+        self.abs().lt(Self::splat(T::from_f64(f64::INFINITY)))
+    }
+}
+
+impl<T: Real, V: Lanes<T>> LaneExt<T> for V {}
+
+/// `f32` lanes: [`wide::f32x8`].
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct F32x8(wide::f32x8);
+
+/// A mask of [`F32x8`] (all bits set in a true lane).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct M32x8(wide::f32x8);
+
+macro_rules! binop {
+    ($ty:ident, $tr:ident, $f:ident) => {
+        impl $tr for $ty {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                $ty(self.0.$f(o.0))
+            }
+        }
+    };
+}
+binop!(F32x8, Add, add);
+binop!(F32x8, Sub, sub);
+binop!(F32x8, Mul, mul);
+binop!(F32x8, Div, div);
+binop!(M32x8, BitAnd, bitand);
+binop!(M32x8, BitOr, bitor);
+
+impl Not for M32x8 {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        M32x8(!self.0)
+    }
+}
+
+impl Lanes<f32> for F32x8 {
+    type Mask = M32x8;
+    #[inline(always)]
+    fn splat(v: f32) -> Self {
+        F32x8(wide::f32x8::splat(v))
+    }
+    #[inline(always)]
+    fn from_array(a: [f32; LANES]) -> Self {
+        F32x8(wide::f32x8::new(a))
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; LANES] {
+        self.0.to_array()
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F32x8(self.0.sqrt())
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F32x8(self.0.abs())
+    }
+    #[inline(always)]
+    fn trunc(self) -> Self {
+        F32x8(self.0.trunc())
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> M32x8 {
+        M32x8(self.0.simd_lt(o.0))
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> M32x8 {
+        M32x8(self.0.simd_le(o.0))
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> M32x8 {
+        M32x8(self.0.simd_gt(o.0))
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> M32x8 {
+        M32x8(self.0.simd_ge(o.0))
+    }
+    #[inline(always)]
+    fn select(m: M32x8, t: Self, f: Self) -> Self {
+        F32x8(m.0.select(t.0, f.0))
+    }
+    #[inline(always)]
+    fn any(m: M32x8) -> bool {
+        m.0.any()
+    }
+    #[inline(always)]
+    fn mask_to_array(m: M32x8) -> [bool; LANES] {
+        let bits = m.0.to_bitmask();
+        core::array::from_fn(|l| bits & (1 << l) != 0)
+    }
+    #[inline(always)]
+    fn trunc_i32(self) -> [i32; LANES] {
+        self.0.trunc_int().to_array()
+    }
+    #[inline(always)]
+    fn mask_to_i32(m: M32x8) -> [i32; LANES] {
+        wide::bytemuck::cast::<wide::f32x8, wide::i32x8>(m.0).to_array()
+    }
+    #[inline(always)]
+    fn exp_fast(self) -> Self {
+        use crate::scalar::exp32 as k;
+        let s = Self::splat;
+        let x = self;
+        let c = Self::select(x.gt(s(k::HI)), s(k::HI), x);
+        let c = Self::select(c.lt(s(k::LO)), s(k::LO), c);
+        let t = c * s(k::LOG2E) + s(k::ROUND);
+        let n = t - s(k::ROUND);
+        // 2^n from the low mantissa bits of t: (bits(t) − bits(ROUND) + 127) << 23.
+        let bits = t.0.to_bits() - wide::u32x8::splat(k::ROUND.to_bits())
+            + wide::u32x8::splat(127);
+        let scale = F32x8(wide::f32x8::from_bits(bits << 23));
+        let r = c - n * s(k::LN2_HI) - n * s(k::LN2_LO);
+        let z = r * r;
+        let p = ((((s(k::P[0]) * r + s(k::P[1])) * r + s(k::P[2])) * r + s(k::P[3])) * r
+            + s(k::P[4]))
+            * r
+            + s(k::P[5]);
+        let y = p * z + r + s(1.0);
+        Self::select(x.lt(s(f32::EXP_MIN_NORMAL)), s(0.0), y * scale)
+    }
+    #[inline(always)]
+    fn bump_band(self) -> Self {
+        use crate::scalar::band32 as k;
+        let s = Self::splat;
+        let u = s(core::f32::consts::PI) * (self - s(0.5));
+        let x = u * u;
+        let x2 = x * x;
+        let p = (s(k::C[0]) + s(k::C[1]) * x)
+            + (s(k::C[2]) + s(k::C[3]) * x) * x2
+            + (s(k::C[4]) + s(k::C[5]) * x) * (x2 * x2);
+        s(0.5) * (s(1.0) - (u + u * x * p))
+    }
+}
+
+/// Lanes as a plain array, each operation lane by lane with the scalar's own (for `f64`, and
+/// as the reference the SIMD lanes are tested against).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct Arr<T>([T; LANES]);
+
+/// A mask of [`Arr`].
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct ArrMask([bool; LANES]);
+
+macro_rules! arr_binop {
+    ($tr:ident, $f:ident) => {
+        impl<T: Real> $tr for Arr<T> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                Arr(core::array::from_fn(|l| self.0[l].$f(o.0[l])))
+            }
+        }
+    };
+}
+arr_binop!(Add, add);
+arr_binop!(Sub, sub);
+arr_binop!(Mul, mul);
+arr_binop!(Div, div);
+
+impl BitAnd for ArrMask {
+    type Output = Self;
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        ArrMask(core::array::from_fn(|l| self.0[l] & o.0[l]))
+    }
+}
+
+impl BitOr for ArrMask {
+    type Output = Self;
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        ArrMask(core::array::from_fn(|l| self.0[l] | o.0[l]))
+    }
+}
+
+impl Not for ArrMask {
+    type Output = Self;
+    #[inline(always)]
+    fn not(self) -> Self {
+        ArrMask(self.0.map(|b| !b))
+    }
+}
+
+impl<T: Real> Lanes<T> for Arr<T> {
+    type Mask = ArrMask;
+    #[inline(always)]
+    fn splat(v: T) -> Self {
+        Arr([v; LANES])
+    }
+    #[inline(always)]
+    fn from_array(a: [T; LANES]) -> Self {
+        Arr(a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [T; LANES] {
+        self.0
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        Arr(self.0.map(T::sqrt))
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Arr(self.0.map(T::abs))
+    }
+    #[inline(always)]
+    fn trunc(self) -> Self {
+        // |x| < 1 truncates to 0; beyond, floor or ceiling toward zero.
+        Arr(self.0.map(|x| {
+            if x < T::ZERO {
+                -((-x).floor())
+            } else {
+                x.floor()
+            }
+        }))
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> ArrMask {
+        ArrMask(core::array::from_fn(|l| self.0[l] < o.0[l]))
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> ArrMask {
+        ArrMask(core::array::from_fn(|l| self.0[l] <= o.0[l]))
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> ArrMask {
+        ArrMask(core::array::from_fn(|l| self.0[l] > o.0[l]))
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> ArrMask {
+        ArrMask(core::array::from_fn(|l| self.0[l] >= o.0[l]))
+    }
+    #[inline(always)]
+    fn select(m: ArrMask, t: Self, f: Self) -> Self {
+        Arr(core::array::from_fn(|l| if m.0[l] { t.0[l] } else { f.0[l] }))
+    }
+    #[inline(always)]
+    fn any(m: ArrMask) -> bool {
+        m.0.iter().any(|&b| b)
+    }
+    #[inline(always)]
+    fn mask_to_array(m: ArrMask) -> [bool; LANES] {
+        m.0
+    }
+    #[inline(always)]
+    fn trunc_i32(self) -> [i32; LANES] {
+        self.0.map(|x| x.to_f64() as i32)
+    }
+    #[inline(always)]
+    fn mask_to_i32(m: ArrMask) -> [i32; LANES] {
+        m.0.map(|b| -i32::from(b))
+    }
+    #[inline(always)]
+    fn exp_fast(self) -> Self {
+        Arr(self.0.map(T::exp_fast))
+    }
+    #[inline(always)]
+    fn bump_band(self) -> Self {
+        Arr(self.0.map(T::bump_band))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn both(
+        a: [f32; LANES],
+        f: impl Fn(F32x8) -> F32x8,
+        g: impl Fn(Arr<f32>) -> Arr<f32>,
+    ) -> ([u32; LANES], [u32; LANES]) {
+        let x = f(F32x8::from_array(a)).to_array().map(f32::to_bits);
+        let y = g(Arr::from_array(a)).to_array().map(f32::to_bits);
+        (x, y)
+    }
+
+    #[test]
+    fn simd_lanes_are_the_scalar_operations_bit_for_bit() {
+        let mut s = 0x1234_5678u32;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        for round in 0..20_000 {
+            let a: [f32; LANES] = core::array::from_fn(|_| {
+                let u = next() as f32 / u32::MAX as f32;
+                match round % 4 {
+                    0 => 200.0 * u - 100.0,
+                    1 => u,
+                    2 => 1.0e4 * (u - 0.5),
+                    _ => (next() as i32 % 64) as f32 * 0.5,
+                }
+            });
+            let b: [f32; LANES] = core::array::from_fn(|_| next() as f32 / u32::MAX as f32 + 0.25);
+            let (x, y) = both(a, |v| v.exp_fast(), |v| v.exp_fast());
+            assert_eq!(x, y, "exp {a:?}");
+            let t = a.map(|v| v.clamp(0.0, 1.0));
+            let (x, y) = both(t, |v| v.bump_band(), |v| v.bump_band());
+            assert_eq!(x, y, "bump {t:?}");
+            let (x, y) = both(a, |v| v.floor(), |v| v.floor());
+            assert_eq!(x, y, "floor {a:?}");
+            let (x, y) = both(a, |v| v.round(), |v| v.round());
+            assert_eq!(x, y, "round {a:?}");
+            let (x, y) = both(
+                a,
+                |v| (v * v + F32x8::from_array(b)).sqrt() / F32x8::from_array(b),
+                |v| (v * v + Arr::from_array(b)).sqrt() / Arr::from_array(b),
+            );
+            assert_eq!(x, y, "sqrt/div {a:?}");
+            for l in 0..LANES {
+                assert_eq!(F32x8::from_array(a).floor().to_array()[l], a[l].floor());
+                let r = F32x8::from_array(a).round().to_array()[l];
+                assert!(r == a[l].round(), "{} {}", a[l], r);
+            }
+        }
+    }
+}
