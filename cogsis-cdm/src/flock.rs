@@ -197,6 +197,110 @@ fn accumulate<T: Real>(
     }
 }
 
+/// Pairs per force batch of the all-pairs search (the reference flock's ≈ 56 pairs within
+/// the lattice range fit in one).
+const BATCH: usize = 64;
+
+/// Pairs within the lattice range, packed for the lane evaluation of their forces.
+struct PairBatch<T> {
+    zx: [T; BATCH],
+    zy: [T; BATCH],
+    i: [u32; BATCH],
+    j: [u32; BATCH],
+    len: usize,
+}
+
+impl<T: Real> PairBatch<T> {
+    fn new() -> Self {
+        PairBatch {
+            zx: [T::ZERO; BATCH],
+            zy: [T::ZERO; BATCH],
+            i: [0; BATCH],
+            j: [0; BATCH],
+            len: 0,
+        }
+    }
+
+    /// Appends the lanes whose bit is set in `keep`: pairs `(i, j0 + l)` with offsets
+    /// `(zx[l], zy[l])`. The caller leaves room for [`LANES`] more.
+    #[inline(always)]
+    fn push_lanes(&mut self, zx: [T; LANES], zy: [T; LANES], keep: u32, i: usize, j0: usize) {
+        let mut bits = keep;
+        while bits != 0 {
+            let l = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let at = self.len;
+            if let (Some(x), Some(y), Some(pi), Some(pj), Some(&zxl), Some(&zyl)) = (
+                self.zx.get_mut(at),
+                self.zy.get_mut(at),
+                self.i.get_mut(at),
+                self.j.get_mut(at),
+                zx.get(l),
+                zy.get(l),
+            ) {
+                *x = zxl;
+                *y = zyl;
+                *pi = i as u32;
+                *pj = (j0 + l) as u32;
+                self.len = at + 1;
+            }
+        }
+    }
+
+    /// Evaluates the batch's forces [`LANES`] at a time and adds each to agent i's sum and
+    /// its negation to agent j's.
+    #[inline(always)]
+    fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T, acc: &mut [Acc]) {
+        let scale = <T::Lanes as Lanes<T>>::splat(force_scale);
+        let mut k = 0;
+        while k < self.len {
+            let (Some(zx), Some(zy)) = (
+                self.zx[k..].first_chunk::<LANES>(),
+                self.zy[k..].first_chunk::<LANES>(),
+            ) else {
+                // The tail: pad a copy (its extra lanes are dropped).
+                let mut zx = [T::ZERO; LANES];
+                let mut zy = [T::ZERO; LANES];
+                let rest = self.len - k;
+                zx[..rest].copy_from_slice(&self.zx[k..self.len]);
+                zy[..rest].copy_from_slice(&self.zy[k..self.len]);
+                self.scatter(lattice, scale, zx, zy, k, acc);
+                break;
+            };
+            self.scatter(lattice, scale, *zx, *zy, k, acc);
+            k += LANES;
+        }
+        self.len = 0;
+    }
+
+    #[inline(always)]
+    fn scatter(
+        &self,
+        lattice: &LatticeForce<T>,
+        scale: T::Lanes,
+        zx: [T; LANES],
+        zy: [T; LANES],
+        k: usize,
+        acc: &mut [Acc],
+    ) {
+        let (fx, fy) = lattice.pair_term_lanes(T::Lanes::from_array(zx), T::Lanes::from_array(zy));
+        let fx = (fx * scale).trunc_i32();
+        let fy = (fy * scale).trunc_i32();
+        for l in 0..LANES.min(self.len - k) {
+            let (i, j) = (self.i[k + l] as usize, self.j[k + l] as usize);
+            let (x, y) = (i64::from(fx[l]), i64::from(fy[l]));
+            if let Some(a) = acc.get_mut(i) {
+                a.fg[0] += x;
+                a.fg[1] += y;
+            }
+            if let Some(b) = acc.get_mut(j) {
+                b.fg[0] -= x;
+                b.fg[1] -= y;
+            }
+        }
+    }
+}
+
 /// Everything but the agents: derived parameters and the decision state, for up to `A`
 /// attractors. No heap.
 #[derive(Clone, Debug)]
@@ -479,29 +583,32 @@ impl<T: Real, const A: usize> Core<T, A> {
     }
 
     /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
-    /// (the term for j is exactly the negated term for i, and the fixed-point conversion is
+    /// (the term for j is exactly the negated term for i, and truncation toward zero is
     /// odd), and each agent's heading sum is added to the other, so the exact sums are those
-    /// of visiting every ordered pair. The snapshot is taken `TILE` agents at a time into
-    /// padded stack arrays; agent i meets the tile's later agents `LANES` at a time in
-    /// straight-line code (every lane evaluated, out-of-range lanes masked), so the pair loop
-    /// vectorises.
+    /// of visiting every ordered pair.
+    ///
+    /// The snapshot is taken `TILE` agents at a time into padded stack arrays. Agent i meets
+    /// the tile's later agents [`LANES`] at a time: offsets, the neighbourhood and lattice
+    /// tests and the heading sums are lane code; the pairs within the lattice range (about
+    /// half of the neighbours in a flock) are packed into a batch without branches, and the
+    /// batch's forces are evaluated lanes at a time when it fills, then scattered.
     fn pair_tiles(&self, pos: &[Vec2<T>], dir: &[[i32; 2]], acc: &mut [Acc]) {
         type V<T> = <T as Real>::Lanes;
+        use wide::i32x8;
         let n = pos.len().min(dir.len());
-        let lattice = self.lattice;
         let s = <V<T> as Lanes<T>>::splat;
         let zero = s(T::ZERO);
         let half = s(self.world.size() * T::from_f64(0.5));
         let size = s(self.world.size());
+        // The minimum image (as `World::image1`, bit for bit).
         let image = |d: V<T>| {
             let d2 = V::<T>::select(d.lt(zero - half), d + size, d);
             V::<T>::select(d.gt(half), d - size, d2)
         };
         let r_sq = s(self.r_sq);
-        let range_sq = s(lattice.range_sq());
-        let force_scale = s(self.fixed.force_scale);
-        let lane_index: [T; LANES] = core::array::from_fn(|l| T::from_f64(l as f64));
-        let lane_index = V::<T>::from_array(lane_index);
+        let range_sq = s(self.lattice.range_sq());
+        let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
+        let mut batch = PairBatch::<T>::new();
         let mut ts = 0;
         while ts < n {
             let te = (ts + TILE).min(n);
@@ -521,15 +628,14 @@ impl<T: Real, const A: usize> Core<T, A> {
             let mut rs = 0;
             while rs < te {
                 let re = (rs + TILE).min(te);
-                let mut ofx = [0i32; TILE + LANES];
-                let mut ofy = [0i32; TILE + LANES];
                 let mut odx = [0i32; TILE + LANES];
                 let mut ody = [0i32; TILE + LANES];
                 let mut ocount = [0i32; TILE + LANES];
                 for (i, (&qi, &di)) in (rs..re).zip(pos[rs..re].iter().zip(&dir[rs..re])) {
                     let mut c = (i + 1).saturating_sub(ts);
-                    let mut own = [[0i32; LANES]; 5];
+                    let mut own = [i32x8::splat(0); 3];
                     let (qx, qy) = (s(qi.x), s(qi.y));
+                    let (dix, diy) = (i32x8::splat(di[0]), i32x8::splat(di[1]));
                     while c < m {
                         let (Some(xs), Some(ys), Some(hx), Some(hy)) = (
                             tx[c..].first_chunk::<LANES>(),
@@ -544,48 +650,37 @@ impl<T: Real, const A: usize> Core<T, A> {
                         let z_sq = zx * zx + zy * zy;
                         let valid = lane_index.lt(s(T::from_f64((m - c) as f64)));
                         let near = valid & z_sq.le(r_sq);
-                        let lat = near & z_sq.le(range_sq);
-                        let (fx, fy) = lattice.pair_term_lanes(zx, zy);
-                        let fxi = (fx * force_scale).trunc_i32();
-                        let fyi = (fy * force_scale).trunc_i32();
-                        let lat = V::<T>::mask_to_i32(lat);
-                        let near = V::<T>::mask_to_i32(near);
-                        let (Some(fx_out), Some(fy_out), Some(dx_out), Some(dy_out), Some(n_out)) = (
-                            ofx[c..].first_chunk_mut::<LANES>(),
-                            ofy[c..].first_chunk_mut::<LANES>(),
+                        let lat = V::<T>::mask_bits(near & z_sq.le(range_sq));
+                        let near = i32x8::new(V::<T>::mask_to_i32(near));
+                        own[0] += i32x8::new(*hx) & near;
+                        own[1] += i32x8::new(*hy) & near;
+                        own[2] -= near;
+                        let (Some(dx_out), Some(dy_out), Some(n_out)) = (
                             odx[c..].first_chunk_mut::<LANES>(),
                             ody[c..].first_chunk_mut::<LANES>(),
                             ocount[c..].first_chunk_mut::<LANES>(),
                         ) else {
                             break;
                         };
-                        for l in 0..LANES {
-                            let (fxl, fyl) = (fxi[l] & lat[l], fyi[l] & lat[l]);
-                            own[0][l] += fxl;
-                            own[1][l] += fyl;
-                            own[2][l] += hx[l] & near[l];
-                            own[3][l] += hy[l] & near[l];
-                            own[4][l] -= near[l];
-                            fx_out[l] -= fxl;
-                            fy_out[l] -= fyl;
-                            dx_out[l] += di[0] & near[l];
-                            dy_out[l] += di[1] & near[l];
-                            n_out[l] -= near[l];
+                        *dx_out = (i32x8::new(*dx_out) + (dix & near)).to_array();
+                        *dy_out = (i32x8::new(*dy_out) + (diy & near)).to_array();
+                        *n_out = (i32x8::new(*n_out) - near).to_array();
+                        if batch.len + LANES > BATCH {
+                            batch.flush(&self.lattice, self.fixed.force_scale, acc);
+                        }
+                        if lat != 0 {
+                            batch.push_lanes(zx.to_array(), zy.to_array(), lat, i, ts + c);
                         }
                         c += LANES;
                     }
                     if let Some(a) = acc.get_mut(i) {
-                        let sum = |v: &[i32; LANES]| v.iter().map(|&x| i64::from(x)).sum::<i64>();
-                        a.fg[0] += sum(&own[0]);
-                        a.fg[1] += sum(&own[1]);
-                        a.dir[0] += sum(&own[2]);
-                        a.dir[1] += sum(&own[3]);
-                        a.count += own[4].iter().sum::<i32>() as u32;
+                        let sum = |v: i32x8| v.to_array().iter().map(|&x| i64::from(x)).sum::<i64>();
+                        a.dir[0] += sum(own[0]);
+                        a.dir[1] += sum(own[1]);
+                        a.count += own[2].to_array().iter().sum::<i32>() as u32;
                     }
                 }
                 for (k, a) in acc[ts..te].iter_mut().enumerate() {
-                    a.fg[0] += i64::from(ofx[k]);
-                    a.fg[1] += i64::from(ofy[k]);
                     a.dir[0] += i64::from(odx[k]);
                     a.dir[1] += i64::from(ody[k]);
                     a.count += ocount[k] as u32;
@@ -594,6 +689,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             }
             ts = te;
         }
+        batch.flush(&self.lattice, self.fixed.force_scale, acc);
     }
 
     /// Updates up to [`LANES`] agents, `agents[idx[l]]` for `l < count`, from their

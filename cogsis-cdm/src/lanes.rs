@@ -59,6 +59,8 @@ pub trait Lanes<T>:
     fn trunc_i32(self) -> [i32; LANES];
     /// `m` as `i32` lanes: −1 (all bits) where it holds, else 0.
     fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
+    /// `m` as bits, lane l in bit l.
+    fn mask_bits(m: Self::Mask) -> u32;
     /// [`Real::exp_fast`] lane by lane.
     fn exp_fast(self) -> Self;
     /// [`Real::bump_band`] lane by lane.
@@ -186,6 +188,10 @@ impl Lanes<f32> for F32x8 {
     #[inline(always)]
     fn trunc_i32(self) -> [i32; LANES] {
         self.0.trunc_int().to_array()
+    }
+    #[inline(always)]
+    fn mask_bits(m: M32x8) -> u32 {
+        m.0.to_bitmask()
     }
     #[inline(always)]
     fn mask_to_i32(m: M32x8) -> [i32; LANES] {
@@ -342,6 +348,10 @@ impl<T: Real> Lanes<T> for Arr<T> {
     #[inline(always)]
     fn trunc_i32(self) -> [i32; LANES] {
         self.0.map(|x| x.to_f64() as i32)
+    }
+    #[inline(always)]
+    fn mask_bits(m: ArrMask) -> u32 {
+        m.0.iter().enumerate().fold(0, |b, (l, &v)| b | (u32::from(v) << l))
     }
     #[inline(always)]
     fn mask_to_i32(m: ArrMask) -> [i32; LANES] {
