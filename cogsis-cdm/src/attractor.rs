@@ -159,7 +159,7 @@ impl<T: Real, const A: usize> Field<T, A> {
 
     /// The context sample for [`LANES`] agents at once, as the step evaluates it: the field
     /// value (for habituation) and its unscaled slope at each agent's sampling point (its
-    /// position rounded to the integer lattice, its position, or the analytic gradient there,
+    /// position rounded to the integer lattice, ties to even, its position, or the analytic gradient there,
     /// as `sampling` says). Straight-line lane code, exponentials by [`Real::exp_fast`];
     /// agents within one unit of the half-world seam of an attractor take the five-point
     /// formula (the cheap one assumes no wrap between `x − 1` and `x + 1`).
@@ -173,7 +173,7 @@ impl<T: Real, const A: usize> Field<T, A> {
     ) -> (T::Lanes, T::Lanes, T::Lanes) {
         let s = <T::Lanes as Lanes<T>>::splat;
         let (px, py) = if sampling == ContextSampling::Lattice {
-            (qx.round(), qy.round())
+            (qx.round_even(), qy.round_even())
         } else {
             (qx, qy)
         };
@@ -416,7 +416,7 @@ mod tests {
             let ana = run(&f6, ContextSampling::Analytic, qx, qy);
             let six = run(&many, ContextSampling::Position, qx, qy);
             for (l, p) in chunk.iter().enumerate() {
-                let r = Vec2::new(p.x.round(), p.y.round());
+                let r = Vec2::new(p.x.round_even(), p.y.round_even());
                 for ((v, g), got) in [
                     (f.value_and_difference(&w, *p), (pos.0[l], pos.1[l], pos.2[l])),
                     (f.value_and_difference(&w, r), (lat.0[l], lat.1[l], lat.2[l])),
@@ -448,7 +448,7 @@ mod tests {
                 ff.context_lanes(&wf, ContextSampling::Lattice, W::from_array(qx), W::from_array(qy));
             let (v, gx, gy) = (v.to_array(), gx.to_array(), gy.to_array());
             for l in 0..LANES {
-                let r = Vec2::new(qx[l].round(), qy[l].round());
+                let r = Vec2::new(qx[l].round_even(), qy[l].round_even());
                 let (v0, g0) = ff.value_and_difference(&wf, r);
                 for (a, b) in [(v[l], v0), (gx[l], g0.x), (gy[l], g0.y)] {
                     assert!((a - b).abs() <= 8.0 * f32::EPSILON * scale, "{a} vs {b} at {r:?}");

@@ -111,6 +111,8 @@ pub(crate) struct Acc {
 /// Fraction bits of a heading-sum term (`θ_j + φ_j`, each coordinate within ±2): `TILE`
 /// terms of up to 2 · 2²⁴ still fit an `i32` lane.
 const HEADING_BITS: i32 = 24;
+/// 2⁻²⁴, the heading sums' unit.
+const HEADING_UNIT: f64 = 1.0 / 16_777_216.0;
 
 /// 1.5 · 2^52: adding it to an f64 below 2^51 in magnitude leaves the value rounded to an
 /// integer in the low mantissa bits (branch-free conversion).
@@ -716,12 +718,11 @@ impl<T: Real, const A: usize> Core<T, A> {
             }
         });
         let s = <T::Lanes as Lanes<T>>::splat;
-        let lanes = |f: &dyn Fn(&Agent<T>) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&a[l])));
-        let qx = lanes(&|g| g.position.x);
-        let qy = lanes(&|g| g.position.y);
-        let hx = lanes(&|g| g.heading.x);
-        let hy = lanes(&|g| g.heading.y);
-        let from_acc = |f: &dyn Fn(&Acc) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&acc[l])));
+        let lanes = |f: fn(&Agent<T>) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&a[l])));
+        let qx = lanes(|g| g.position.x);
+        let qy = lanes(|g| g.position.y);
+        let hx = lanes(|g| g.heading.x);
+        let hy = lanes(|g| g.heading.y);
         let isolated_b: [bool; LANES] = core::array::from_fn(|l| acc[l].count == 0);
         let one_if = |b: &[bool; LANES]| {
             T::Lanes::from_array(core::array::from_fn(|l| if b[l] { T::ONE } else { T::ZERO }))
@@ -731,17 +732,17 @@ impl<T: Real, const A: usize> Core<T, A> {
         let isolated: M<T> = one_if(&isolated_b).gt(zero);
         let social = !isolated;
         let fu = self.fixed.force_unit;
-        let hu = libm::exp2(-f64::from(HEADING_BITS));
+        let hu = HEADING_UNIT;
         // 1. Average heading: the normalised heading sum.
-        let sx = from_acc(&|c| unfix::<T>(c.dir[0], hu));
-        let sy = from_acc(&|c| unfix::<T>(c.dir[1], hu));
+        let sx = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].dir[0], hu)));
+        let sy = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].dir[1], hu)));
         let sn = (sx * sx + sy * sy).sqrt();
         let mean_ok = social & sn.gt(zero) & sn.finite();
         let inv_sn = one / sn;
-        let avx = T::Lanes::select(mean_ok, sx * inv_sn, lanes(&|g| g.average_heading.x));
-        let avy = T::Lanes::select(mean_ok, sy * inv_sn, lanes(&|g| g.average_heading.y));
+        let avx = T::Lanes::select(mean_ok, sx * inv_sn, lanes(|g| g.average_heading.x));
+        let avy = T::Lanes::select(mean_ok, sy * inv_sn, lanes(|g| g.average_heading.y));
         // 2. Virtual goal, re-projected on update steps.
-        let (gx, gy) = (lanes(&|g| g.goal_offset.x), lanes(&|g| g.goal_offset.y));
+        let (gx, gy) = (lanes(|g| g.goal_offset.x), lanes(|g| g.goal_offset.y));
         let (gx, gy) = if recompute {
             let d = s(self.motive.distance);
             (T::Lanes::select(social, avx * d, gx), T::Lanes::select(social, avy * d, gy))
@@ -751,7 +752,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         // 3. Habituation and the context force.
         let (value, slx, sly) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
         let ctx = s(self.ctx_mult);
-        let divisor = lanes(&|g| g.divisor);
+        let divisor = lanes(|g| g.divisor);
         let (divisor, mult) = match &self.habituation {
             Some(h) => {
                 let up = divisor + s(h.rise);
@@ -767,8 +768,8 @@ impl<T: Real, const A: usize> Core<T, A> {
         let ux = slx * mult;
         let uy = sly * mult;
         let pull = s(-self.motive.c1);
-        let fgx = from_acc(&|c| unfix::<T>(c.fg[0], fu));
-        let fgy = from_acc(&|c| unfix::<T>(c.fg[1], fu));
+        let fgx = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].fg[0], fu)));
+        let fgy = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].fg[1], fu)));
         let ux = T::Lanes::select(social, ux + fgx + gx * pull, ux);
         let uy = T::Lanes::select(social, uy + fgy + gy * pull, uy);
         // 5. Turn toward u by at most max_turn, step along the new heading. u is scaled by
@@ -812,21 +813,28 @@ impl<T: Real, const A: usize> Core<T, A> {
             let r = T::Lanes::select(r.ge(zero) & r.lt(size), r, zero);
             T::Lanes::select(x.ge(zero) & x.lt(size), x, r)
         };
-        let px = wrap(qx + stx).to_array();
-        let py = wrap(qy + sty).to_array();
+        let (px, py) = (wrap(qx + stx), wrap(qy + sty));
+        // Occupancy after the move (lanes past `count` are padding).
+        let half = s(self.world.size() * T::from_f64(0.5));
+        let image = |d: T::Lanes| {
+            let d2 = T::Lanes::select(d.lt(zero - half), d + size, d);
+            T::Lanes::select(d.gt(half), d - size, d2)
+        };
+        let real = if count >= LANES { u32::MAX } else { (1u32 << count) - 1 };
+        let radius_sq = s(self.decision_r_sq);
+        for k in 0..self.field.len() {
+            if let (Some(c), Some(occ)) = (self.field.centre(k), occupancy.get_mut(k)) {
+                let dx = image(px - s(c.x));
+                let dy = image(py - s(c.y));
+                let inside = T::Lanes::mask_bits((dx * dx + dy * dy).le(radius_sq));
+                *occ += (inside & real).count_ones();
+            }
+        }
+        let (px, py) = (px.to_array(), py.to_array());
         let (nx, ny) = (nx.to_array(), ny.to_array());
         let (avx, avy) = (avx.to_array(), avy.to_array());
         let (gx, gy) = ((gx - stx).to_array(), (gy - sty).to_array());
         let divisor = divisor.to_array();
-        // Occupancy after the move.
-        for k in 0..self.field.len() {
-            if let (Some(c), Some(occ)) = (self.field.centre(k), occupancy.get_mut(k)) {
-                let d_sq = |l: usize| self.world.distance_sq(c, Vec2::new(px[l], py[l]));
-                *occ += (0..count.min(LANES))
-                    .filter(|&l| d_sq(l) <= self.decision_r_sq)
-                    .count() as u32;
-            }
-        }
         for (l, &i) in idx.iter().enumerate().take(count) {
             if let Some(ag) = agents.get_mut(i) {
                 *ag = Agent {

@@ -41,6 +41,11 @@ pub trait Lanes<T>:
     fn abs(self) -> Self;
     /// Truncation toward zero (exact).
     fn trunc(self) -> Self;
+    /// `self` if `self > o`, else `o` (one instruction; NaN gives `o` on x86 and is never
+    /// an input here).
+    fn max_fast(self, o: Self) -> Self;
+    /// `self` if `self < o`, else `o`.
+    fn min_fast(self, o: Self) -> Self;
     /// `self < o`.
     fn lt(self, o: Self) -> Self::Mask;
     /// `self <= o`.
@@ -61,7 +66,7 @@ pub trait Lanes<T>:
     fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
     /// `m` as bits, lane l in bit l.
     fn mask_bits(m: Self::Mask) -> u32;
-    /// [`Real::exp_fast`] lane by lane.
+    /// [`Real::exp_fast`] lane by lane (same operations).
     fn exp_fast(self) -> Self;
     /// [`Real::bump_band`] lane by lane.
     fn bump_band(self) -> Self;
@@ -76,13 +81,12 @@ pub(crate) trait LaneExt<T: Real>: Lanes<T> {
         Self::select(t.gt(self), t - Self::splat(T::ONE), t)
     }
 
-    /// Nearest integer, halves away from zero (as [`Real::round`], up to the sign of zero).
+    /// Nearest integer, ties to even ([`Real::round_even`]).
     #[inline(always)]
-    fn round(self) -> Self {
-        let t = self.trunc();
-        let half = (self - t).abs().ge(Self::splat(T::from_f64(0.5)));
-        let step = Self::select(self.lt(Self::splat(T::ZERO)), Self::splat(-T::ONE), Self::splat(T::ONE));
-        Self::select(half, t + step, t)
+    fn round_even(self) -> Self {
+        let magic = Self::splat(T::ROUND_MAGIC);
+        let r = (self + magic) - magic;
+        Self::select(self.abs().lt(Self::splat(T::ROUND_LIMIT)), r, self)
     }
 
     /// Neither NaN nor infinite.
@@ -157,6 +161,14 @@ impl Lanes<f32> for F32x8 {
         F32x8(self.0.trunc())
     }
     #[inline(always)]
+    fn max_fast(self, o: Self) -> Self {
+        F32x8(self.0.fast_max(o.0))
+    }
+    #[inline(always)]
+    fn min_fast(self, o: Self) -> Self {
+        F32x8(self.0.fast_min(o.0))
+    }
+    #[inline(always)]
     fn lt(self, o: Self) -> M32x8 {
         M32x8(self.0.simd_lt(o.0))
     }
@@ -201,9 +213,7 @@ impl Lanes<f32> for F32x8 {
     fn exp_fast(self) -> Self {
         use crate::scalar::exp32 as k;
         let s = Self::splat;
-        let x = self;
-        let c = Self::select(x.gt(s(k::HI)), s(k::HI), x);
-        let c = Self::select(c.lt(s(k::LO)), s(k::LO), c);
+        let c = self.min_fast(s(k::HI)).max_fast(s(k::LO));
         let t = c * s(k::LOG2E) + s(k::ROUND);
         let n = t - s(k::ROUND);
         // 2^n from the low mantissa bits of t: (bits(t) − bits(ROUND) + 127) << 23.
@@ -217,7 +227,7 @@ impl Lanes<f32> for F32x8 {
             * r
             + s(k::P[5]);
         let y = p * z + r + s(1.0);
-        Self::select(x.lt(s(f32::EXP_MIN_NORMAL)), s(0.0), y * scale)
+        y * scale
     }
     #[inline(always)]
     fn bump_band(self) -> Self {
@@ -318,6 +328,14 @@ impl<T: Real> Lanes<T> for Arr<T> {
         }))
     }
     #[inline(always)]
+    fn max_fast(self, o: Self) -> Self {
+        Arr(core::array::from_fn(|l| if self.0[l] > o.0[l] { self.0[l] } else { o.0[l] }))
+    }
+    #[inline(always)]
+    fn min_fast(self, o: Self) -> Self {
+        Arr(core::array::from_fn(|l| if self.0[l] < o.0[l] { self.0[l] } else { o.0[l] }))
+    }
+    #[inline(always)]
     fn lt(self, o: Self) -> ArrMask {
         ArrMask(core::array::from_fn(|l| self.0[l] < o.0[l]))
     }
@@ -408,7 +426,7 @@ mod tests {
             assert_eq!(x, y, "bump {t:?}");
             let (x, y) = both(a, |v| v.floor(), |v| v.floor());
             assert_eq!(x, y, "floor {a:?}");
-            let (x, y) = both(a, |v| v.round(), |v| v.round());
+            let (x, y) = both(a, |v| v.round_even(), |v| v.round_even());
             assert_eq!(x, y, "round {a:?}");
             let (x, y) = both(
                 a,
@@ -418,8 +436,10 @@ mod tests {
             assert_eq!(x, y, "sqrt/div {a:?}");
             for l in 0..LANES {
                 assert_eq!(F32x8::from_array(a).floor().to_array()[l], a[l].floor());
-                let r = F32x8::from_array(a).round().to_array()[l];
-                assert!(r == a[l].round(), "{} {}", a[l], r);
+                let r = F32x8::from_array(a).round_even().to_array()[l];
+                assert!(r == a[l].round_even(), "{} {}", a[l], r);
+                let d = (r - a[l]).abs();
+                assert!(d < 0.5 || (d == 0.5 && r % 2.0 == 0.0), "{} {}", a[l], r);
             }
         }
     }

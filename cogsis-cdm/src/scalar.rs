@@ -64,15 +64,30 @@ pub trait Real:
     fn abs(self) -> Self;
     /// Neither NaN nor infinite.
     fn is_finite(self) -> bool;
-    /// e^self as the step's hot loops evaluate it: straight-line code that a loop over
-    /// agents can vectorise, deterministic (plain IEEE operations, no fused multiply-add) and
-    /// identical with and without `std`. For `f32` a Cephes-style reduction and degree-6
-    /// polynomial, within 2 ulp of the correctly rounded value on `[−87.3, 88]` (tested
-    /// against `libm`); arguments below [`EXP_MIN_NORMAL`](Self::EXP_MIN_NORMAL) give 0,
-    /// above 88 saturate at e^88. The default (used for `f64`) is [`exp`](Self::exp).
+    /// e^self as the step's hot loops evaluate it: straight-line code, deterministic (plain
+    /// IEEE operations, no fused multiply-add) and identical with and without `std` and in
+    /// the SIMD lanes. For `f32` a Cephes-style reduction and degree-6 polynomial, within
+    /// 2 ulp of the correctly rounded value on `[−87.33, 88]` (tested against `libm`); the
+    /// argument is clamped to that range first (the result stays a normal number; the
+    /// caller flushes tiny Gaussian terms, see [`EXP_MIN_NORMAL`](Self::EXP_MIN_NORMAL)),
+    /// and NaN is not an input. The default (used for `f64`) is [`exp`](Self::exp).
     #[inline]
     fn exp_fast(self) -> Self {
         self.exp()
+    }
+    /// 1.5 · 2^(mantissa bits): `(x + M) − M` rounds `x` to an integer, ties to even.
+    #[doc(hidden)]
+    const ROUND_MAGIC: Self;
+    /// `|x|` below which [`ROUND_MAGIC`](Self::ROUND_MAGIC) rounds correctly (2^(mantissa
+    /// bits − 1)).
+    #[doc(hidden)]
+    const ROUND_LIMIT: Self;
+    /// Nearest integer, ties to even, branch-free (`(x + M) − M`; the step's lattice
+    /// sampling, the same in the lanes).
+    #[inline]
+    fn round_even(self) -> Self {
+        let r = (self + Self::ROUND_MAGIC) - Self::ROUND_MAGIC;
+        if self.abs() < Self::ROUND_LIMIT { r } else { self }
     }
     /// The step's lane type ([`LANES`](crate::lanes::LANES) values evaluated together);
     /// internal.
@@ -94,6 +109,8 @@ macro_rules! impl_real {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const EXP_MIN_NORMAL: Self = $min;
+            const ROUND_MAGIC: Self = 1.5 * $int_limit;
+            const ROUND_LIMIT: Self = $int_limit * 0.5;
             #[inline]
             fn from_f64(v: f64) -> Self {
                 v as $t
@@ -252,8 +269,9 @@ pub(crate) mod band32 {
 #[inline(always)]
 fn exp_f32(x: f32) -> f32 {
     use exp32::*;
-    let c = if x > HI { HI } else { x };
-    let c = if c < LO { LO } else { c };
+    // As the lanes' min/max instructions: `a < b ? a : b`, `a > b ? a : b`.
+    let c = if x < HI { x } else { HI };
+    let c = if c > LO { c } else { LO };
     let t = c * LOG2E + ROUND;
     let n = t - ROUND;
     let bits = t
@@ -265,8 +283,7 @@ fn exp_f32(x: f32) -> f32 {
     let z = r * r;
     let p = ((((P[0] * r + P[1]) * r + P[2]) * r + P[3]) * r + P[4]) * r + P[5];
     let y = p * z + r + 1.0;
-    // NaN passes every comparison above unchanged and comes out as NaN.
-    if x < f32::EXP_MIN_NORMAL { 0.0 } else { y * scale }
+    y * scale
 }
 
 /// [`Real::bump_band`] for `f64`.
@@ -445,6 +462,38 @@ impl<T: Real> From<[T; 2]> for Vec2<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_exp_is_within_two_ulp_of_libm() {
+        let ulps = |a: f32, b: f32| (a.to_bits() as i64 - b.to_bits() as i64).abs();
+        let mut worst = 0;
+        let n = 2_000_000;
+        for k in 0..=n {
+            let x = -87.33 + (88.0 + 87.33) * (k as f64 / n as f64);
+            let x = x as f32;
+            let (got, want) = (x.exp_fast(), libm::expf(x));
+            assert!(got.is_normal(), "{x}");
+            worst = worst.max(ulps(got, want));
+        }
+        assert!(worst <= 2, "worst {worst} ulp");
+        // Clamped outside the range, never subnormal or infinite.
+        assert_eq!((-1000.0f32).exp_fast(), (-87.33f32).exp_fast());
+        assert!((1000.0f32).exp_fast().is_finite());
+        assert_eq!(0.0f64.exp_fast(), 1.0);
+    }
+
+    #[test]
+    fn exact_floor_round_and_round_even() {
+        for x in [-2.5f32, -1.5, -0.5, -0.3, -0.0, 0.0, 0.3, 0.5, 1.5, 2.5, 1e7, -8_388_609.0, 3.0e9] {
+            assert_eq!(Real::floor(x).to_bits(), libm::floorf(x).to_bits(), "{x}");
+            assert_eq!(Real::round(x).to_bits(), libm::roundf(x).to_bits(), "{x}");
+        }
+        for (x, r) in [(-2.5f32, -2.0), (-1.5, -2.0), (0.5, 0.0), (1.5, 2.0), (2.5, 2.0), (2.6, 3.0)] {
+            assert_eq!(x.round_even(), r, "{x}");
+        }
+        assert!(Real::floor(f32::NAN).is_nan() && f64::NAN.round_even().is_nan());
+        assert_eq!(Real::floor(-0.5f64), -1.0);
+    }
 
     #[test]
     fn vector_ops() {
