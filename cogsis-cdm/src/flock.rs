@@ -288,17 +288,31 @@ impl<T: Real> PairBatch<T> {
         let (fx, fy) = lattice.pair_term_lanes(T::Lanes::from_array(zx), T::Lanes::from_array(zy));
         let fx = (fx * scale).trunc_i32();
         let fy = (fy * scale).trunc_i32();
+        // Pairs come row by row: agent i's share is summed while i repeats and stored once
+        // (consecutive read-modify-writes of one accumulator would chain through memory).
+        let mut row = usize::MAX;
+        let mut own = [0i64; 2];
         for l in 0..LANES.min(self.len - k) {
             let (i, j) = (self.i[k + l] as usize, self.j[k + l] as usize);
             let (x, y) = (i64::from(fx[l]), i64::from(fy[l]));
-            if let Some(a) = acc.get_mut(i) {
-                a.fg[0] += x;
-                a.fg[1] += y;
+            if i != row {
+                if let Some(a) = acc.get_mut(row) {
+                    a.fg[0] += own[0];
+                    a.fg[1] += own[1];
+                }
+                row = i;
+                own = [0, 0];
             }
+            own[0] += x;
+            own[1] += y;
             if let Some(b) = acc.get_mut(j) {
                 b.fg[0] -= x;
                 b.fg[1] -= y;
             }
+        }
+        if let Some(a) = acc.get_mut(row) {
+            a.fg[0] += own[0];
+            a.fg[1] += own[1];
         }
     }
 }
@@ -607,6 +621,19 @@ impl<T: Real, const A: usize> Core<T, A> {
             let d2 = V::<T>::select(d.lt(zero - half), d + size, d);
             V::<T>::select(d.gt(half), d - size, d2)
         };
+        // A compact flock (bounding box at most half the world on each axis, computed in `T`:
+        // rounding is monotone, so every rounded difference is within half the world too)
+        // needs no minimum image at all: `image1` would return every difference unchanged.
+        let compact = {
+            let (mut lo, mut hi) = (pos.first().copied().unwrap_or(Vec2::ZERO), Vec2::ZERO);
+            hi = Vec2::new(lo.x, lo.y) + hi;
+            for p in pos {
+                lo = Vec2::new(if p.x < lo.x { p.x } else { lo.x }, if p.y < lo.y { p.y } else { lo.y });
+                hi = Vec2::new(if p.x > hi.x { p.x } else { hi.x }, if p.y > hi.y { p.y } else { hi.y });
+            }
+            let h = self.world.size() * T::from_f64(0.5);
+            hi.x - lo.x <= h && hi.y - lo.y <= h
+        };
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
         let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
@@ -634,7 +661,12 @@ impl<T: Real, const A: usize> Core<T, A> {
                 let mut ody = [0i32; TILE + LANES];
                 let mut ocount = [0i32; TILE + LANES];
                 for (i, (&qi, &di)) in (rs..re).zip(pos[rs..re].iter().zip(&dir[rs..re])) {
-                    let mut c = (i + 1).saturating_sub(ts);
+                    // Tile slots after agent i, in chunks aligned to `LANES` (so that a chunk
+                    // of the `o*` arrays is stored and reloaded at the same address: a
+                    // misaligned overlap would defeat store-to-load forwarding).
+                    let first = (i + 1).saturating_sub(ts);
+                    let mut c = first - first % LANES;
+                    let lo = s(T::from_f64(first as f64));
                     let mut own = [i32x8::splat(0); 3];
                     let (qx, qy) = (s(qi.x), s(qi.y));
                     let (dix, diy) = (i32x8::splat(di[0]), i32x8::splat(di[1]));
@@ -647,10 +679,11 @@ impl<T: Real, const A: usize> Core<T, A> {
                         ) else {
                             break;
                         };
-                        let zx = image(V::<T>::from_array(*xs) - qx);
-                        let zy = image(V::<T>::from_array(*ys) - qy);
+                        let (dx, dy) = (V::<T>::from_array(*xs) - qx, V::<T>::from_array(*ys) - qy);
+                        let (zx, zy) = if compact { (dx, dy) } else { (image(dx), image(dy)) };
                         let z_sq = zx * zx + zy * zy;
-                        let valid = lane_index.lt(s(T::from_f64((m - c) as f64)));
+                        let slot = lane_index + s(T::from_f64(c as f64));
+                        let valid = slot.ge(lo) & slot.lt(s(T::from_f64(m as f64)));
                         let near = valid & z_sq.le(r_sq);
                         let lat = V::<T>::mask_bits(near & z_sq.le(range_sq));
                         let near = i32x8::new(V::<T>::mask_to_i32(near));
