@@ -6,9 +6,7 @@
 //! difference `f(x + 1, y) − f(x − 1, y)` (and along y; not halved) times the context
 //! multiplier, sampled as chosen by [`ContextSampling`].
 
-use crate::lanes::{LaneExt, Lanes};
-#[cfg(test)]
-use crate::lanes::LANES;
+use crate::lanes::{LANES, LaneExt, Lanes};
 use crate::scalar::{Real, Vec2};
 use crate::world::World;
 
@@ -190,6 +188,16 @@ impl<T: Real, const A: usize> Field<T, A> {
         let gauss = |x: T::Lanes| T::Lanes::select(x.lt(min_normal), zero, x.exp_fast());
         let limit = s(T::from_f64(40.0));
         let edge = s(world.size() * T::from_f64(0.5) - T::ONE);
+        // The lanes' bounding box: an attractor whose offsets all lie within `edge` of it
+        // needs neither the minimum image (it would change nothing) nor the seam test.
+        let (bx, by) = (px.to_array(), py.to_array());
+        let bounds = |v: &[T; LANES]| {
+            v.iter().fold((v[0], v[0]), |(lo, hi), &x| {
+                (if x < lo { x } else { lo }, if x > hi { x } else { hi })
+            })
+        };
+        let ((x_lo, x_hi), (y_lo, y_hi)) = (bounds(&bx), bounds(&by));
+        let edge_t = world.size() * T::from_f64(0.5) - T::ONE;
         let mut f = zero;
         let mut gx = zero;
         let mut gy = zero;
@@ -203,6 +211,24 @@ impl<T: Real, const A: usize> Field<T, A> {
             let w = s(self.inv_two_var[k]);
             let two_w = w + w;
             let c = self.centre[k];
+            let inside = |lo: T, hi: T, c: T| {
+                let (a, b) = (lo - c, hi - c);
+                let m = if -a > b { -a } else { b };
+                a >= -edge_t && b <= edge_t && m * (self.inv_two_var[k] + self.inv_two_var[k]) < T::from_f64(40.0)
+            };
+            if sampling != ContextSampling::Analytic && inside(x_lo, x_hi, c.x) && inside(y_lo, y_hi, c.y) {
+                // Every lane takes the three-exponential formula; no wrap anywhere.
+                let dx = px - s(c.x);
+                let dy = py - s(c.y);
+                let e0 = pk * gauss(zero - (dx * dx + dy * dy) * w);
+                let ec = e0 * s(self.exp_neg_w[k]);
+                let a = (zero - dx * two_w).exp_fast();
+                let b = (zero - dy * two_w).exp_fast();
+                f = f + e0;
+                gx = gx + ec * (a - one / a);
+                gy = gy + ec * (b - one / b);
+                continue;
+            }
             let dx = image(px - s(c.x));
             let dy = image(py - s(c.y));
             if sampling == ContextSampling::Analytic {

@@ -114,9 +114,6 @@ const HEADING_BITS: i32 = 24;
 /// 2⁻²⁴, the heading sums' unit.
 const HEADING_UNIT: f64 = 1.0 / 16_777_216.0;
 
-/// 1.5 · 2^52: adding it to an f64 below 2^51 in magnitude leaves the value rounded to an
-/// integer in the low mantissa bits (branch-free conversion).
-const MAGIC: f64 = 6_755_399_441_055_744.0;
 
 /// The fixed point of the neighbour sums. Each term is multiplied by 2ᵏ and truncated to an
 /// `i32`; the integers are summed exactly, so the sums do not depend on the order the
@@ -157,12 +154,11 @@ fn to_fixed<T: Real>(x: T) -> i32 {
     x.to_f64() as i32
 }
 
-/// A fixed-point sum back to `T`: `v · unit`, exact to `f64` while |v| < 2^51 (the
-/// magic-number conversion; `i64 as f64` has no vector instruction before AVX-512).
+/// A fixed-point sum back to `T`: `v · unit`, exact in `f64` while |v| < 2^53 and rounded
+/// once to `T`.
 #[inline]
 fn unfix<T: Real>(v: i64, unit: f64) -> T {
-    let x = f64::from_bits((MAGIC.to_bits() as i64).wrapping_add(v) as u64) - MAGIC;
-    T::from_f64(x * unit)
+    T::from_f64(v as f64 * unit)
 }
 
 /// Agents per snapshot tile of the all-pairs search (stack arrays of `TILE + LANES`; the
@@ -742,7 +738,12 @@ impl<T: Real, const A: usize> Core<T, A> {
         occupancy: &mut [u32; A],
     ) {
         type M<T> = <<T as Real>::Lanes as Lanes<T>>::Mask;
-        let pad = Agent::new(Vec2::ZERO, Vec2::new(T::ONE, T::ZERO));
+        // Padding lanes repeat the first agent (keeps the lanes' bounding box tight).
+        let pad = idx
+            .first()
+            .and_then(|&i| agents.get(i))
+            .copied()
+            .unwrap_or(Agent::new(Vec2::ZERO, Vec2::new(T::ONE, T::ZERO)));
         let a: [Agent<T>; LANES] = core::array::from_fn(|l| {
             if l < count {
                 agents.get(idx[l]).copied().unwrap_or(pad)
