@@ -843,9 +843,14 @@ impl<T: Real, const A: usize> Core<T, A> {
         // Wrap onto the torus (as `World::wrap1`).
         let size = s(self.world.size());
         let wrap = |x: T::Lanes| {
+            let kept = x.ge(zero) & x.lt(size);
+            if T::Lanes::mask_bits(kept) == (1 << LANES) - 1 {
+                // Nobody crossed the seam (the common case): nothing to wrap.
+                return x;
+            }
             let r = x - size * (x / size).floor();
             let r = T::Lanes::select(r.ge(zero) & r.lt(size), r, zero);
-            T::Lanes::select(x.ge(zero) & x.lt(size), x, r)
+            T::Lanes::select(kept, x, r)
         };
         let (px, py) = (wrap(qx + stx), wrap(qy + sty));
         // Occupancy after the move (lanes past `count` are padding).
@@ -856,10 +861,23 @@ impl<T: Real, const A: usize> Core<T, A> {
         };
         let real = if count >= LANES { u32::MAX } else { (1u32 << count) - 1 };
         let radius_sq = s(self.decision_r_sq);
+        // As in the context: a bounding box within half a world of the centre needs no image.
+        let bounds = |v: [T; LANES]| {
+            v.iter().fold((v[0], v[0]), |(lo, hi), &x| {
+                (if x < lo { x } else { lo }, if x > hi { x } else { hi })
+            })
+        };
+        let ((x_lo, x_hi), (y_lo, y_hi)) = (bounds(px.to_array()), bounds(py.to_array()));
+        let h = self.world.size() * T::from_f64(0.5);
+        let near = |lo: T, hi: T, c: T| lo - c >= -h && hi - c <= h;
         for k in 0..self.field.len() {
             if let (Some(c), Some(occ)) = (self.field.centre(k), occupancy.get_mut(k)) {
-                let dx = image(px - s(c.x));
-                let dy = image(py - s(c.y));
+                let (dx, dy) = (px - s(c.x), py - s(c.y));
+                let (dx, dy) = if near(x_lo, x_hi, c.x) && near(y_lo, y_hi, c.y) {
+                    (dx, dy)
+                } else {
+                    (image(dx), image(dy))
+                };
                 let inside = T::Lanes::mask_bits((dx * dx + dy * dy).le(radius_sq));
                 *occ += (inside & real).count_ones();
             }
