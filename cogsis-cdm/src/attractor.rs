@@ -161,7 +161,7 @@ impl<T: Real, const A: usize> Field<T, A> {
     /// as `sampling` says). Straight-line lane code, exponentials by [`Real::exp_fast`];
     /// agents within one unit of the half-world seam of an attractor take the five-point
     /// formula (the cheap one assumes no wrap between `x − 1` and `x + 1`).
-    #[inline(never)]
+    #[inline(always)]
     pub(crate) fn context_lanes(
         &self,
         world: &World<T>,
