@@ -214,9 +214,14 @@ impl<T: Real, const A: usize> Field<T, A> {
             let inside = |lo: T, hi: T, c: T| {
                 let (a, b) = (lo - c, hi - c);
                 let m = if -a > b { -a } else { b };
-                a >= -edge_t && b <= edge_t && m * (self.inv_two_var[k] + self.inv_two_var[k]) < T::from_f64(40.0)
+                a >= -edge_t
+                    && b <= edge_t
+                    && m * (self.inv_two_var[k] + self.inv_two_var[k]) < T::from_f64(40.0)
             };
-            if sampling != ContextSampling::Analytic && inside(x_lo, x_hi, c.x) && inside(y_lo, y_hi, c.y) {
+            if sampling != ContextSampling::Analytic
+                && inside(x_lo, x_hi, c.x)
+                && inside(y_lo, y_hi, c.y)
+            {
                 // Every lane takes the three-exponential formula; no wrap anywhere.
                 let dx = px - s(c.x);
                 let dy = py - s(c.y);
@@ -242,7 +247,8 @@ impl<T: Real, const A: usize> Field<T, A> {
             }
             // f(x ± 1, y) = e0 · e^{−w} · e^{∓2 w dx}: three exponentials for five samples.
             let (ax, ay) = (dx * two_w, dy * two_w);
-            let cheap = ax.abs().lt(limit) & ay.abs().lt(limit) & dx.abs().le(edge) & dy.abs().le(edge);
+            let cheap =
+                ax.abs().lt(limit) & ay.abs().lt(limit) & dx.abs().le(edge) & dy.abs().le(edge);
             let e0 = pk * gauss(zero - (dx * dx + dy * dy) * w);
             let ec = e0 * s(self.exp_neg_w[k]);
             let a = (zero - ax).exp_fast();
@@ -444,10 +450,19 @@ mod tests {
             for (l, p) in chunk.iter().enumerate() {
                 let r = Vec2::new(p.x.round_even(), p.y.round_even());
                 for ((v, g), got) in [
-                    (f.value_and_difference(&w, *p), (pos.0[l], pos.1[l], pos.2[l])),
-                    (f.value_and_difference(&w, r), (lat.0[l], lat.1[l], lat.2[l])),
+                    (
+                        f.value_and_difference(&w, *p),
+                        (pos.0[l], pos.1[l], pos.2[l]),
+                    ),
+                    (
+                        f.value_and_difference(&w, r),
+                        (lat.0[l], lat.1[l], lat.2[l]),
+                    ),
                     (f.value_and_gradient(&w, *p), (ana.0[l], ana.1[l], ana.2[l])),
-                    (many.value_and_difference(&w, *p), (six.0[l], six.1[l], six.2[l])),
+                    (
+                        many.value_and_difference(&w, *p),
+                        (six.0[l], six.1[l], six.2[l]),
+                    ),
                 ] {
                     assert_eq!((v, g.x, g.y), got, "{p:?}");
                 }
@@ -470,14 +485,21 @@ mod tests {
         for chunk in pts.chunks_exact(LANES) {
             let qx: [f32; LANES] = core::array::from_fn(|l| chunk[l].x as f32);
             let qy: [f32; LANES] = core::array::from_fn(|l| chunk[l].y as f32);
-            let (v, gx, gy) =
-                ff.context_lanes(&wf, ContextSampling::Lattice, W::from_array(qx), W::from_array(qy));
+            let (v, gx, gy) = ff.context_lanes(
+                &wf,
+                ContextSampling::Lattice,
+                W::from_array(qx),
+                W::from_array(qy),
+            );
             let (v, gx, gy) = (v.to_array(), gx.to_array(), gy.to_array());
             for l in 0..LANES {
                 let r = Vec2::new(qx[l].round_even(), qy[l].round_even());
                 let (v0, g0) = ff.value_and_difference(&wf, r);
                 for (a, b) in [(v[l], v0), (gx[l], g0.x), (gy[l], g0.y)] {
-                    assert!((a - b).abs() <= 8.0 * f32::EPSILON * scale, "{a} vs {b} at {r:?}");
+                    assert!(
+                        (a - b).abs() <= 8.0 * f32::EPSILON * scale,
+                        "{a} vs {b} at {r:?}"
+                    );
                 }
             }
         }

@@ -21,13 +21,22 @@
 //!    precomputed cosine and sine of the largest turn: no atan2), the agent moves
 //!    `clamp(step_gain · |u|, min, max_step)` along it and wraps on the torus.
 //!
-//! Neighbour sums are accumulated exactly, in 32.32 fixed point (`i64`), so they do not
-//! depend on the order neighbours are visited: the grid and all-pairs searches give
-//! bit-identical states, and permuting the agents' storage permutes the result. Each term is
-//! rounded to a multiple of 2⁻³² (≈ 2.3 × 10⁻¹⁰) before summing.
+//! Neighbour sums are exact: each term is truncated toward zero to a multiple of 2⁻ᵏ (an
+//! `i32`; see `FixedPoint`, k = 23 for the lattice force of the reference model, 24 for the
+//! heading sums) and the integers are summed, so the sums do not depend on the order
+//! neighbours are visited in: the grid and all-pairs searches give bit-identical states, and
+//! permuting the agents' storage permutes the result.
 //!
-//! `step` allocates nothing and evaluates no trigonometric function except the bump's
-//! cosine for the pairs in its `[h, 1]` band.
+//! # How it is evaluated
+//!
+//! Agents are updated [`LANES`](crate::lanes::LANES) at a time in straight-line lane code
+//! (`wide::f32x8` for `f32`): every case of the model (isolated or not, within the turn
+//! bound or not, ...) is computed and selected per lane. The all-pairs search visits each
+//! unordered pair once, eight pairs at a time; the pairs within the lattice range are packed
+//! into a stack batch whose forces are evaluated eight at a time. `step` allocates nothing
+//! and evaluates no trigonometric function (the bump's cosine is a polynomial, the turn uses
+//! the precomputed cosine and sine of the largest turn). Stack use during a step: about
+//! 2 KiB of tiles and batches plus, for an all-pairs [`Flock`], 40 bytes per agent.
 
 use core::time::Duration;
 
@@ -114,14 +123,14 @@ const HEADING_BITS: i32 = 24;
 /// 2⁻²⁴, the heading sums' unit.
 const HEADING_UNIT: f64 = 1.0 / 16_777_216.0;
 
-
 /// The fixed point of the neighbour sums. Each term is multiplied by 2ᵏ and truncated to an
 /// `i32`; the integers are summed exactly, so the sums do not depend on the order the
 /// neighbours are visited in (the grid and all-pairs searches, and any permutation of the
 /// agents' storage, give bit-identical states). `k` is the largest that keeps `TILE` lattice
 /// terms within an `i32` lane: `|φ_α n_ij| < b/√ε` (|φ| ≤ max(a, b), |n_ij| < 1/√ε), so
-/// `k = ⌊log₂(2³¹ / (TILE · b/√ε))⌋`, 23 in the reference model (quantum 1.2 × 10⁻⁷, below
-/// an `f32` ulp of any force above 2). Headings use [`HEADING_BITS`].
+/// `k = ⌊log₂(2³¹ (1 − 2⁻¹⁰) / (TILE · b/√ε))⌋` (clamped to −100..=40), 23 in the reference
+/// model (quantum 1.2 × 10⁻⁷, below an `f32` ulp of any force above 2; for `f64` flocks this
+/// quantum is the precision of the lattice and heading sums). Headings use [`HEADING_BITS`].
 #[derive(Clone, Copy, Debug)]
 struct FixedPoint<T> {
     force_scale: T,
@@ -132,11 +141,14 @@ struct FixedPoint<T> {
 impl<T: Real> FixedPoint<T> {
     fn new(lattice: &LatticeConfig<T>) -> Self {
         let bound = lattice.b.to_f64().max(lattice.a.to_f64()) / lattice.epsilon.to_f64().sqrt();
-        let room = 2_147_483_648.0 / (TILE as f64 * bound);
-        let k = if room.is_finite() && room >= 1.0 {
-            libm::floor(libm::log2(room)).min(40.0)
+        // A margin of 2⁻¹⁰ over the bound absorbs the rounding of the terms themselves; for
+        // absurd parameters k goes negative (coarser terms) rather than overflow.
+        let room = 2_147_483_648.0 * (1.0 - 1.0 / 1024.0) / (TILE as f64 * bound);
+        let k = libm::floor(libm::log2(room));
+        let k = if k.is_nan() {
+            -100.0
         } else {
-            0.0
+            k.clamp(-100.0, 40.0)
         };
         let scale = libm::exp2(k);
         FixedPoint {
@@ -154,6 +166,18 @@ fn to_fixed<T: Real>(x: T) -> i32 {
     x.to_f64() as i32
 }
 
+/// The smaller of two values (NaN-free inputs).
+#[inline(always)]
+fn min<T: Real>(a: T, b: T) -> T {
+    if a < b { a } else { b }
+}
+
+/// The larger of two values (NaN-free inputs).
+#[inline(always)]
+fn max<T: Real>(a: T, b: T) -> T {
+    if a > b { a } else { b }
+}
+
 /// A fixed-point sum back to `T`: `v · unit`, exact in `f64` while |v| < 2^53 and rounded
 /// once to `T`.
 #[inline]
@@ -164,36 +188,6 @@ fn unfix<T: Real>(v: i64, unit: f64) -> T {
 /// Agents per snapshot tile of the all-pairs search (stack arrays of `TILE + LANES`; the
 /// reference flock fits in one).
 const TILE: usize = 32;
-
-
-/// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is within
-/// the neighbourhood radius (the grid search's pair, one at a time; the same arithmetic as
-/// the all-pairs lanes).
-#[inline(always)]
-fn accumulate<T: Real>(
-    world: &World<T>,
-    lattice: &LatticeForce<T>,
-    force_scale: T,
-    r_sq: T,
-    qi: Vec2<T>,
-    qj: Vec2<T>,
-    dj: [i32; 2],
-    acc: &mut Acc,
-) {
-    let z = world.delta(qi, qj);
-    let z_sq = z.norm_sq();
-    if z_sq <= r_sq {
-        // Beyond the lattice range the force is exactly 0: only the heading sum counts.
-        if z_sq <= lattice.range_sq() {
-            let (fx, fy) = lattice.pair_term(z.x, z.y);
-            acc.fg[0] += i64::from(to_fixed(fx * force_scale));
-            acc.fg[1] += i64::from(to_fixed(fy * force_scale));
-        }
-        acc.dir[0] += i64::from(dj[0]);
-        acc.dir[1] += i64::from(dj[1]);
-        acc.count += 1;
-    }
-}
 
 /// Pairs per force batch of the all-pairs search (the reference flock's ≈ 56 pairs within
 /// the lattice range fit in one).
@@ -526,10 +520,6 @@ impl<T: Real, const A: usize> Core<T, A> {
         let recompute = self
             .steps
             .is_multiple_of(u64::from(self.motive.update_every));
-        let world = self.world;
-        let r_sq = self.r_sq;
-        let lattice = self.lattice;
-        let fs = self.fixed.force_scale;
         let mut occupancy = [0u32; A];
         let mut pairs = 0u64;
         match (&grid, acc) {
@@ -563,7 +553,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                                 (lo..hi).zip(pos[lo..hi].iter().zip(&dir[lo..hi]))
                             {
                                 if s != k {
-                                    accumulate(&world, &lattice, fs, r_sq, qi, qj, dj, o);
+                                    self.accumulate(qi, qj, dj, o);
                                 }
                             }
                         };
@@ -594,6 +584,27 @@ impl<T: Real, const A: usize> Core<T, A> {
         self.active = active;
     }
 
+    /// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is
+    /// within the neighbourhood radius (the grid search's pairs, one at a time; the same
+    /// arithmetic as the all-pairs lanes).
+    #[inline(always)]
+    fn accumulate(&self, qi: Vec2<T>, qj: Vec2<T>, dj: [i32; 2], acc: &mut Acc) {
+        let z = self.world.delta(qi, qj);
+        let z_sq = z.norm_sq();
+        if z_sq <= self.r_sq {
+            // Beyond the lattice range the force is exactly 0: only the heading sum counts.
+            if z_sq <= self.lattice.range_sq() {
+                let (fx, fy) = self.lattice.pair_term(z.x, z.y);
+                let scale = self.fixed.force_scale;
+                acc.fg[0] += i64::from(to_fixed(fx * scale));
+                acc.fg[1] += i64::from(to_fixed(fy * scale));
+            }
+            acc.dir[0] += i64::from(dj[0]);
+            acc.dir[1] += i64::from(dj[1]);
+            acc.count += 1;
+        }
+    }
+
     /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
     /// (the term for j is exactly the negated term for i, and truncation toward zero is
     /// odd), and each agent's heading sum is added to the other, so the exact sums are those
@@ -621,12 +632,13 @@ impl<T: Real, const A: usize> Core<T, A> {
         // rounding is monotone, so every rounded difference is within half the world too)
         // needs no minimum image at all: `image1` would return every difference unchanged.
         let compact = {
-            let (mut lo, mut hi) = (pos.first().copied().unwrap_or(Vec2::ZERO), Vec2::ZERO);
-            hi = Vec2::new(lo.x, lo.y) + hi;
-            for p in pos {
-                lo = Vec2::new(if p.x < lo.x { p.x } else { lo.x }, if p.y < lo.y { p.y } else { lo.y });
-                hi = Vec2::new(if p.x > hi.x { p.x } else { hi.x }, if p.y > hi.y { p.y } else { hi.y });
-            }
+            let first = pos.first().copied().unwrap_or(Vec2::ZERO);
+            let (lo, hi) = pos.iter().fold((first, first), |(lo, hi), p| {
+                (
+                    Vec2::new(min(lo.x, p.x), min(lo.y, p.y)),
+                    Vec2::new(max(hi.x, p.x), max(hi.y, p.y)),
+                )
+            });
             let h = self.world.size() * T::from_f64(0.5);
             hi.x - lo.x <= h && hi.y - lo.y <= h
         };
@@ -676,7 +688,11 @@ impl<T: Real, const A: usize> Core<T, A> {
                             break;
                         };
                         let (dx, dy) = (V::<T>::from_array(*xs) - qx, V::<T>::from_array(*ys) - qy);
-                        let (zx, zy) = if compact { (dx, dy) } else { (image(dx), image(dy)) };
+                        let (zx, zy) = if compact {
+                            (dx, dy)
+                        } else {
+                            (image(dx), image(dy))
+                        };
                         let z_sq = zx * zx + zy * zy;
                         let slot = lane_index + s(T::from_f64(c as f64));
                         let valid = slot.ge(lo) & slot.lt(s(T::from_f64(m as f64)));
@@ -705,7 +721,8 @@ impl<T: Real, const A: usize> Core<T, A> {
                         c += LANES;
                     }
                     if let Some(a) = acc.get_mut(i) {
-                        let sum = |v: i32x8| v.to_array().iter().map(|&x| i64::from(x)).sum::<i64>();
+                        let sum =
+                            |v: i32x8| v.to_array().iter().map(|&x| i64::from(x)).sum::<i64>();
                         a.dir[0] += sum(own[0]);
                         a.dir[1] += sum(own[1]);
                         a.count += own[2].to_array().iter().sum::<i32>() as u32;
@@ -752,14 +769,17 @@ impl<T: Real, const A: usize> Core<T, A> {
             }
         });
         let s = <T::Lanes as Lanes<T>>::splat;
-        let lanes = |f: fn(&Agent<T>) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&a[l])));
+        let lanes =
+            |f: fn(&Agent<T>) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&a[l])));
         let qx = lanes(|g| g.position.x);
         let qy = lanes(|g| g.position.y);
         let hx = lanes(|g| g.heading.x);
         let hy = lanes(|g| g.heading.y);
         let isolated_b: [bool; LANES] = core::array::from_fn(|l| acc[l].count == 0);
         let one_if = |b: &[bool; LANES]| {
-            T::Lanes::from_array(core::array::from_fn(|l| if b[l] { T::ONE } else { T::ZERO }))
+            T::Lanes::from_array(core::array::from_fn(
+                |l| if b[l] { T::ONE } else { T::ZERO },
+            ))
         };
         let zero = s(T::ZERO);
         let one = s(T::ONE);
@@ -779,7 +799,10 @@ impl<T: Real, const A: usize> Core<T, A> {
         let (gx, gy) = (lanes(|g| g.goal_offset.x), lanes(|g| g.goal_offset.y));
         let (gx, gy) = if recompute {
             let d = s(self.motive.distance);
-            (T::Lanes::select(social, avx * d, gx), T::Lanes::select(social, avy * d, gy))
+            (
+                T::Lanes::select(social, avx * d, gx),
+                T::Lanes::select(social, avy * d, gy),
+            )
         } else {
             (gx, gy)
         };
@@ -859,7 +882,11 @@ impl<T: Real, const A: usize> Core<T, A> {
             let d2 = T::Lanes::select(d.lt(zero - half), d + size, d);
             T::Lanes::select(d.gt(half), d - size, d2)
         };
-        let real = if count >= LANES { u32::MAX } else { (1u32 << count) - 1 };
+        let real = if count >= LANES {
+            u32::MAX
+        } else {
+            (1u32 << count) - 1
+        };
         let radius_sq = s(self.decision_r_sq);
         // As in the context: a bounding box within half a world of the centre needs no image.
         let bounds = |v: [T; LANES]| {

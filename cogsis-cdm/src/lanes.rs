@@ -21,14 +21,13 @@ pub const LANES: usize = 8;
 /// [`Real`] names it).
 #[doc(hidden)]
 pub trait Lanes<T>:
-    Copy
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
 {
     /// A per-lane condition.
-    type Mask: Copy + BitAnd<Output = Self::Mask> + BitOr<Output = Self::Mask> + Not<Output = Self::Mask>;
+    type Mask: Copy
+        + BitAnd<Output = Self::Mask>
+        + BitOr<Output = Self::Mask>
+        + Not<Output = Self::Mask>;
     /// Every lane `v`.
     fn splat(v: T) -> Self;
     /// From an array.
@@ -217,8 +216,7 @@ impl Lanes<f32> for F32x8 {
         let t = c * s(k::LOG2E) + s(k::ROUND);
         let n = t - s(k::ROUND);
         // 2^n from the low mantissa bits of t: (bits(t) − bits(ROUND) + 127) << 23.
-        let bits = t.0.to_bits() - wide::u32x8::splat(k::ROUND.to_bits())
-            + wide::u32x8::splat(127);
+        let bits = t.0.to_bits() - wide::u32x8::splat(k::ROUND.to_bits()) + wide::u32x8::splat(127);
         let scale = F32x8(wide::f32x8::from_bits(bits << 23));
         let r = c - n * s(k::LN2_HI) - n * s(k::LN2_LO);
         let z = r * r;
@@ -329,11 +327,23 @@ impl<T: Real> Lanes<T> for Arr<T> {
     }
     #[inline(always)]
     fn max_fast(self, o: Self) -> Self {
-        Arr(core::array::from_fn(|l| if self.0[l] > o.0[l] { self.0[l] } else { o.0[l] }))
+        Arr(core::array::from_fn(|l| {
+            if self.0[l] > o.0[l] {
+                self.0[l]
+            } else {
+                o.0[l]
+            }
+        }))
     }
     #[inline(always)]
     fn min_fast(self, o: Self) -> Self {
-        Arr(core::array::from_fn(|l| if self.0[l] < o.0[l] { self.0[l] } else { o.0[l] }))
+        Arr(core::array::from_fn(|l| {
+            if self.0[l] < o.0[l] {
+                self.0[l]
+            } else {
+                o.0[l]
+            }
+        }))
     }
     #[inline(always)]
     fn lt(self, o: Self) -> ArrMask {
@@ -353,7 +363,9 @@ impl<T: Real> Lanes<T> for Arr<T> {
     }
     #[inline(always)]
     fn select(m: ArrMask, t: Self, f: Self) -> Self {
-        Arr(core::array::from_fn(|l| if m.0[l] { t.0[l] } else { f.0[l] }))
+        Arr(core::array::from_fn(
+            |l| if m.0[l] { t.0[l] } else { f.0[l] },
+        ))
     }
     #[inline(always)]
     fn any(m: ArrMask) -> bool {
@@ -369,7 +381,9 @@ impl<T: Real> Lanes<T> for Arr<T> {
     }
     #[inline(always)]
     fn mask_bits(m: ArrMask) -> u32 {
-        m.0.iter().enumerate().fold(0, |b, (l, &v)| b | (u32::from(v) << l))
+        m.0.iter()
+            .enumerate()
+            .fold(0, |b, (l, &v)| b | (u32::from(v) << l))
     }
     #[inline(always)]
     fn mask_to_i32(m: ArrMask) -> [i32; LANES] {

@@ -179,7 +179,11 @@ impl<T: Real> LatticeForce<T> {
         let t = T::Lanes::select(t.lt(zero), zero, t);
         let t = T::Lanes::select(t.gt(one), one, t);
         let band = t.bump_band();
-        let rho = T::Lanes::select(zr.lt(v(self.h)), one, T::Lanes::select(zr.le(one), band, zero));
+        let rho = T::Lanes::select(
+            zr.lt(v(self.h)),
+            one,
+            T::Lanes::select(zr.le(one), band, zero),
+        );
         let x = zs - v(self.d_alpha) + v(self.c);
         let q = (one + x * x).sqrt();
         let w = rho * (v(self.half_apb) * x + v(self.half_amb) * q) / (q * s);
@@ -227,7 +231,10 @@ mod tests {
             let t = u / core::f64::consts::PI + 0.5;
             let want = 0.5 * (1.0 - u.sin());
             assert!((f64::bump_band(t) - want).abs() < 4e-16, "u = {u}");
-            assert!((f32::bump_band(t as f32) - want as f32).abs() <= 2.0 * f32::EPSILON, "u = {u}");
+            assert!(
+                (f32::bump_band(t as f32) - want as f32).abs() <= 2.0 * f32::EPSILON,
+                "u = {u}"
+            );
         }
         for k in 0..=100 {
             let z = 0.5 + 0.5 * k as f64 / 100.0;

@@ -87,7 +87,11 @@ pub trait Real:
     #[inline]
     fn round_even(self) -> Self {
         let r = (self + Self::ROUND_MAGIC) - Self::ROUND_MAGIC;
-        if self.abs() < Self::ROUND_LIMIT { r } else { self }
+        if self.abs() < Self::ROUND_LIMIT {
+            r
+        } else {
+            self
+        }
     }
     /// The step's lane type ([`LANES`](crate::lanes::LANES) values evaluated together);
     /// internal.
@@ -104,7 +108,7 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $int:ty, $int_limit:expr, $min:expr, $sqrt:path, $exp:path, $cos:path, $sin:path, $band:path, $($extra:tt)*) => {
+    ($t:ty, $int:ty, $int_limit:expr, $min:expr, $sqrt:path, $exp:path, $cos:path, $sin:path, $band:path, $lanes:ty, { $($extra:tt)* }) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -179,6 +183,7 @@ macro_rules! impl_real {
             fn bump_band(t: Self) -> Self {
                 $band(t)
             }
+            type Lanes = $lanes;
             $($extra)*
         }
 
@@ -208,10 +213,12 @@ impl_real!(
     libm::cosf,
     libm::sinf,
     bump_band_f32,
-    type Lanes = crate::lanes::F32x8;
-    #[inline]
-    fn exp_fast(self) -> Self {
-        exp_f32(self)
+    crate::lanes::F32x8,
+    {
+        #[inline]
+        fn exp_fast(self) -> Self {
+            exp_f32(self)
+        }
     }
 );
 impl_real!(
@@ -224,7 +231,8 @@ impl_real!(
     libm::cos,
     libm::sin,
     bump_band_f64,
-    type Lanes = crate::lanes::Arr<f64>;
+    crate::lanes::Arr<f64>,
+    {}
 );
 
 /// Constants of the `f32` exponential (shared by the scalar and the lane versions).
@@ -239,7 +247,7 @@ pub(crate) mod exp32 {
         8.333_452e-3,
         4.166_579_6e-2,
         1.666_666_5e-1,
-        5.000_000_1e-1,
+        0.5,
     ];
     /// 1.5 · 2^23: adding it rounds to an integer held in the low mantissa bits.
     pub(crate) const ROUND: f32 = 12_582_912.0;
@@ -274,10 +282,7 @@ fn exp_f32(x: f32) -> f32 {
     let c = if c > LO { c } else { LO };
     let t = c * LOG2E + ROUND;
     let n = t - ROUND;
-    let bits = t
-        .to_bits()
-        .wrapping_sub(ROUND.to_bits())
-        .wrapping_add(127);
+    let bits = t.to_bits().wrapping_sub(ROUND.to_bits()).wrapping_add(127);
     let scale = f32::from_bits(bits << 23);
     let r = c - n * LN2_HI - n * LN2_LO;
     let z = r * r;
@@ -484,11 +489,32 @@ mod tests {
 
     #[test]
     fn exact_floor_round_and_round_even() {
-        for x in [-2.5f32, -1.5, -0.5, -0.3, -0.0, 0.0, 0.3, 0.5, 1.5, 2.5, 1e7, -8_388_609.0, 3.0e9] {
+        for x in [
+            -2.5f32,
+            -1.5,
+            -0.5,
+            -0.3,
+            -0.0,
+            0.0,
+            0.3,
+            0.5,
+            1.5,
+            2.5,
+            1e7,
+            -8_388_609.0,
+            3.0e9,
+        ] {
             assert_eq!(Real::floor(x).to_bits(), libm::floorf(x).to_bits(), "{x}");
             assert_eq!(Real::round(x).to_bits(), libm::roundf(x).to_bits(), "{x}");
         }
-        for (x, r) in [(-2.5f32, -2.0), (-1.5, -2.0), (0.5, 0.0), (1.5, 2.0), (2.5, 2.0), (2.6, 3.0)] {
+        for (x, r) in [
+            (-2.5f32, -2.0),
+            (-1.5, -2.0),
+            (0.5, 0.0),
+            (1.5, 2.0),
+            (2.5, 2.0),
+            (2.6, 3.0),
+        ] {
             assert_eq!(x.round_even(), r, "{x}");
         }
         assert!(Real::floor(f32::NAN).is_nan() && f64::NAN.round_even().is_nan());

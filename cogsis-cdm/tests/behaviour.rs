@@ -241,3 +241,62 @@ fn observability_and_snapshot_round_trip() {
     let r = &mut f;
     assert_eq!(DecisionMaker::needs(&r), 2);
 }
+
+#[test]
+fn grid_and_all_pairs_agree_in_f64_and_for_extreme_lattices() {
+    let spread = |search, lattice: Option<(f64, f64, f64)>| {
+        let mut cfg = FlockConfig::<f64>::reference();
+        cfg.start.centre = cogsis_cdm::Vec2::new(30.0, 30.0);
+        cfg.start.spread = 30.0;
+        cfg.search = search;
+        if let Some((a, b, epsilon)) = lattice {
+            cfg.lattice.a = a;
+            cfg.lattice.b = b;
+            cfg.lattice.epsilon = epsilon;
+        }
+        cfg
+    };
+    // f64 flocks, and lattices whose force bound b/√ε is far beyond the reference (the fixed
+    // point then uses coarser terms; it must neither overflow nor differ between searches).
+    for lattice in [
+        None,
+        Some((5.0, 5.0e6, 0.5)),
+        Some((1.0e30, 1.0e30, 1.0e-30)),
+    ] {
+        let mut a = DynFlock::new(
+            &spread(NeighbourSearch::AllPairs, lattice),
+            120,
+            &mut rng(4),
+        )
+        .unwrap();
+        let mut g =
+            DynFlock::new(&spread(NeighbourSearch::Grid, lattice), 120, &mut rng(4)).unwrap();
+        for t in 0..150u32 {
+            let u = [(t % 13) as f32 / 4.0, ((t * 5) % 11) as f32 / 3.0];
+            assert_eq!(a.step(&u, DT), g.step(&u, DT));
+            assert_eq!(a.agents(), g.agents(), "{lattice:?} step {t}");
+        }
+        assert!(
+            a.agents()
+                .iter()
+                .all(|x| x.position().is_finite() && x.heading().is_finite())
+        );
+    }
+    // The same for f32, where the lattice lanes are SIMD and the grid's pairs scalar.
+    let mut cfg = FlockConfig::<f32>::reference();
+    cfg.start.spread = 30.0;
+    cfg.start.centre = cogsis_cdm::Vec2::new(30.0, 30.0);
+    cfg.lattice.b = 1.0e30;
+    cfg.lattice.epsilon = 1.0e-30;
+    let mut fa = cfg.clone();
+    fa.search = NeighbourSearch::AllPairs;
+    cfg.search = NeighbourSearch::Grid;
+    let mut a = DynFlock::new(&fa, 120, &mut rng(5)).unwrap();
+    let mut g = DynFlock::new(&cfg, 120, &mut rng(5)).unwrap();
+    for t in 0..150u32 {
+        let u = [1.0, (t % 7) as f32];
+        a.step(&u, DT).unwrap();
+        g.step(&u, DT).unwrap();
+        assert_eq!(a.agents(), g.agents(), "f32 step {t}");
+    }
+}
