@@ -2,7 +2,7 @@
 //!
 //! `cargo bench -p cogsis-benches --bench flock`
 //!
-//! Every measurement is one step from the same state: the flock is stepped 25 times (so the
+//! Every measurement but the `running` ones is one step from the same state: the flock is stepped 25 times (so the
 //! virtual goals and average headings are set), then each iteration steps a clone of that
 //! state (`iter_batched`, the clone is not timed). The mean number of neighbours per agent in
 //! that state is printed, because the cost of a step is linear in it.
@@ -10,6 +10,8 @@
 //! - `flock/step/f32/15` and `flock/step/f64/15`: the reference flock (`Flock<_, 15>`, no
 //!   heap, all pairs) in the reference world, stepped through `DecisionMaker::step` with
 //!   urgencies `[0.5, 2.0]`.
+//! - `flock/step/running/f32/15` and `.../f64/15`: the same flocks running, one live flock
+//!   stepped on and on (the mean over the states it passes through while criterion measures).
 //! - `flock/step/f32/{100, 1000, 10000}`: `DynFlock<f32>`, automatic search (the grid from
 //!   `AUTO_GRID_MIN_AGENTS` agents on), in a world scaled to keep the **reference world's
 //!   density** (15 agents per 60 × 60): side `60 √(N/15)`, attractors and start moved with it,
@@ -127,6 +129,17 @@ fn step(c: &mut Criterion) {
     );
     bench_step(&mut g, BenchmarkId::new("f32", 15), &f);
     bench_step(&mut g, BenchmarkId::new("f64", 15), &d);
+    // The same flocks running: one live flock stepped for as long as criterion measures
+    // (millions of steps, through settling at the attractor, habituation and leaving), so
+    // this is the mean cost of a step in operation rather than of the compressed early state.
+    let mut running = f.clone();
+    g.bench_function(BenchmarkId::new("running/f32", 15), |b| {
+        b.iter(|| black_box(running.step(black_box(&URGENCIES), DT).ok()))
+    });
+    let mut running = d.clone();
+    g.bench_function(BenchmarkId::new("running/f64", 15), |b| {
+        b.iter(|| black_box(running.step(black_box(&URGENCIES), DT).ok()))
+    });
     for n in [100usize, 1_000, 10_000] {
         let f = dyn_flock(n, reference_side(n), NeighbourSearch::Auto);
         report(
