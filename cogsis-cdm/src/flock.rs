@@ -29,7 +29,7 @@
 //!
 //! # How it is evaluated
 //!
-//! Agents are updated [`LANES`](crate::lanes::LANES) at a time in straight-line lane code
+//! Agents are updated [`LANES`] at a time in straight-line lane code
 //! (`wide::f32x8` for `f32`): every case of the model (isolated or not, within the turn
 //! bound or not, ...) is computed and selected per lane. The all-pairs search visits each
 //! unordered pair once, eight pairs at a time; the pairs within the lattice range are packed
@@ -1066,7 +1066,7 @@ macro_rules! common_methods {
 /// [`ConfigErrorKind::Capacity`] error on field `"needs"`. For five needs and the neutral
 /// attractor write `Flock<f32, 15, 0, 6>`.
 ///
-/// The reference configuration `Flock<f32, 15>` takes 1,272 bytes (`size_of`, checked by a
+/// The reference configuration `Flock<f32, 15>` takes 1,168 bytes (`size_of`, checked by a
 /// unit test).
 ///
 /// ```
@@ -1344,7 +1344,7 @@ mod tests {
         // the whole controller embedding it must stay within 2 KiB).
         let size = core::mem::size_of::<Flock<f32, 15>>();
         std::println!("size_of::<Flock<f32, 15>>() = {size} B");
-        assert!(size <= 1272, "{size} B");
+        assert!(size <= 1168, "{size} B");
         assert_eq!(
             size,
             core::mem::size_of::<Flock<f32, 15, 0, DEFAULT_ATTRACTORS>>()
