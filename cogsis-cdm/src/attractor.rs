@@ -60,8 +60,9 @@ pub enum ContextSampling {
     Analytic,
 }
 
-/// `e^x`, flushed to zero below the smallest normal (see [`Real::EXP_MIN_NORMAL`]).
-#[inline]
+/// `e^x` by libm, flushed to zero below the smallest normal (see [`Real::EXP_MIN_NORMAL`]):
+/// the tests' reference.
+#[cfg(test)]
 fn gauss<T: Real>(x: T) -> T {
     if x < T::EXP_MIN_NORMAL {
         T::ZERO
@@ -140,7 +141,9 @@ impl<T: Real, const A: usize> Field<T, A> {
         }
     }
 
-    /// The field at `p` (a point anywhere; differences are taken as minimum images).
+    /// The field at `p` (a point anywhere; differences are taken as minimum images), with the
+    /// step's exponential ([`Real::exp_fast`]), so at an agent's sampling point it is the
+    /// value the agent's habituation read.
     #[inline]
     pub(crate) fn value(&self, world: &World<T>, p: Vec2<T>) -> T {
         let mut f = T::ZERO;
@@ -149,7 +152,13 @@ impl<T: Real, const A: usize> Field<T, A> {
             // An attractor of strength 0 contributes exactly 0: skip its exponential.
             if peak != T::ZERO {
                 let d = world.delta(self.centre[k], p);
-                f += peak * gauss(-(d.norm_sq() * self.inv_two_var[k]));
+                let x = T::ZERO - (d.x * d.x + d.y * d.y) * self.inv_two_var[k];
+                f += peak
+                    * if x < T::EXP_MIN_NORMAL {
+                        T::ZERO
+                    } else {
+                        x.exp_fast()
+                    };
             }
         }
         f
@@ -267,14 +276,7 @@ impl<T: Real, const A: usize> Field<T, A> {
         (f, gx, gy)
     }
 
-    /// The field and its (unhalved) central-difference slope at `p`.
-    ///
-    /// Five samples per attractor, but three exponentials: with `d = p − μ` and
-    /// `w = 1/(2σ²)`, `g(d ± e_x) = g(d) · e^{−w} · A^{±1}` with `A = e^{−2 d_x w}` (and the
-    /// same along y), so `g(d + e_x) − g(d − e_x) = g(d) e^{−w} (A − 1/A)`. Where a sample
-    /// would wrap across the seam, or A could leave the normal range, the five samples are
-    /// evaluated directly. An attractor whose centre sample `g(d)` is 0 (flushed or of
-    /// strength 0) contributes exactly 0 and is skipped.
+    /// One attractor as configured (tests build fields from others).
     #[cfg(test)]
     fn attractor_for_test(&self, k: usize) -> Attractor<T> {
         Attractor {
@@ -284,6 +286,15 @@ impl<T: Real, const A: usize> Field<T, A> {
         }
     }
 
+    /// The field and its (unhalved) central-difference slope at `p`, one point at a time
+    /// with libm's exponential: the reference the lanes are tested against.
+    ///
+    /// Five samples per attractor, but three exponentials: with `d = p − μ` and
+    /// `w = 1/(2σ²)`, `g(d ± e_x) = g(d) · e^{−w} · A^{±1}` with `A = e^{−2 d_x w}` (and the
+    /// same along y), so `g(d + e_x) − g(d − e_x) = g(d) e^{−w} (A − 1/A)`. Where a sample
+    /// would wrap across the seam, or A could leave the normal range, the five samples are
+    /// evaluated directly. An attractor whose centre sample `g(d)` is 0 (flushed or of
+    /// strength 0) contributes exactly 0 and is skipped.
     #[cfg(test)]
     pub(crate) fn value_and_difference(&self, world: &World<T>, p: Vec2<T>) -> (T, Vec2<T>) {
         self.value_and_difference_with(world, p, |_, _, ax| {
@@ -292,9 +303,8 @@ impl<T: Real, const A: usize> Field<T, A> {
         })
     }
 
-    /// [`value_and_difference`](Self::value_and_difference) with the factors `A − 1/A`
-    /// looked up in `cache` (bit-identical: the factor depends only on the attractor and the
-    /// coordinate difference, and is computed by the same expression on a miss).
+    /// [`value_and_difference`](Self::value_and_difference) with the factors `A − 1/A` from
+    /// `factor(attractor, d, 2 d w)`.
     #[cfg(test)]
     fn value_and_difference_with<F: FnMut(usize, T, T) -> T>(
         &self,

@@ -355,6 +355,15 @@ impl<T: Real> FlockConfig<T> {
                 "at least lattice.a",
             ));
         }
+        // φ uses a + b: it must be a number of the flock's type (keeps every lattice term
+        // finite, which the exact neighbour sums rely on).
+        if !(l.a + l.b).is_finite() {
+            return Err(ConfigError::new(
+                "lattice.b",
+                OutOfRange,
+                "lattice.a + lattice.b finite",
+            ));
+        }
         let d = positive("lattice.d", l.d)?;
         if finite("lattice.r", l.r)? <= d {
             return Err(ConfigError::new(

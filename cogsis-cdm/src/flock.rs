@@ -123,14 +123,22 @@ const HEADING_BITS: i32 = 24;
 /// 2⁻²⁴, the heading sums' unit.
 const HEADING_UNIT: f64 = 1.0 / 16_777_216.0;
 
-/// The fixed point of the neighbour sums. Each term is multiplied by 2ᵏ and truncated to an
-/// `i32`; the integers are summed exactly, so the sums do not depend on the order the
-/// neighbours are visited in (the grid and all-pairs searches, and any permutation of the
-/// agents' storage, give bit-identical states). `k` is the largest that keeps `TILE` lattice
-/// terms within an `i32` lane: `|φ_α n_ij| < b/√ε` (|φ| ≤ max(a, b), |n_ij| < 1/√ε), so
-/// `k = ⌊log₂(2³¹ (1 − 2⁻¹⁰) / (TILE · b/√ε))⌋` (clamped to −100..=40), 23 in the reference
-/// model (quantum 1.2 × 10⁻⁷, below an `f32` ulp of any force above 2; for `f64` flocks this
-/// quantum is the precision of the lattice and heading sums). Headings use [`HEADING_BITS`].
+/// The fixed point of the neighbour sums. Each term is multiplied by 2ᵏ and truncated toward
+/// zero to an `i32`, and the integers are summed exactly, so the sums do not depend on the
+/// order the neighbours are visited in (the grid and all-pairs searches, and any permutation
+/// of the agents' storage, give bit-identical states). The conversion must be odd, because
+/// the all-pairs search gives agent j the negation of agent i's term: it is, as long as no
+/// term saturates (NaN, which a σ-norm overflowing to ∞ could give, becomes 0 on both
+/// sides). The bound below keeps every finite term in range, and validation keeps `a + b`
+/// finite, so no term is infinite.
+///
+/// A lattice term is bounded by `|φ_α n_ij| ≤ max(a, b) · min(r, 1/√ε)` (|φ| ≤ max(a, b),
+/// |n_ij| = |z|/√(1 + ε|z|²) < min(|z|, 1/√ε) and only pairs within r count) and is widened to
+/// `i64` on its own, so `k = ⌊log₂(2³¹ (1 − 2⁻¹⁰) / bound)⌋` (within −1000..=40): 28 in the
+/// reference model, a quantum of 3.7 × 10⁻⁹ (k is not bounded below: for absurd
+/// parameters the terms get coarse, in `f32` down to 0, rather than saturate). Heading terms (each coordinate within ±2) use
+/// [`HEADING_BITS`] = 24 so that the all-pairs search can sum `TILE` of them in an `i32`
+/// lane. For `f64` flocks these quanta are the precision of the sums.
 #[derive(Clone, Copy, Debug)]
 struct FixedPoint<T> {
     force_scale: T,
@@ -140,15 +148,22 @@ struct FixedPoint<T> {
 
 impl<T: Real> FixedPoint<T> {
     fn new(lattice: &LatticeConfig<T>) -> Self {
-        let bound = lattice.b.to_f64().max(lattice.a.to_f64()) / lattice.epsilon.to_f64().sqrt();
+        let (a, b, eps, r) = (
+            lattice.a.to_f64(),
+            lattice.b.to_f64(),
+            lattice.epsilon.to_f64(),
+            lattice.r.to_f64(),
+        );
+        let bound = a.max(b) * r.min(1.0 / eps.sqrt());
         // A margin of 2⁻¹⁰ over the bound absorbs the rounding of the terms themselves; for
-        // absurd parameters k goes negative (coarser terms) rather than overflow.
-        let room = 2_147_483_648.0 * (1.0 - 1.0 / 1024.0) / (TILE as f64 * bound);
+        // absurd parameters k goes negative (coarser terms) as far as it must.
+        let room = 2_147_483_648.0 * (1.0 - 1.0 / 1024.0) / bound;
         let k = libm::floor(libm::log2(room));
+        // 2⁻¹⁰⁰⁰ keeps the unit 2⁻ᵏ finite in f64 (an f32 scale is then 0: no lattice force).
         let k = if k.is_nan() {
-            -100.0
+            -1000.0
         } else {
-            k.clamp(-100.0, 40.0)
+            k.clamp(-1000.0, 40.0)
         };
         let scale = libm::exp2(k);
         FixedPoint {
@@ -159,8 +174,8 @@ impl<T: Real> FixedPoint<T> {
     }
 }
 
-/// `x` (already scaled) toward zero to an `i32` (saturating; NaN to 0), as the lanes'
-/// [`Lanes::trunc_i32`] does for every in-range value.
+/// `x` (already scaled) truncated toward zero to an `i32` (NaN to 0, saturating), the same
+/// as the lanes' [`Lanes::trunc_i32`].
 #[inline(always)]
 fn to_fixed<T: Real>(x: T) -> i32 {
     x.to_f64() as i32
@@ -460,7 +475,10 @@ impl<T: Real, const A: usize> Core<T, A> {
 
     fn set_strength(&mut self, need: usize, m: T) -> Result<(), DecisionError> {
         if need >= self.needs {
-            return Err(DecisionError::wrong_need_count(self.needs, need + 1));
+            return Err(DecisionError::wrong_need_count(
+                self.needs,
+                need.saturating_add(1),
+            ));
         }
         if !m.is_finite() {
             return Err(DecisionError::non_finite(need));

@@ -8,7 +8,9 @@
 //! [`Lanes::exp_fast`] and [`Lanes::bump_band`], the same sequence of them as the scalar
 //! [`Real::exp_fast`] and [`Real::bump_band`]), never a fused multiply-add or an
 //! approximate reciprocal, so a lane gives bit for bit what the scalar code gives, on every
-//! target and with or without `std` (tested).
+//! target and with or without `std`, for every input the step produces (tested on the
+//! host; NaN never reaches the lanes, and `min_fast`/`max_fast` treat it differently on x86,
+//! NEON and wasm).
 
 use core::ops::{Add, BitAnd, BitOr, Div, Mul, Not, Sub};
 
@@ -59,7 +61,7 @@ pub trait Lanes<T>:
     fn any(m: Self::Mask) -> bool;
     /// `m` as booleans.
     fn mask_to_array(m: Self::Mask) -> [bool; LANES];
-    /// Truncation toward zero to `i32` (for values within the `i32` range).
+    /// Truncation toward zero to `i32` (NaN to 0; saturating, like `as i32`).
     fn trunc_i32(self) -> [i32; LANES];
     /// `m` as `i32` lanes: −1 (all bits) where it holds, else 0.
     fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
@@ -83,9 +85,11 @@ pub(crate) trait LaneExt<T: Real>: Lanes<T> {
     /// Nearest integer, ties to even ([`Real::round_even`]).
     #[inline(always)]
     fn round_even(self) -> Self {
-        let magic = Self::splat(T::ROUND_MAGIC);
-        let r = (self + magic) - magic;
-        Self::select(self.abs().lt(Self::splat(T::ROUND_LIMIT)), r, self)
+        let m = Self::splat(T::ROUND_MAGIC);
+        let zero = Self::splat(T::ZERO);
+        let r = (self.abs() + m) - m;
+        let r = Self::select(self.lt(zero), zero - r, r);
+        Self::select(self.abs().lt(m), r, self)
     }
 
     /// Neither NaN nor infinite.
@@ -425,11 +429,12 @@ mod tests {
         for round in 0..20_000 {
             let a: [f32; LANES] = core::array::from_fn(|_| {
                 let u = next() as f32 / u32::MAX as f32;
-                match round % 4 {
+                match round % 5 {
                     0 => 200.0 * u - 100.0,
                     1 => u,
                     2 => 1.0e4 * (u - 0.5),
-                    _ => (next() as i32 % 64) as f32 * 0.5,
+                    3 => (next() as i32 % 64) as f32 * 0.5,
+                    _ => (next() % (1 << 24)) as f32 * 0.5 - 4_194_304.0,
                 }
             });
             let b: [f32; LANES] = core::array::from_fn(|_| next() as f32 / u32::MAX as f32 + 0.25);

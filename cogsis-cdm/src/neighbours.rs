@@ -40,7 +40,11 @@ pub const AUTO_GRID_MIN_AGENTS: usize = 32;
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Grid<T> {
     k: usize,
-    scale: T,
+    /// Cells per unit of length, in `f64`: the cell index of an `f32` coordinate must not
+    /// round across a cell boundary by more than the planning margin (in `f32`, `x · scale`
+    /// rounds by up to `k · 2⁻²⁴` cells, which beats the 10⁻⁶ margin from 17 cells on).
+    scale: f64,
+    _scalar: core::marker::PhantomData<T>,
 }
 
 impl<T: Real> Grid<T> {
@@ -60,7 +64,8 @@ impl<T: Real> Grid<T> {
         }
         Some(Grid {
             k,
-            scale: T::from_f64(k as f64 / world.size().to_f64()),
+            scale: k as f64 / world.size().to_f64(),
+            _scalar: core::marker::PhantomData,
         })
     }
 
@@ -71,7 +76,7 @@ impl<T: Real> Grid<T> {
 
     #[inline]
     fn axis(&self, x: T) -> usize {
-        let c = (x * self.scale).to_f64();
+        let c = x.to_f64() * self.scale;
         // Saturating casts: negative/NaN → 0; clamp the top edge.
         let c = c as usize;
         if c >= self.k { self.k - 1 } else { c }

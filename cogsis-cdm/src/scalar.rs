@@ -1,18 +1,20 @@
 //! The scalar type of the flock ([`Real`], implemented for `f32` and `f64`) and its 2-D vector
 //! ([`Vec2`]).
 //!
-//! Every transcendental function goes through `libm`, whatever the build: a flock stepped on
-//! a `no_std` robot and the same flock stepped in a `std` simulator give bit-identical states
-//! for the same seed, and Cargo feature unification elsewhere in a dependency graph cannot
-//! change that.
+//! Whatever the build, the maths is the same: transcendental functions are `libm`'s or, for
+//! the step's exponential and bump, polynomials of this crate; the square root is correctly
+//! rounded (IEEE 754) whether `std`'s intrinsic or `libm`'s; floor and rounding are exact.
+//! A flock stepped on a `no_std` robot and the same flock stepped in a `std` simulator give
+//! bit-identical states for the same seed, and Cargo feature unification elsewhere in a
+//! dependency graph cannot change that.
 
 use core::fmt;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
 /// A real number type the flock can be computed in: `f32` or `f64`.
 ///
-/// The methods are the handful the model needs; all of them are implemented with `libm` (or
-/// exact IEEE operations), so results do not depend on `std`.
+/// The methods are the handful the model needs; all of them are `libm`, exact IEEE
+/// operations or fixed polynomials, so results do not depend on `std`.
 pub trait Real:
     Copy
     + Default
@@ -75,23 +77,19 @@ pub trait Real:
     fn exp_fast(self) -> Self {
         self.exp()
     }
-    /// 1.5 · 2^(mantissa bits): `(x + M) − M` rounds `x` to an integer, ties to even.
+    /// 2^(mantissa bits): from here on every value is an integer, and below it
+    /// `(|x| + M) − M` rounds `|x|` to one, ties to even.
     #[doc(hidden)]
     const ROUND_MAGIC: Self;
-    /// `|x|` below which [`ROUND_MAGIC`](Self::ROUND_MAGIC) rounds correctly (2^(mantissa
-    /// bits − 1)).
-    #[doc(hidden)]
-    const ROUND_LIMIT: Self;
-    /// Nearest integer, ties to even, branch-free (`(x + M) − M`; the step's lattice
-    /// sampling, the same in the lanes).
+    /// Nearest integer, ties to even, branch-free: `(|x| + M) − M` with the sign of `x`
+    /// put back ([`ROUND_MAGIC`](Self::ROUND_MAGIC) = M); values of at least M and NaN are
+    /// returned as they are. The step's lattice sampling, the same in the lanes.
     #[inline]
     fn round_even(self) -> Self {
-        let r = (self + Self::ROUND_MAGIC) - Self::ROUND_MAGIC;
-        if self.abs() < Self::ROUND_LIMIT {
-            r
-        } else {
-            self
-        }
+        let m = Self::ROUND_MAGIC;
+        let r = (self.abs() + m) - m;
+        let r = if self < Self::ZERO { Self::ZERO - r } else { r };
+        if self.abs() < m { r } else { self }
     }
     /// The step's lane type ([`LANES`](crate::lanes::LANES) values evaluated together);
     /// internal.
@@ -113,8 +111,7 @@ macro_rules! impl_real {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             const EXP_MIN_NORMAL: Self = $min;
-            const ROUND_MAGIC: Self = 1.5 * $int_limit;
-            const ROUND_LIMIT: Self = $int_limit * 0.5;
+            const ROUND_MAGIC: Self = $int_limit;
             #[inline]
             fn from_f64(v: f64) -> Self {
                 v as $t
@@ -507,6 +504,9 @@ mod tests {
             assert_eq!(Real::floor(x).to_bits(), libm::floorf(x).to_bits(), "{x}");
             assert_eq!(Real::round(x).to_bits(), libm::roundf(x).to_bits(), "{x}");
         }
+        assert_eq!(4_194_304.5f32.round_even(), 4_194_304.0);
+        assert_eq!(8_388_607.5f32.round_even(), 8_388_608.0);
+        assert_eq!((-6_291_456.5f32).round_even(), -6_291_456.0);
         for (x, r) in [
             (-2.5f32, -2.0),
             (-1.5, -2.0),

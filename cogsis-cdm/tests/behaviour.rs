@@ -5,8 +5,8 @@
 use core::time::Duration;
 
 use cogsis_cdm::{
-    ConfigErrorKind, DecisionMaker, DynFlock, Error, ErrorKind, Flock, FlockConfig,
-    NeighbourSearch, Real,
+    Agent, ConfigErrorKind, DecisionMaker, DynFlock, Error, ErrorKind, Flock, FlockConfig,
+    NeighbourSearch, Real, Vec2,
 };
 use rand_core::SeedableRng;
 
@@ -299,4 +299,86 @@ fn grid_and_all_pairs_agree_in_f64_and_for_extreme_lattices() {
         g.step(&u, DT).unwrap();
         assert_eq!(a.agents(), g.agents(), "f32 step {t}");
     }
+}
+
+#[test]
+fn grid_finds_neighbours_across_cell_boundaries_at_powers_of_two() {
+    // A 100 × 100 grid: in f32, `x · scale` near cell 64 rounds by more than the planning
+    // margin; the cell index is taken in f64, so the grid still sees this pair.
+    let mut cfg = FlockConfig::<f32>::reference();
+    cfg.world_size = 192.727_17;
+    cfg.neighbour_radius = 1.927_269_7;
+    cfg.search = NeighbourSearch::Grid;
+    let agents = [
+        Agent::new(Vec2::new(123.345_38, 50.0), Vec2::new(0.0, 1.0)),
+        Agent::new(Vec2::new(125.272_65, 50.0), Vec2::new(0.0, 1.0)),
+    ];
+    let mut g = Flock::<f32, 2, 10_000>::with_agents(&cfg, agents).unwrap();
+    cfg.search = NeighbourSearch::AllPairs;
+    let mut a = Flock::<f32, 2, 10_000>::with_agents(&cfg, agents).unwrap();
+    assert!(g.uses_grid() && !a.uses_grid());
+    for t in 0..5 {
+        g.step(&[0.0, 0.0], DT).unwrap();
+        a.step(&[0.0, 0.0], DT).unwrap();
+        if t == 0 {
+            assert_eq!(a.neighbour_pairs(), 2, "the two agents are neighbours");
+        }
+        assert_eq!(g.neighbour_pairs(), a.neighbour_pairs());
+        assert_eq!(g.agents(), a.agents());
+    }
+}
+
+#[test]
+fn saturated_lattice_terms_stay_antisymmetric() {
+    // Forces far beyond the reference (validation accepts any a ≤ b with a finite sum): the
+    // fixed point takes coarser terms instead of saturating, so grid, all pairs and any
+    // storage order still agree bit for bit.
+    fn line<T: cogsis_cdm::Real>(order: [usize; 3]) -> [Agent<T>; 3] {
+        let xs = [10.0, 11.0, 12.0];
+        core::array::from_fn(|k| {
+            Agent::new(
+                Vec2::new(T::from_f64(xs[order[k]]), T::from_f64(10.0)),
+                Vec2::new(T::ZERO, T::ONE),
+            )
+        })
+    }
+    fn run<T: cogsis_cdm::Real>(ab: f64) {
+        let mut cfg = FlockConfig::<T>::reference();
+        cfg.lattice.a = T::from_f64(ab);
+        cfg.lattice.b = T::from_f64(ab);
+        let mut results = std::vec::Vec::new();
+        for (search, order) in [
+            (NeighbourSearch::AllPairs, [0, 1, 2]),
+            (NeighbourSearch::Grid, [0, 1, 2]),
+            (NeighbourSearch::AllPairs, [1, 0, 2]),
+            (NeighbourSearch::Grid, [2, 1, 0]),
+        ] {
+            cfg.search = search;
+            let mut f = Flock::<T, 3, 64>::with_agents(&cfg, line::<T>(order)).unwrap();
+            for _ in 0..3 {
+                f.step(&[0.5, 0.5], DT).unwrap();
+            }
+            // Back to the order [0, 1, 2] (by starting x).
+            let mut by_x = [Agent::<T>::default(); 3];
+            for (k, a) in f.agents().iter().enumerate() {
+                by_x[order[k]] = *a;
+            }
+            results.push(by_x);
+        }
+        assert!(results.iter().all(|r| r == &results[0]), "a = b = {ab}");
+        assert!(results[0].iter().all(|a| a.position().is_finite()));
+    }
+    run::<f64>(1.0e40);
+    run::<f64>(1.0e300);
+    run::<f32>(1.0e38);
+    run::<f32>(1.0e30);
+    // a + b must be a number of the flock's type.
+    let mut cfg = FlockConfig::<f32>::reference();
+    cfg.lattice.a = 2.0e38;
+    cfg.lattice.b = 2.0e38;
+    let e = Flock::<f32, 3>::new(&cfg, &mut rng(1)).unwrap_err();
+    assert_eq!(
+        (e.field(), e.kind()),
+        ("lattice.b", ConfigErrorKind::OutOfRange)
+    );
 }
