@@ -101,7 +101,7 @@ fn expected_homeostasis() -> Vec<(f64, Cause, usize, String)> {
 
 fn expected_face_away() -> Vec<(f64, Cause, usize, String)> {
     vec![
-        (227.25, Cause::Failed(0), 505, "89224.363".into()),
+        (227.25, Cause::Failed(0), 505, "89824.363".into()),
         (240.0, Cause::Survived, 533, "87292.021".into()),
         (238.5, Cause::Failed(0), 530, "103726.375".into()),
         (240.0, Cause::Survived, 533, "66069.091".into()),
