@@ -256,17 +256,34 @@ impl<T: Real, const A: usize> Field<T, A> {
             }
             // f(x ± 1, y) = e0 · e^{−w} · e^{∓2 w dx}: three exponentials for five samples.
             let (ax, ay) = (dx * two_w, dy * two_w);
-            let cheap =
-                ax.abs().lt(limit) & ay.abs().lt(limit) & dx.abs().le(edge) & dy.abs().le(edge);
+            // Where A = e^{−2 w d} could leave the normal range, the five samples directly.
+            let cheap = ax.abs().lt(limit) & ay.abs().lt(limit);
             let e0 = pk * gauss(zero - (dx * dx + dy * dy) * w);
             let ec = e0 * s(self.exp_neg_w[k]);
             let a = (zero - ax).exp_fast();
             let b = (zero - ay).exp_fast();
             f = f + e0;
-            gx = T::Lanes::select(cheap, gx + ec * (a - one / a), gx);
-            gy = T::Lanes::select(cheap, gy + ec * (b - one / b), gy);
+            let e = |dx: T::Lanes, dy: T::Lanes| pk * gauss(zero - (dx * dx + dy * dy) * w);
+            // One sample of an agent within a unit of the half-world seam wraps: for d > edge
+            // the sample at d + 1 is the image d + 1 − size (and for d < −edge the one at
+            // d − 1 is d − 1 + size); it alone is evaluated directly.
+            let seam_fix = |d: T::Lanes, ed: T::Lanes, other: T::Lanes, is_x: bool| {
+                let (hi, lo) = (d.gt(edge), d.lt(zero - edge));
+                let near = hi | lo;
+                let plain = ec * (ed - one / ed);
+                if !T::Lanes::any(near) {
+                    return plain;
+                }
+                let v = T::Lanes::select(hi, d + one - size, d - one + size);
+                let wrapped = if is_x { e(v, other) } else { e(other, v) };
+                let seam = T::Lanes::select(hi, wrapped - ec / ed, ec * ed - wrapped);
+                T::Lanes::select(near, seam, plain)
+            };
+            let sx = seam_fix(dx, a, dy, true);
+            let sy = seam_fix(dy, b, dx, false);
+            gx = T::Lanes::select(cheap, gx + sx, gx);
+            gy = T::Lanes::select(cheap, gy + sy, gy);
             if T::Lanes::any(!cheap) {
-                let e = |dx: T::Lanes, dy: T::Lanes| pk * gauss(zero - (dx * dx + dy * dy) * w);
                 let sx = e(image(dx + one), dy) - e(image(dx - one), dy);
                 let sy = e(dx, image(dy + one)) - e(dx, image(dy - one));
                 gx = T::Lanes::select(cheap, gx, gx + sx);
@@ -450,6 +467,7 @@ mod tests {
             (v.to_array(), gx.to_array(), gy.to_array())
         };
         let f6: Field<f64, 6> = Field::new(&w, 20.0, (0..3).map(|k| f.attractor_for_test(k)));
+        let (mut seam_differs, mut exact) = (0usize, 0usize);
         for chunk in pts.chunks_exact(LANES) {
             let qx: [f64; LANES] = core::array::from_fn(|l| chunk[l].x);
             let qy: [f64; LANES] = core::array::from_fn(|l| chunk[l].y);
@@ -474,10 +492,32 @@ mod tests {
                         (six.0[l], six.1[l], six.2[l]),
                     ),
                 ] {
-                    assert_eq!((v, g.x, g.y), got, "{p:?}");
+                    // Bit for bit, except that within a unit of an attractor's half-world
+                    // seam the lanes take the wrapped sample alone directly (within 1e-12 of
+                    // the scalar's five samples).
+                    assert_eq!(v, got.0, "{p:?}");
+                    let scale = 2.0 * 20.0 / (7.0 * (2.0 * core::f64::consts::PI).sqrt());
+                    assert!(
+                        (g.x - got.1).abs() <= 1e-12 * scale,
+                        "{p:?}: {} {}",
+                        g.x,
+                        got.1
+                    );
+                    assert!(
+                        (g.y - got.2).abs() <= 1e-12 * scale,
+                        "{p:?}: {} {}",
+                        g.y,
+                        got.2
+                    );
+                    seam_differs += usize::from((g.x, g.y) != (got.1, got.2));
+                    exact += usize::from((g.x, g.y) == (got.1, got.2));
                 }
             }
         }
+        assert!(
+            exact > 20 * seam_differs,
+            "{exact} exact, {seam_differs} at the seam"
+        );
         // f32 (the lanes' own exponential): within a few ulp of the field's scale.
         let wf = World::new(60.0f32).unwrap();
         let ff: Field<f32, 3> = Field::new(

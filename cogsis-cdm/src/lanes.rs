@@ -61,7 +61,8 @@ pub trait Lanes<T>:
     fn any(m: Self::Mask) -> bool;
     /// `m` as booleans.
     fn mask_to_array(m: Self::Mask) -> [bool; LANES];
-    /// Truncation toward zero to `i32` (NaN to 0; saturating, like `as i32`).
+    /// Truncation toward zero to `i32`, NaN to 0, for values within the `i32` range (as
+    /// `as i32`; beyond the range the result is unspecified).
     fn trunc_i32(self) -> [i32; LANES];
     /// `m` as `i32` lanes: −1 (all bits) where it holds, else 0.
     fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
@@ -202,7 +203,10 @@ impl Lanes<f32> for F32x8 {
     }
     #[inline(always)]
     fn trunc_i32(self) -> [i32; LANES] {
-        self.0.trunc_int().to_array()
+        // NaN to 0, as `as i32`; callers keep values within the i32 range, so the plain
+        // conversion needs none of `trunc_int`'s saturation fix-ups.
+        let numbers = self.0 & self.0.simd_eq(self.0);
+        numbers.fast_trunc_int().to_array()
     }
     #[inline(always)]
     fn mask_bits(m: M32x8) -> u32 {

@@ -148,8 +148,9 @@ impl<T: Real> LatticeForce<T> {
         let zs = (s - T::ONE) * self.inv_epsilon;
         let zr = zs * self.inv_r_alpha;
         let t = (zr - self.h) * self.inv_band;
-        let t = if t < T::ZERO { T::ZERO } else { t };
-        let t = if t > T::ONE { T::ONE } else { t };
+        // Clamped to [0, 1] as the lanes' max/min instructions do (`a > b ? a : b`).
+        let t = if t > T::ZERO { t } else { T::ZERO };
+        let t = if t < T::ONE { t } else { T::ONE };
         let band = T::bump_band(t);
         let rho = if zr < self.h {
             T::ONE
@@ -160,7 +161,14 @@ impl<T: Real> LatticeForce<T> {
         };
         let x = zs - self.d_alpha + self.c;
         let q = (T::ONE + x * x).sqrt();
-        let w = rho * (self.half_apb * x + self.half_amb * q) / (q * s);
+        // For a = b (the reference model) φ has no constant term; skipping `0 · q` changes
+        // at most the sign of a zero weight, never a fixed-point term.
+        let num = if self.half_amb == T::ZERO {
+            self.half_apb * x
+        } else {
+            self.half_apb * x + self.half_amb * q
+        };
+        let w = rho * num / (q * s);
         (zx * w, zy * w)
     }
 
@@ -176,8 +184,7 @@ impl<T: Real> LatticeForce<T> {
         let zs = (s - one) * v(self.inv_epsilon);
         let zr = zs * v(self.inv_r_alpha);
         let t = (zr - v(self.h)) * v(self.inv_band);
-        let t = T::Lanes::select(t.lt(zero), zero, t);
-        let t = T::Lanes::select(t.gt(one), one, t);
+        let t = t.max_fast(zero).min_fast(one);
         let band = t.bump_band();
         let rho = T::Lanes::select(
             zr.lt(v(self.h)),
@@ -186,7 +193,12 @@ impl<T: Real> LatticeForce<T> {
         );
         let x = zs - v(self.d_alpha) + v(self.c);
         let q = (one + x * x).sqrt();
-        let w = rho * (v(self.half_apb) * x + v(self.half_amb) * q) / (q * s);
+        let num = if self.half_amb == T::ZERO {
+            v(self.half_apb) * x
+        } else {
+            v(self.half_apb) * x + v(self.half_amb) * q
+        };
+        let w = rho * num / (q * s);
         (zx * w, zy * w)
     }
 }
