@@ -739,11 +739,11 @@ impl<T: Real, const A: usize> Core<T, A> {
                         c += LANES;
                     }
                     if let Some(a) = acc.get_mut(i) {
-                        let sum =
-                            |v: i32x8| v.to_array().iter().map(|&x| i64::from(x)).sum::<i64>();
-                        a.dir[0] += sum(own[0]);
-                        a.dir[1] += sum(own[1]);
-                        a.count += own[2].to_array().iter().sum::<i32>() as u32;
+                        // Each lane holds at most TILE / LANES terms below 2²⁵, so the
+                        // lane sum fits an i32 (< 2³⁰).
+                        a.dir[0] += i64::from(own[0].reduce_add());
+                        a.dir[1] += i64::from(own[1].reduce_add());
+                        a.count += own[2].reduce_add() as u32;
                     }
                 }
                 for (k, a) in acc[ts..te].iter_mut().enumerate() {
