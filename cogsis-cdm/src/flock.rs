@@ -649,7 +649,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         // A compact flock (bounding box at most half the world on each axis, computed in `T`:
         // rounding is monotone, so every rounded difference is within half the world too)
         // needs no minimum image at all: `image1` would return every difference unchanged.
-        let compact = {
+        let (compact, one_neighbourhood) = {
             let first = pos.first().copied().unwrap_or(Vec2::ZERO);
             let (lo, hi) = pos.iter().fold((first, first), |(lo, hi), p| {
                 (
@@ -658,7 +658,13 @@ impl<T: Real, const A: usize> Core<T, A> {
                 )
             });
             let h = self.world.size() * T::from_f64(0.5);
-            hi.x - lo.x <= h && hi.y - lo.y <= h
+            let (wx, wy) = (hi.x - lo.x, hi.y - lo.y);
+            let compact = wx <= h && wy <= h;
+            // And when even the box's diagonal is within the neighbourhood radius (squared as
+            // the pairs' distances are, so by monotone rounding every pair's is at most it),
+            // everybody is everybody's neighbour: the heading sums are the total minus one's
+            // own, the counts N − 1, exactly as pair by pair.
+            (compact, compact && wx * wx + wy * wy <= self.r_sq)
         };
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
@@ -716,20 +722,22 @@ impl<T: Real, const A: usize> Core<T, A> {
                         let valid = slot.ge(lo) & slot.lt(s(T::from_f64(m as f64)));
                         let near = valid & z_sq.le(r_sq);
                         let lat = V::<T>::mask_bits(near & z_sq.le(range_sq));
-                        let near = i32x8::new(V::<T>::mask_to_i32(near));
-                        own[0] += i32x8::new(*hx) & near;
-                        own[1] += i32x8::new(*hy) & near;
-                        own[2] -= near;
-                        let (Some(dx_out), Some(dy_out), Some(n_out)) = (
-                            odx[c..].first_chunk_mut::<LANES>(),
-                            ody[c..].first_chunk_mut::<LANES>(),
-                            ocount[c..].first_chunk_mut::<LANES>(),
-                        ) else {
-                            break;
-                        };
-                        *dx_out = (i32x8::new(*dx_out) + (dix & near)).to_array();
-                        *dy_out = (i32x8::new(*dy_out) + (diy & near)).to_array();
-                        *n_out = (i32x8::new(*n_out) - near).to_array();
+                        if !one_neighbourhood {
+                            let near = i32x8::new(V::<T>::mask_to_i32(near));
+                            own[0] += i32x8::new(*hx) & near;
+                            own[1] += i32x8::new(*hy) & near;
+                            own[2] -= near;
+                            let (Some(dx_out), Some(dy_out), Some(n_out)) = (
+                                odx[c..].first_chunk_mut::<LANES>(),
+                                ody[c..].first_chunk_mut::<LANES>(),
+                                ocount[c..].first_chunk_mut::<LANES>(),
+                            ) else {
+                                break;
+                            };
+                            *dx_out = (i32x8::new(*dx_out) + (dix & near)).to_array();
+                            *dy_out = (i32x8::new(*dy_out) + (diy & near)).to_array();
+                            *n_out = (i32x8::new(*n_out) - near).to_array();
+                        }
                         if batch.len + LANES > BATCH {
                             batch.flush(&self.lattice, self.fixed.force_scale, acc);
                         }
@@ -756,6 +764,16 @@ impl<T: Real, const A: usize> Core<T, A> {
             ts = te;
         }
         batch.flush(&self.lattice, self.fixed.force_scale, acc);
+        if one_neighbourhood {
+            let total = dir.iter().fold([0i64; 2], |t, d| {
+                [t[0] + i64::from(d[0]), t[1] + i64::from(d[1])]
+            });
+            let others = (n as u32).saturating_sub(1);
+            for (a, d) in acc.iter_mut().zip(dir) {
+                a.dir = [total[0] - i64::from(d[0]), total[1] - i64::from(d[1])];
+                a.count = others;
+            }
+        }
     }
 
     /// Updates up to [`LANES`] agents, `agents[idx[l]]` for `l < count`, from their
