@@ -493,7 +493,7 @@ impl<T: Real, const A: usize> Core<T, A> {
 
     /// One synchronous step over the given storage (all slices at least `agents.len()` long;
     /// `cells` at least the grid's cell count; `acc`, for the all-pairs search, at least
-    /// `agents.len()`).
+    /// `agents.len()` and zeroed).
     fn step(
         &mut self,
         agents: &mut [Agent<T>],
@@ -544,8 +544,8 @@ impl<T: Real, const A: usize> Core<T, A> {
             (None, Some(acc)) => {
                 // All pairs: every unordered pair once into the per-agent accumulators, then
                 // the agents, `LANES` at a time.
+                // (The callers hand in zeroed accumulators.)
                 let acc = &mut acc[..n];
-                acc.fill(Acc::default());
                 self.pair_tiles(pos, dir, acc);
                 for (chunk, accs) in agents.chunks_mut(LANES).zip(acc.chunks(LANES)) {
                     let mut block = [Acc::default(); LANES];
@@ -1263,6 +1263,7 @@ impl<T: Real> DynFlock<T> {
     /// Advances one step with the current strengths; returns the active needs.
     pub fn advance(&mut self) -> NeedSet {
         let acc = if self.core.grid.is_none() {
+            self.acc.fill(Acc::default());
             Some(&mut self.acc[..])
         } else {
             None
