@@ -22,7 +22,7 @@
 //!    `clamp(step_gain · |u|, min, max_step)` along it and wraps on the torus.
 //!
 //! Neighbour sums are exact: each term is truncated toward zero to a multiple of 2⁻ᵏ (an
-//! `i32`; see `FixedPoint`, k = 23 for the lattice force of the reference model, 24 for the
+//! `i32`; see `FixedPoint`, k = 28 for the lattice force of the reference model, 24 for the
 //! heading sums) and the integers are summed, so the sums do not depend on the order
 //! neighbours are visited in: the grid and all-pairs searches give bit-identical states, and
 //! permuting the agents' storage permutes the result.
@@ -36,7 +36,8 @@
 //! into a stack batch whose forces are evaluated eight at a time. `step` allocates nothing
 //! and evaluates no trigonometric function (the bump's cosine is a polynomial, the turn uses
 //! the precomputed cosine and sine of the largest turn). Stack use during a step: about
-//! 2 KiB of tiles and batches plus, for an all-pairs [`Flock`], 40 bytes per agent.
+//! 3 KiB of tiles, batches and lane arrays plus, for an all-pairs [`Flock`], 40 bytes per
+//! agent.
 
 use core::time::Duration;
 
