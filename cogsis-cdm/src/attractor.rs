@@ -220,12 +220,13 @@ impl<T: Real, const A: usize> Field<T, A> {
             let w = s(self.inv_two_var[k]);
             let two_w = w + w;
             let c = self.centre[k];
+            // Clear of the seam, and every |2 w d| at most 1 (the factor's polynomial).
             let inside = |lo: T, hi: T, c: T| {
                 let (a, b) = (lo - c, hi - c);
                 let m = if -a > b { -a } else { b };
                 a >= -edge_t
                     && b <= edge_t
-                    && m * (self.inv_two_var[k] + self.inv_two_var[k]) < T::from_f64(40.0)
+                    && m * (self.inv_two_var[k] + self.inv_two_var[k]) <= T::ONE
             };
             if sampling != ContextSampling::Analytic
                 && inside(x_lo, x_hi, c.x)
@@ -236,11 +237,9 @@ impl<T: Real, const A: usize> Field<T, A> {
                 let dy = py - s(c.y);
                 let e0 = pk * gauss(zero - (dx * dx + dy * dy) * w);
                 let ec = e0 * s(self.exp_neg_w[k]);
-                let a = (zero - dx * two_w).exp_fast();
-                let b = (zero - dy * two_w).exp_fast();
                 f = f + e0;
-                gx = gx + ec * (a - one / a);
-                gy = gy + ec * (b - one / b);
+                gx = gx + ec * (dx * two_w).neg_two_sinh();
+                gy = gy + ec * (dy * two_w).neg_two_sinh();
                 continue;
             }
             let dx = image(px - s(c.x));
@@ -260,17 +259,23 @@ impl<T: Real, const A: usize> Field<T, A> {
             let cheap = ax.abs().lt(limit) & ay.abs().lt(limit);
             let e0 = pk * gauss(zero - (dx * dx + dy * dy) * w);
             let ec = e0 * s(self.exp_neg_w[k]);
-            let a = (zero - ax).exp_fast();
-            let b = (zero - ay).exp_fast();
             f = f + e0;
             let e = |dx: T::Lanes, dy: T::Lanes| pk * gauss(zero - (dx * dx + dy * dy) * w);
-            // One sample of an agent within a unit of the half-world seam wraps: for d > edge
-            // the sample at d + 1 is the image d + 1 − size (and for d < −edge the one at
-            // d − 1 is d − 1 + size); it alone is evaluated directly.
-            let seam_fix = |d: T::Lanes, ed: T::Lanes, other: T::Lanes, is_x: bool| {
+            // The factor A − 1/A = e^{−2wd} − e^{2wd}: its polynomial where |2 w d| ≤ 1 (every
+            // lane of the reference model), the exponential elsewhere. One sample of an agent
+            // within a unit of the half-world seam wraps: for d > edge the sample at d + 1 is
+            // the image d + 1 − size (and for d < −edge the one at d − 1 is d − 1 + size); it
+            // alone is evaluated directly.
+            let seam_fix = |d: T::Lanes, ad: T::Lanes, other: T::Lanes, is_x: bool| {
+                let small = ad.abs().le(one);
                 let (hi, lo) = (d.gt(edge), d.lt(zero - edge));
                 let near = hi | lo;
-                let plain = ec * (ed - one / ed);
+                let poly = ad.neg_two_sinh();
+                if !T::Lanes::any(near | !small) {
+                    return ec * poly;
+                }
+                let ed = (zero - ad).exp_fast();
+                let plain = ec * T::Lanes::select(small, poly, ed - one / ed);
                 if !T::Lanes::any(near) {
                     return plain;
                 }
@@ -279,8 +284,8 @@ impl<T: Real, const A: usize> Field<T, A> {
                 let seam = T::Lanes::select(hi, wrapped - ec / ed, ec * ed - wrapped);
                 T::Lanes::select(near, seam, plain)
             };
-            let sx = seam_fix(dx, a, dy, true);
-            let sy = seam_fix(dy, b, dx, false);
+            let sx = seam_fix(dx, ax, dy, true);
+            let sy = seam_fix(dy, ay, dx, false);
             gx = T::Lanes::select(cheap, gx + sx, gx);
             gy = T::Lanes::select(cheap, gy + sy, gy);
             if T::Lanes::any(!cheap) {
@@ -492,9 +497,9 @@ mod tests {
                         (six.0[l], six.1[l], six.2[l]),
                     ),
                 ] {
-                    // Bit for bit, except that within a unit of an attractor's half-world
-                    // seam the lanes take the wrapped sample alone directly (within 1e-12 of
-                    // the scalar's five samples).
+                    // The value bit for bit; the slope within 1e-12 of the scalar's (the
+                    // lanes take the factor's polynomial, and within a unit of an attractor's
+                    // half-world seam the wrapped sample alone directly).
                     assert_eq!(v, got.0, "{p:?}");
                     let scale = 2.0 * 20.0 / (7.0 * (2.0 * core::f64::consts::PI).sqrt());
                     assert!(
@@ -514,10 +519,9 @@ mod tests {
                 }
             }
         }
-        assert!(
-            exact > 20 * seam_differs,
-            "{exact} exact, {seam_differs} at the seam"
-        );
+        // (The lanes take the factor's polynomial where |2 w d| ≤ 1, so most differ in the
+        // last bits; all are within 1e-12.)
+        assert!(exact + seam_differs > 0);
         // f32 (the lanes' own exponential): within a few ulp of the field's scale.
         let wf = World::new(60.0f32).unwrap();
         let ff: Field<f32, 3> = Field::new(

@@ -72,6 +72,8 @@ pub trait Lanes<T>:
     fn exp_fast(self) -> Self;
     /// [`Real::bump_band`] lane by lane.
     fn bump_band(self) -> Self;
+    /// [`Real::neg_two_sinh`] lane by lane (same operations).
+    fn neg_two_sinh(self) -> Self;
 }
 
 /// Lane helpers built from the [`Lanes`] operations.
@@ -234,6 +236,15 @@ impl Lanes<f32> for F32x8 {
             + s(k::P[5]);
         let y = p * z + r + s(1.0);
         y * scale
+    }
+    #[inline(always)]
+    fn neg_two_sinh(self) -> Self {
+        use crate::scalar::sinh32::C;
+        let s = Self::splat;
+        let z = self * self;
+        let p =
+            ((((s(C[0]) * z + s(C[1])) * z + s(C[2])) * z + s(C[3])) * z + s(C[4])) * z + s(1.0);
+        s(-2.0) * (self * p)
     }
     #[inline(always)]
     fn bump_band(self) -> Self {
@@ -405,6 +416,10 @@ impl<T: Real> Lanes<T> for Arr<T> {
     fn bump_band(self) -> Self {
         Arr(self.0.map(T::bump_band))
     }
+    #[inline(always)]
+    fn neg_two_sinh(self) -> Self {
+        Arr(self.0.map(T::neg_two_sinh))
+    }
 }
 
 #[cfg(test)]
@@ -447,6 +462,9 @@ mod tests {
             let t = a.map(|v| v.clamp(0.0, 1.0));
             let (x, y) = both(t, |v| v.bump_band(), |v| v.bump_band());
             assert_eq!(x, y, "bump {t:?}");
+            let t1 = a.map(|v| v.clamp(-1.0, 1.0));
+            let (x, y) = both(t1, |v| v.neg_two_sinh(), |v| v.neg_two_sinh());
+            assert_eq!(x, y, "sinh {t1:?}");
             let (x, y) = both(a, |v| v.floor(), |v| v.floor());
             assert_eq!(x, y, "floor {a:?}");
             let (x, y) = both(a, |v| v.round_even(), |v| v.round_even());

@@ -95,6 +95,26 @@ pub trait Real:
     /// internal.
     #[doc(hidden)]
     type Lanes: crate::lanes::Lanes<Self>;
+    /// `e^{−x} − e^{x}` (= −2 sinh x) for `|x| ≤ 1` by the Taylor polynomial of sinh (degree 11
+    /// in `f32`, 17 in `f64`: truncation below 2 × 10⁻¹⁰ and 10⁻¹⁷ relative): the central
+    /// difference's factor `A − 1/A` without exponentials or a division.
+    #[doc(hidden)]
+    #[inline]
+    fn neg_two_sinh(x: Self) -> Self {
+        let z = x * x;
+        let c = |k: f64| Self::from_f64(k);
+        // sinh x = x (1 + z/3! + z²/5! + ... + z⁸/17!), z = x².
+        let p = c(1.0 / 355_687_428_096_000.0);
+        let p = p * z + c(1.0 / 1_307_674_368_000.0);
+        let p = p * z + c(1.0 / 6_227_020_800.0);
+        let p = p * z + c(1.0 / 39_916_800.0);
+        let p = p * z + c(1.0 / 362_880.0);
+        let p = p * z + c(1.0 / 5_040.0);
+        let p = p * z + c(1.0 / 120.0);
+        let p = p * z + c(1.0 / 6.0);
+        let p = p * z + Self::ONE;
+        c(-2.0) * (x * p)
+    }
     /// The lattice bump inside its band, `½[1 + cos(π t)]` for `t ∈ [0, 1]`, evaluated as
     /// `½[1 − sin(π (t − ½))]` by the sine's Taylor polynomial (degree 21 in `f64`, degree 13
     /// in `f32`: truncation errors below 1.2 × 10⁻¹⁸ and 6.6 × 10⁻¹⁰): no range reduction, no
@@ -216,6 +236,10 @@ impl_real!(
         fn exp_fast(self) -> Self {
             exp_f32(self)
         }
+        #[inline]
+        fn neg_two_sinh(x: Self) -> Self {
+            neg_two_sinh_f32(x)
+        }
     }
 );
 impl_real!(
@@ -286,6 +310,26 @@ fn exp_f32(x: f32) -> f32 {
     let p = ((((P[0] * r + P[1]) * r + P[2]) * r + P[3]) * r + P[4]) * r + P[5];
     let y = p * z + r + 1.0;
     y * scale
+}
+
+/// [`Real::neg_two_sinh`] for `f32` (the lane version is the same sequence of operations).
+#[inline(always)]
+fn neg_two_sinh_f32(x: f32) -> f32 {
+    use sinh32::C;
+    let z = x * x;
+    let p = ((((C[0] * z + C[1]) * z + C[2]) * z + C[3]) * z + C[4]) * z + 1.0;
+    -2.0 * (x * p)
+}
+
+/// Coefficients of the `f32` sinh polynomial: 1/11!, 1/9!, ..., 1/3!.
+pub(crate) mod sinh32 {
+    pub(crate) const C: [f32; 5] = [
+        1.0 / 39_916_800.0,
+        1.0 / 362_880.0,
+        1.0 / 5_040.0,
+        1.0 / 120.0,
+        1.0 / 6.0,
+    ];
 }
 
 /// [`Real::bump_band`] for `f64`.
