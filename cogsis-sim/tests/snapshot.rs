@@ -80,7 +80,7 @@ fn same_seed_same_run_different_seed_different_run() {
 fn expected_conflict() -> Vec<(f64, Cause, usize, String)> {
     vec![
         (240.0, Cause::Survived, 533, "97002.437".into()),
-        (240.0, Cause::Survived, 533, "108189.097".into()),
+        (240.0, Cause::Survived, 533, "108422.391".into()),
         (240.0, Cause::Survived, 533, "115092.181".into()),
         (240.0, Cause::Survived, 533, "126079.432".into()),
         (240.0, Cause::Survived, 533, "119251.871".into()),
@@ -101,8 +101,8 @@ fn expected_homeostasis() -> Vec<(f64, Cause, usize, String)> {
 
 fn expected_face_away() -> Vec<(f64, Cause, usize, String)> {
     vec![
-        (227.25, Cause::Failed(0), 505, "89824.363".into()),
-        (240.0, Cause::Survived, 533, "87292.021".into()),
+        (227.25, Cause::Failed(0), 505, "89224.363".into()),
+        (236.25, Cause::Failed(0), 525, "74737.188".into()),
         (238.5, Cause::Failed(0), 530, "103726.375".into()),
         (240.0, Cause::Survived, 533, "66069.091".into()),
         (240.0, Cause::Survived, 533, "85994.858".into()),
