@@ -6,7 +6,9 @@
 //! difference `f(x + 1, y) − f(x − 1, y)` (and along y; not halved) times the context
 //! multiplier, sampled as chosen by [`ContextSampling`].
 
-use crate::lanes::{LANES, LaneExt, Lanes};
+#[cfg(test)]
+use crate::lanes::LANES;
+use crate::lanes::{LaneExt, Lanes};
 use crate::scalar::{Real, Vec2};
 use crate::world::World;
 
@@ -186,26 +188,15 @@ impl<T: Real, const A: usize> Field<T, A> {
         };
         let zero = s(T::ZERO);
         let one = s(T::ONE);
-        let half = s(world.size() * T::from_f64(0.5));
         let size = s(world.size());
-        // The minimum image of a coordinate difference (as `World::image1`).
-        let image = |d: T::Lanes| {
-            let d2 = T::Lanes::select(d.lt(zero - half), d + size, d);
-            T::Lanes::select(d.gt(half), d - size, d2)
-        };
+        let image = |d: T::Lanes| world.image_lanes(d);
         let min_normal = s(T::EXP_MIN_NORMAL);
         let gauss = |x: T::Lanes| T::Lanes::select(x.lt(min_normal), zero, x.exp_fast());
         let limit = s(T::from_f64(40.0));
         let edge = s(world.size() * T::from_f64(0.5) - T::ONE);
         // The lanes' bounding box: an attractor whose offsets all lie within `edge` of it
         // needs neither the minimum image (it would change nothing) nor the seam test.
-        let (bx, by) = (px.to_array(), py.to_array());
-        let bounds = |v: &[T; LANES]| {
-            v.iter().fold((v[0], v[0]), |(lo, hi), &x| {
-                (if x < lo { x } else { lo }, if x > hi { x } else { hi })
-            })
-        };
-        let ((x_lo, x_hi), (y_lo, y_hi)) = (bounds(&bx), bounds(&by));
+        let ((x_lo, x_hi), (y_lo, y_hi)) = (px.bounds(), py.bounds());
         let edge_t = world.size() * T::from_f64(0.5) - T::ONE;
         let mut f = zero;
         let mut gx = zero;

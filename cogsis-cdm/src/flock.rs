@@ -639,14 +639,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         use wide::i32x8;
         let n = pos.len().min(dir.len());
         let s = <V<T> as Lanes<T>>::splat;
-        let zero = s(T::ZERO);
-        let half = s(self.world.size() * T::from_f64(0.5));
-        let size = s(self.world.size());
-        // The minimum image (as `World::image1`, bit for bit).
-        let image = |d: V<T>| {
-            let d2 = V::<T>::select(d.lt(zero - half), d + size, d);
-            V::<T>::select(d.gt(half), d - size, d2)
-        };
+        let image = |d: V<T>| self.world.image_lanes(d);
         // A compact flock (bounding box at most half the world on each axis, computed in `T`:
         // rounding is monotone, so every rounded difference is within half the world too)
         // needs no minimum image at all: `image1` would return every difference unchanged.
@@ -914,11 +907,6 @@ impl<T: Real, const A: usize> Core<T, A> {
         };
         let (px, py) = (wrap(qx + stx), wrap(qy + sty));
         // Occupancy after the move (lanes past `count` are padding).
-        let half = s(self.world.size() * T::from_f64(0.5));
-        let image = |d: T::Lanes| {
-            let d2 = T::Lanes::select(d.lt(zero - half), d + size, d);
-            T::Lanes::select(d.gt(half), d - size, d2)
-        };
         let real = if count >= LANES {
             u32::MAX
         } else {
@@ -926,12 +914,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         };
         let radius_sq = s(self.decision_r_sq);
         // As in the context: a bounding box within half a world of the centre needs no image.
-        let bounds = |v: [T; LANES]| {
-            v.iter().fold((v[0], v[0]), |(lo, hi), &x| {
-                (if x < lo { x } else { lo }, if x > hi { x } else { hi })
-            })
-        };
-        let ((x_lo, x_hi), (y_lo, y_hi)) = (bounds(px.to_array()), bounds(py.to_array()));
+        let ((x_lo, x_hi), (y_lo, y_hi)) = (px.bounds(), py.bounds());
         let h = self.world.size() * T::from_f64(0.5);
         let near = |lo: T, hi: T, c: T| lo - c >= -h && hi - c <= h;
         for k in 0..self.field.len() {
@@ -940,7 +923,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 let (dx, dy) = if near(x_lo, x_hi, c.x) && near(y_lo, y_hi, c.y) {
                     (dx, dy)
                 } else {
-                    (image(dx), image(dy))
+                    (self.world.image_lanes(dx), self.world.image_lanes(dy))
                 };
                 let inside = T::Lanes::mask_bits((dx * dx + dy * dy).le(radius_sq));
                 *occ += (inside & real).count_ones();

@@ -95,6 +95,15 @@ pub(crate) trait LaneExt<T: Real>: Lanes<T> {
         Self::select(self.abs().lt(m), r, self)
     }
 
+    /// The smallest and the largest lane (NaN-free lanes).
+    #[inline(always)]
+    fn bounds(self) -> (T, T) {
+        let v = self.to_array();
+        v.iter().fold((v[0], v[0]), |(lo, hi), &x| {
+            (if x < lo { x } else { lo }, if x > hi { x } else { hi })
+        })
+    }
+
     /// Neither NaN nor infinite.
     #[inline(always)]
     fn finite(self) -> Self::Mask {
