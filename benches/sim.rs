@@ -6,11 +6,13 @@
 
 use std::hint::black_box;
 
-use cogsis_sim::brain::{Act, Behaviour, Brain, BrainError, Senses};
 use cogsis_sim::config::Config;
-use cogsis_sim::experiment::{Arm, replicate_seed, run_arm};
-use cogsis_sim::run::{RunSpec, run, start_pose};
-use cogsis_sim::world::{Motion, World};
+use cogsis_sim::models::intended::brain::{Act, Brain, BrainError, Senses};
+use cogsis_sim::models::intended::run::{RunSpec, run, start_pose};
+use cogsis_sim::models::intended::run_arm;
+use cogsis_sim::models::intended::world::{Motion, World};
+use cogsis_sim::models::{Arm, Behaviour};
+use cogsis_sim::seed::replicate_seed;
 use criterion::{Criterion, criterion_group, criterion_main};
 
 /// Baseline: straight ahead, turning about at walls.

@@ -8,9 +8,12 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use cogsis_sim::config::{Config, WallTurn};
-use cogsis_sim::experiment::{Arm, Experiment, Options, Outcome, replicate_seed, run_arm};
+use cogsis_sim::experiments::{Experiment, Models, Options, Outcome};
+use cogsis_sim::models::Arm;
+use cogsis_sim::models::intended::run_arm;
+use cogsis_sim::models::intended::world::World;
+use cogsis_sim::seed::replicate_seed;
 use cogsis_sim::stats;
-use cogsis_sim::world::World;
 
 fn main() {
     for wall_turn in [WallTurn::Reflect, WallTurn::FaceAway] {
@@ -68,10 +71,10 @@ fn main() {
                 c.robot.wall_turn = wall_turn;
                 c
             }),
-            controller: Default::default(),
+            models: Models::Intended,
         };
         if let Outcome::Traversal(t) =
-            cogsis_sim::experiment::run_experiment(Experiment::Traversal, &opts, &|| {}).unwrap()
+            cogsis_sim::experiments::run_experiment(Experiment::Traversal, &opts, &|| {}).unwrap()
         {
             for a in &t.summary.targets {
                 println!(

@@ -8,13 +8,13 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use cogsis_cdm::NeedSet;
-use cogsis_sim::cogsis::CogsisBrain;
 use cogsis_sim::config::{Config, WallTurn};
-use cogsis_sim::experiment::replicate_seed;
-use cogsis_sim::reference::FixedDm;
-use cogsis_sim::run::{RunSpec, run, start_pose};
+use cogsis_sim::models::intended::cogsis::CogsisBrain;
+use cogsis_sim::models::intended::fixed::FixedDm;
+use cogsis_sim::models::intended::run::{RunSpec, run, start_pose};
+use cogsis_sim::models::intended::world::World;
+use cogsis_sim::seed::replicate_seed;
 use cogsis_sim::stats;
-use cogsis_sim::world::World;
 
 fn main() {
     for base in [Config::homeostasis(), Config::conflict()] {

@@ -21,6 +21,8 @@ use cogsis_sensors::{
 };
 use serde::{Deserialize, Serialize};
 
+use crate::models::published::Mechanisms;
+
 /// A colour channel of the robot's RGB sensor: `cogsis_sensors`' channel (red 0, green 1,
 /// blue 2), written lower-case (`"red"`) in files.
 pub use cogsis_sensors::Channel;
@@ -356,6 +358,10 @@ pub struct Config {
     pub robot: Robot,
     /// The time base.
     pub timing: Timing,
+    /// The published model's mechanisms, each switchable alone to the intended behaviour
+    /// (`"published": {"sensing": "true_position"}`); the intended model ignores them.
+    #[serde(default)]
+    pub published: Mechanisms,
 }
 
 /// What is wrong with a configuration or its file.
@@ -445,6 +451,7 @@ impl Config {
                 ticks_per_sensor_period: 5,
                 cap: 1740.0,
             },
+            published: Mechanisms::PUBLISHED,
         }
     }
 

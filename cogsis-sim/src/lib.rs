@@ -1,13 +1,9 @@
 #![doc = include_str!("../README.md")]
 
-pub mod brain;
-pub mod cogsis;
 pub mod config;
-pub mod experiment;
+pub mod error;
+pub mod experiments;
+pub mod models;
 pub mod output;
-pub mod plot;
-pub mod reference;
-pub mod report;
-pub mod run;
+pub mod seed;
 pub mod stats;
-pub mod world;

@@ -10,8 +10,9 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use cogsis_sim::config::{Config, Setup};
-use cogsis_sim::experiment::{self, ControllerKind, Experiment, Options, Outcome, SimError};
-use cogsis_sim::{output, report};
+use cogsis_sim::error::SimError;
+use cogsis_sim::experiments::{self, Experiment, Models, Options, Outcome};
+use cogsis_sim::output::{self, table};
 
 /// Simulate CogSis (Stovold, O'Keefe & Timmis 2022): a robot balancing charge and
 /// temperature with a flocking decision maker (CDM) or with fixed thresholds.
@@ -31,11 +32,12 @@ enum Command {
     Experiment {
         /// Which experiment: training (online learning in the homeostasis arena),
         /// homeostasis or conflict (CDM arm vs threshold arm), traversal (time to reach
-        /// each lamp from the other).
+        /// each lamp from the other), ablation (the published model with each mechanism
+        /// switched off alone; needs --setup).
         #[arg(value_enum)]
         experiment: ExperimentArg,
         /// Replicates per arm [default: 25 homeostasis, 26 conflict, 10 training, 50
-        /// traversal].
+        /// traversal, 200 ablation].
         #[arg(long, short = 'n', value_name = "N")]
         replicates: Option<usize>,
         /// Experiment seed; replicate i runs with a seed derived from it, the same in both
@@ -52,11 +54,14 @@ enum Command {
         /// Worker threads [default: all cores]. Results do not depend on it.
         #[arg(long, short = 'j', value_name = "J")]
         jobs: Option<usize>,
-        /// Controller: cogsis (cogsis-control's CogsisController, the crates under test) or
-        /// reference (the simulator's own transcription of the published simulation's loop,
-        /// an independent implementation for comparison).
-        #[arg(long, value_enum, value_name = "C", default_value = "cogsis")]
-        controller: ControllerArg,
+        /// Model of homeostasis and conflict: published (the authors' simulation,
+        /// mechanism by mechanism), intended (the model as the paper describes it) or both,
+        /// side by side.
+        #[arg(long, value_enum, value_name = "M")]
+        model: Option<ModelArg>,
+        /// Setup of the ablation: homeostasis or conflict.
+        #[arg(long, value_enum, value_name = "SETUP")]
+        setup: Option<SetupArg>,
     },
     /// Write a preset configuration (the paper's setup, every parameter) to a JSON file, to
     /// edit and pass back with `experiment --config`.
@@ -76,29 +81,68 @@ enum ExperimentArg {
     Homeostasis,
     Conflict,
     Traversal,
-}
-
-impl From<ExperimentArg> for Experiment {
-    fn from(e: ExperimentArg) -> Self {
-        match e {
-            ExperimentArg::Training => Experiment::Training,
-            ExperimentArg::Homeostasis => Experiment::Homeostasis,
-            ExperimentArg::Conflict => Experiment::Conflict,
-            ExperimentArg::Traversal => Experiment::Traversal,
-        }
-    }
+    Ablation,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
-enum ControllerArg {
-    Cogsis,
-    Reference,
+enum ModelArg {
+    Published,
+    Intended,
+    Both,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
 enum SetupArg {
     Homeostasis,
     Conflict,
+}
+
+impl From<SetupArg> for Setup {
+    fn from(s: SetupArg) -> Self {
+        match s {
+            SetupArg::Homeostasis => Setup::Homeostasis,
+            SetupArg::Conflict => Setup::Conflict,
+        }
+    }
+}
+
+/// The experiment named on the command line, with the options only some experiments take.
+fn experiment_of(
+    e: ExperimentArg,
+    model: Option<ModelArg>,
+    setup: Option<SetupArg>,
+) -> Result<(Experiment, Models), String> {
+    let experiment = match (e, setup) {
+        (ExperimentArg::Ablation, Some(s)) => Experiment::Ablation(s.into()),
+        (ExperimentArg::Ablation, None) => {
+            return Err("ablation needs --setup homeostasis or --setup conflict".into());
+        }
+        (_, Some(_)) => return Err("--setup goes with the ablation experiment only".into()),
+        (ExperimentArg::Training, None) => Experiment::Training,
+        (ExperimentArg::Homeostasis, None) => Experiment::Homeostasis,
+        (ExperimentArg::Conflict, None) => Experiment::Conflict,
+        (ExperimentArg::Traversal, None) => Experiment::Traversal,
+    };
+    let models = match (experiment, model) {
+        (Experiment::Homeostasis | Experiment::Conflict, m) => match m {
+            Some(ModelArg::Published) => Models::Published,
+            Some(ModelArg::Intended) => Models::Intended,
+            Some(ModelArg::Both) => Models::Both,
+            None => Models::Intended,
+        },
+        (Experiment::Ablation(_), None | Some(ModelArg::Published)) => Models::Published,
+        (Experiment::Ablation(_), Some(_)) => {
+            return Err("the ablation runs the published model only (--model published)".into());
+        }
+        (_, None | Some(ModelArg::Intended)) => Models::Intended,
+        (e, Some(_)) => {
+            return Err(format!(
+                "{} runs the intended model only (--model goes with homeostasis, conflict and ablation)",
+                e.name()
+            ));
+        }
+    };
+    Ok((experiment, models))
 }
 
 fn fail(message: impl std::fmt::Display) -> ExitCode {
@@ -148,10 +192,7 @@ fn main() -> ExitCode {
     };
     match cli.command {
         Command::Preset { setup, out } => {
-            let setup = match setup {
-                SetupArg::Homeostasis => Setup::Homeostasis,
-                SetupArg::Conflict => Setup::Conflict,
-            };
+            let setup = Setup::from(setup);
             let text = match Config::preset(setup).to_json() {
                 Ok(t) => t + "\n",
                 Err(e) => return fail(e),
@@ -176,33 +217,29 @@ fn main() -> ExitCode {
             out,
             config,
             jobs,
-            controller,
-        } => match run(
-            experiment.into(),
-            replicates,
-            seed,
-            out,
-            config,
-            jobs,
-            match controller {
-                ControllerArg::Cogsis => ControllerKind::Cogsis,
-                ControllerArg::Reference => ControllerKind::Reference,
-            },
-        ) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => fail(e),
-        },
+            model,
+            setup,
+        } => {
+            let (experiment, models) = match experiment_of(experiment, model, setup) {
+                Ok(x) => x,
+                Err(e) => return fail(e),
+            };
+            match run(experiment, models, replicates, seed, out, config, jobs) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => fail(e),
+            }
+        }
     }
 }
 
 fn run(
     experiment: Experiment,
+    models: Models,
     replicates: Option<usize>,
     seed: u64,
     out: Option<PathBuf>,
     config: Option<PathBuf>,
     jobs: Option<usize>,
-    controller: ControllerKind,
 ) -> Result<(), SimError> {
     let config = config.map(|p| Config::load(&p)).transpose()?;
     let opts = Options {
@@ -210,13 +247,18 @@ fn run(
         seed,
         jobs: jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
         config,
-        controller,
+        models,
     };
-    let dir = out.unwrap_or_else(|| PathBuf::from("results").join(experiment.name()));
+    let dir = out.unwrap_or_else(|| match experiment {
+        Experiment::Ablation(setup) => {
+            PathBuf::from("results").join(format!("ablation-{}", setup.name()))
+        }
+        _ => PathBuf::from("results").join(experiment.name()),
+    });
     // Fail on an unusable output folder before spending time on the run.
     output::check_writable(&dir)?;
     let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(experiment::total_runs(experiment, &opts) as u64);
+        let b = indicatif::ProgressBar::new(experiments::total_runs(experiment, &opts) as u64);
         if let Ok(style) = indicatif::ProgressStyle::with_template(
             "{prefix} [{bar:30}] {pos}/{len} runs ({elapsed})",
         ) {
@@ -228,7 +270,7 @@ fn run(
         None
     };
     let started = Instant::now();
-    let outcome: Outcome = experiment::run_experiment(experiment, &opts, &|| {
+    let outcome: Outcome = experiments::run_experiment(experiment, &opts, &|| {
         if let Some(b) = &bar {
             b.inc(1);
         }
@@ -242,11 +284,7 @@ fn run(
     let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
     // A closed stdout (`| head`) is not an error worth a panic: the files are written.
     let mut stdout = std::io::stdout().lock();
-    let _ = write!(
-        stdout,
-        "{}",
-        report::table(&outcome, elapsed, opts.jobs, opts.controller.name())
-    );
+    let _ = write!(stdout, "{}", table::table(&outcome, elapsed, opts.jobs));
     let _ = writeln!(stdout, "wrote {} into {}", names.join(", "), dir.display());
     Ok(())
 }

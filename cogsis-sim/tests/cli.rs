@@ -64,6 +64,8 @@ fn conflict_run_writes_every_file_and_the_table() {
         "5",
         "--jobs",
         "2",
+        "--model",
+        "intended",
         "--out",
         out_dir.to_str().unwrap(),
     ]);
@@ -77,7 +79,7 @@ fn conflict_run_writes_every_file_and_the_table() {
         stdout.contains("conflict: 3 replicates per arm, seed 5"),
         "{stdout}"
     );
-    assert!(stdout.contains("Mann-Whitney-Wilcoxon p ="), "{stdout}");
+    assert!(stdout.contains("intended   p = "), "{stdout}");
     assert!(out.stderr.is_empty(), "quiet when stderr is not a terminal");
     assert_eq!(
         files_in(&out_dir),
@@ -104,10 +106,14 @@ fn conflict_run_writes_every_file_and_the_table() {
             "a_ci95",
             "arms",
             "cap_minutes",
+            "cap_ticks",
             "experiment",
             "mann_whitney_p",
+            "model",
+            "paper",
             "replicates",
             "seed",
+            "tick_seconds",
             "vargha_delaney_a"
         ]
     );
@@ -128,7 +134,7 @@ fn conflict_run_writes_every_file_and_the_table() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next(),
-        Some("arm,replicate,seed,survival_minutes,cause")
+        Some("arm,replicate,seed,survival_ticks,survival_minutes,cause,escapes")
     );
     assert_eq!(lines.count(), 6);
     for svg in ["boxplot.svg", "trace.svg", "timeline.svg"] {
@@ -210,32 +216,6 @@ fn training_and_traversal_run() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(String::from_utf8_lossy(&out.stdout).contains("traversal: 2 replicates per lamp"));
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
-#[test]
-fn reference_controller_runs_and_says_so() {
-    let dir = scratch("reference");
-    let out = run(&[
-        "experiment",
-        "conflict",
-        "-n",
-        "2",
-        "--controller",
-        "reference",
-        "-o",
-        dir.join("r").to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(String::from_utf8_lossy(&out.stdout).contains("reference controller"));
-    assert_bad(
-        &run(&["experiment", "conflict", "--controller", "magic"]),
-        "invalid value 'magic'",
-    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

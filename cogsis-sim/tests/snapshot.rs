@@ -3,8 +3,10 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use cogsis_sim::config::Config;
-use cogsis_sim::experiment::{Arm, replicate_seed, run_arm};
-use cogsis_sim::world::{Cause, World};
+use cogsis_sim::models::intended::run_arm;
+use cogsis_sim::models::intended::world::World;
+use cogsis_sim::models::{Arm, Cause};
+use cogsis_sim::seed::replicate_seed;
 
 /// Survival (s), cause, and a checksum of the recorded path.
 fn outline(config: &Config, arm: Arm, replicate: usize) -> (f64, Cause, usize, String) {

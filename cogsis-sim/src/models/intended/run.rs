@@ -1,38 +1,14 @@
 //! One simulated run: a robot, a controller and the world, stepped on the time base of
-//! DESIGN.md §4.5 until a failure, the cap, or an optional goal.
+//! the reference model until a failure, the cap, or an optional goal.
 
-use rand_core::{Rng, SeedableRng};
+use rand_core::SeedableRng;
 use rand_pcg::Pcg64;
 
-use crate::brain::{Behaviour, Brain, BrainError, Senses};
 use crate::config::Config;
-use crate::world::{Cause, Internals, Pose, World};
-
-/// One recorded control tick.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct TracePoint {
-    /// Simulated time, seconds.
-    pub t: f64,
-    /// Position x, cm.
-    pub x: f64,
-    /// Position y, cm.
-    pub y: f64,
-    /// What the controller was doing.
-    pub behaviour: Behaviour,
-    /// Bit mask of the active needs.
-    pub active: u32,
-}
-
-/// One recorded sensor period.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct TimelinePoint {
-    /// Simulated time, seconds.
-    pub t: f64,
-    /// Internal variables after the update, in need order.
-    pub values: Vec<f64>,
-    /// Bit mask of the needs active in the tick that followed.
-    pub active: u32,
-}
+use crate::models::intended::brain::{Brain, BrainError, Senses};
+use crate::models::intended::world::{Internals, Pose, World};
+use crate::models::{Cause, RunResult, TimelinePoint, TracePoint};
+use crate::seed::{mix, unit};
 
 /// What to run for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -48,38 +24,6 @@ pub struct RunSpec {
     pub ignore_failures: bool,
 }
 
-/// The outcome of one run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RunResult {
-    /// Simulated seconds until the run ended (failure, cap or goal).
-    pub seconds: f64,
-    /// Why it ended (`Survived` also for a reached goal or a missed goal at the cap).
-    pub cause: Cause,
-    /// Whether the goal zone was reached (always `false` without a goal).
-    pub reached: bool,
-    /// First time (s) the internal image equalled the configured memory, with learning on.
-    pub learned_at: Option<f64>,
-    /// The internal image at the end.
-    pub memory: Vec<[bool; 3]>,
-    /// Per-tick trace (empty unless recorded).
-    pub trace: Vec<TracePoint>,
-    /// Per-period timeline (empty unless recorded).
-    pub timeline: Vec<TimelinePoint>,
-}
-
-/// A uniform number in [0, 1) from the top 53 bits.
-pub fn unit(rng: &mut Pcg64) -> f64 {
-    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-}
-
-/// The SplitMix64 finaliser: decorrelates nearby seeds.
-pub fn mix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 /// The start pose of `seed`: uniform in the centre box of the configuration, random heading.
 pub fn start_pose(config: &Config, seed: u64) -> Pose {
     let mut rng = Pcg64::seed_from_u64(mix(seed));
@@ -87,7 +31,9 @@ pub fn start_pose(config: &Config, seed: u64) -> Pose {
     let cy = config.arena.height / 2.0;
     let x = cx + (2.0 * unit(&mut rng) - 1.0) * config.robot.start_half_width;
     let y = cy + (2.0 * unit(&mut rng) - 1.0) * config.robot.start_half_height;
-    let heading = crate::world::wrap_angle((2.0 * unit(&mut rng) - 1.0) * core::f64::consts::PI);
+    let heading = crate::models::intended::world::wrap_angle(
+        (2.0 * unit(&mut rng) - 1.0) * core::f64::consts::PI,
+    );
     Pose { x, y, heading }
 }
 
@@ -117,14 +63,24 @@ pub fn run<B: Brain>(
     let mut trace = Vec::new();
     let mut timeline = Vec::new();
     let mut learned_at = None;
-    let result = |seconds, cause, reached, learned_at, brain: &B, trace, timeline| RunResult {
-        seconds,
-        cause,
-        reached,
-        learned_at,
-        memory: brain.memory(),
-        trace,
-        timeline,
+    let result = |ticks: u64, cause, reached: bool, learned_at, brain: &B, trace, timeline| {
+        let censored = ticks >= cap_ticks && cause == Cause::Survived && !reached;
+        RunResult {
+            seconds: if censored {
+                config.timing.cap
+            } else {
+                ticks as f64 * tick
+            },
+            ticks,
+            censored,
+            escapes: 0,
+            cause,
+            reached,
+            learned_at,
+            memory: brain.memory(),
+            trace,
+            timeline,
+        }
     };
     for k in 0..=cap_ticks {
         let t = k as f64 * tick;
@@ -137,7 +93,7 @@ pub fn run<B: Brain>(
             let failed = internals.update(&in_zone);
             if let (Some(need), None, false) = (failed, spec.goal_zone, spec.ignore_failures) {
                 return Ok(result(
-                    t,
+                    k,
                     Cause::Failed(need),
                     false,
                     learned_at,
@@ -151,7 +107,7 @@ pub fn run<B: Brain>(
             && in_zone.get(g).copied().unwrap_or(false)
         {
             return Ok(result(
-                t,
+                k,
                 Cause::Survived,
                 true,
                 learned_at,
@@ -194,7 +150,7 @@ pub fn run<B: Brain>(
         world.apply(&mut pose, act.motion);
     }
     Ok(result(
-        config.timing.cap,
+        cap_ticks,
         Cause::Survived,
         false,
         learned_at,

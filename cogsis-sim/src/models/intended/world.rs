@@ -190,16 +190,6 @@ impl World {
     }
 }
 
-/// Why a run ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Cause {
-    /// Still alive at the cap.
-    Survived,
-    /// The need with this index crossed its fail point.
-    Failed(usize),
-}
-
 /// The internal (homeostatic) variables of the robot, one
 /// [`cogsis_sensors::HomeostaticVariable`] per need, stepped once per sensor period
 /// (DESIGN.md §4.4) with whether the robot is in the need's zone.

@@ -7,15 +7,15 @@
 
 use cogsis_cdm::NeedSet;
 
-use crate::config::{Channel, channel_name};
-use crate::world::Motion;
+use crate::models::Behaviour;
+use crate::models::intended::world::Motion;
 
 /// What the robot senses at the start of a control tick.
 #[derive(Debug, Clone, Copy)]
 pub struct Senses<'a> {
     /// Light per channel (red, green, blue) at the robot.
     pub rgb: [f64; 3],
-    /// Distances to the walls along [`crate::world::PROXIMITY_ANGLES_DEG`], saturated at the
+    /// Distances to the walls along [`crate::models::intended::world::PROXIMITY_ANGLES_DEG`], saturated at the
     /// sensor range.
     pub proximity: [f64; 8],
     /// The nearest wall within the proximity range: distance (cm) and bearing relative to
@@ -28,32 +28,6 @@ pub struct Senses<'a> {
     pub in_zone: &'a [bool],
     /// Whether the internal variables were updated just before this tick.
     pub new_period: bool,
-}
-
-/// What the controller was doing in a tick.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Behaviour {
-    /// Nothing to seek or flee: straight ahead.
-    Wander,
-    /// Climbing the gradient of a colour.
-    Seek(#[serde(with = "crate::config::channel_format")] Channel),
-    /// Descending the gradient of a colour.
-    Flee(#[serde(with = "crate::config::channel_format")] Channel),
-    /// Stopped while a need is being met.
-    Dwell,
-}
-
-impl Behaviour {
-    /// Short label for tables and legends.
-    pub fn label(self) -> String {
-        match self {
-            Behaviour::Wander => "wander".into(),
-            Behaviour::Seek(c) => format!("seek {}", channel_name(c)),
-            Behaviour::Flee(c) => format!("flee {}", channel_name(c)),
-            Behaviour::Dwell => "dwell".into(),
-        }
-    }
 }
 
 /// A controller's answer for one tick.

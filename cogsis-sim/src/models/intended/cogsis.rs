@@ -21,10 +21,11 @@ use cogsis_control::{
 use cogsis_sensors::UrgencyMapping;
 use rand_core::SeedableRng;
 
-use crate::brain::{Act, Behaviour, Brain, BrainError, Senses};
 use crate::config::{Channel, Config, Need, Polarity, WallTurn};
-use crate::experiment::{SimError, SimErrorKind};
-use crate::world::Motion;
+use crate::error::{SimError, SimErrorKind};
+use crate::models::Behaviour;
+use crate::models::intended::brain::{Act, Brain, BrainError, Senses};
+use crate::models::intended::world::Motion;
 
 /// Needs the adapter serves (the paper's two).
 pub const NEEDS: usize = 2;
@@ -262,7 +263,7 @@ impl<D: DecisionMaker> Brain for CogsisBrain<D> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::brain::test_senses as senses;
+    use crate::models::intended::brain::test_senses as senses;
 
     #[test]
     fn threshold_arm_seeks_blue_in_centimetres() {

@@ -1,0 +1,262 @@
+//! `homeostasis` and `conflict`: the CDM arm against the threshold arm, in one model.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::config::{Config, Setup};
+use crate::error::SimError;
+use crate::experiments::{Model, Options, cause_name};
+use crate::models::intended::world::World;
+use crate::models::{Arm, RunResult, intended, published};
+use crate::seed::replicate_seed;
+use crate::stats::{self, Bootstrap};
+
+/// The paper's figures for a setup (published simulation): replicates per arm, p and A.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PaperFigures {
+    /// Replicates per arm.
+    pub replicates: usize,
+    /// Two-sided Mann–Whitney–Wilcoxon p.
+    pub p: f64,
+    /// Vargha–Delaney A, X = CDM.
+    pub a: f64,
+}
+
+impl PaperFigures {
+    /// The paper's simulated results for `setup`.
+    pub const fn of(setup: Setup) -> Self {
+        match setup {
+            Setup::Homeostasis => PaperFigures {
+                replicates: 25,
+                p: 0.005,
+                a: 0.73,
+            },
+            Setup::Conflict => PaperFigures {
+                replicates: 26,
+                p: 0.002,
+                a: 0.74,
+            },
+        }
+    }
+}
+
+/// One replicate's row of `survival.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Row {
+    /// Arm name.
+    pub arm: String,
+    /// Replicate index.
+    pub replicate: usize,
+    /// Replicate seed.
+    pub seed: u64,
+    /// Survival, control ticks (the published model: loops).
+    pub survival_ticks: u64,
+    /// Survival, minutes (capped).
+    pub survival_minutes: f64,
+    /// `survived` (alive at the cap) or the failing need (`charge`, `temperature`).
+    pub cause: String,
+    /// Times the published wall rules would have let the robot leave the arena.
+    pub escapes: u32,
+}
+
+/// One arm's survival times in `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ArmSummary {
+    /// Survival per replicate, minutes.
+    pub survival_minutes: Vec<f64>,
+    /// Survival per replicate, control ticks (the published model: loops).
+    pub survival_ticks: Vec<u64>,
+    /// Replicates still alive at the cap (censored).
+    pub censored: usize,
+    /// Wall escapes prevented, summed over the replicates.
+    pub escapes: u64,
+}
+
+impl ArmSummary {
+    fn new(runs: &[&RunResult]) -> Self {
+        ArmSummary {
+            survival_minutes: runs.iter().map(|r| r.seconds / 60.0).collect(),
+            survival_ticks: runs.iter().map(|r| r.ticks).collect(),
+            censored: runs.iter().filter(|r| r.censored).count(),
+            escapes: runs.iter().map(|r| u64::from(r.escapes)).sum(),
+        }
+    }
+}
+
+/// Both arms in `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Arms {
+    /// The CDM arm.
+    pub cdm: ArmSummary,
+    /// The threshold arm.
+    pub threshold: ArmSummary,
+}
+
+/// `summary.json` of `homeostasis` and `conflict` (one per model).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ComparisonSummary {
+    /// Experiment name.
+    pub experiment: String,
+    /// `"intended"` or `"published"`.
+    pub model: String,
+    /// Replicates per arm.
+    pub replicates: usize,
+    /// Experiment seed.
+    pub seed: u64,
+    /// The cap, minutes.
+    pub cap_minutes: f64,
+    /// The cap, control ticks.
+    pub cap_ticks: u64,
+    /// Seconds per control tick (the published model: per loop).
+    pub tick_seconds: f64,
+    /// Survival per arm.
+    pub arms: Arms,
+    /// Two-sided Mann–Whitney–Wilcoxon p, CDM vs threshold.
+    pub mann_whitney_p: f64,
+    /// Vargha–Delaney A, X = CDM.
+    pub vargha_delaney_a: f64,
+    /// Percentile bootstrap 95 % interval of A (2,000 resamples, seeded by the experiment
+    /// seed).
+    pub a_ci95: [f64; 2],
+    /// The paper's figures for the setup.
+    pub paper: PaperFigures,
+}
+
+/// A comparison's full outcome.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// The model it ran.
+    pub model: Model,
+    /// The configuration used.
+    pub config: Config,
+    /// `summary.json`.
+    pub summary: ComparisonSummary,
+    /// `survival.csv`, CDM rows first.
+    pub rows: Vec<Row>,
+    /// Recorded run of replicate 0, per arm (CDM, threshold).
+    pub recorded: Vec<(Arm, RunResult)>,
+    /// Which statistical method gave p.
+    pub method: stats::Method,
+}
+
+/// Runs one replicate of `arm` in `model`.
+///
+/// # Errors
+/// A controller error.
+pub fn run_replicate(
+    model: Model,
+    config: &Config,
+    world: &World,
+    arm: Arm,
+    seed: u64,
+    record: bool,
+) -> Result<RunResult, SimError> {
+    match model {
+        Model::Intended => intended::run_arm(config, world, arm, seed, record),
+        Model::Published => published::run_arm(config, arm, seed, record),
+    }
+}
+
+/// Runs `replicates` paired replicates of both arms in `model` and compares them.
+///
+/// # Errors
+/// A controller error, or statistics on degenerate data.
+pub fn compare(
+    model: Model,
+    experiment: &str,
+    config: Config,
+    opts: &Options,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Comparison, SimError> {
+    let world = World::new(&config);
+    let n = opts.replicates;
+    let jobs: Vec<(Arm, usize)> = Arm::ALL
+        .into_iter()
+        .flat_map(|a| (0..n).map(move |i| (a, i)))
+        .collect();
+    let results: Vec<Result<RunResult, SimError>> = jobs
+        .par_iter()
+        .map(|&(arm, i)| {
+            let seed = replicate_seed(opts.seed, i);
+            let r = run_replicate(model, &config, &world, arm, seed, i == 0);
+            progress();
+            r
+        })
+        .collect();
+    let mut rows = Vec::with_capacity(results.len());
+    let mut runs = Vec::with_capacity(results.len());
+    for (&(arm, i), r) in jobs.iter().zip(results) {
+        let r = r?;
+        rows.push(Row {
+            arm: arm.name().into(),
+            replicate: i,
+            seed: replicate_seed(opts.seed, i),
+            survival_ticks: r.ticks,
+            survival_minutes: r.seconds / 60.0,
+            cause: cause_name(&config, r.cause),
+            escapes: r.escapes,
+        });
+        runs.push((arm, i, r));
+    }
+    let of = |a: Arm| -> Vec<&RunResult> {
+        runs.iter()
+            .filter(|(arm, _, _)| *arm == a)
+            .map(|(_, _, r)| r)
+            .collect()
+    };
+    let (cdm, thr) = (
+        ArmSummary::new(&of(Arm::Cdm)),
+        ArmSummary::new(&of(Arm::Threshold)),
+    );
+    let mw = stats::mann_whitney(&cdm.survival_minutes, &thr.survival_minutes)?;
+    let a = stats::vargha_delaney_a(&cdm.survival_minutes, &thr.survival_minutes)?;
+    let ci = stats::bootstrap_a(
+        &cdm.survival_minutes,
+        &thr.survival_minutes,
+        Bootstrap {
+            seed: opts.seed,
+            ..Bootstrap::default()
+        },
+    )?;
+    let (cap_ticks, tick_seconds, cap_seconds) = match model {
+        Model::Intended => (
+            config.timing.cap_ticks(),
+            config.timing.tick(),
+            config.timing.cap,
+        ),
+        Model::Published => {
+            let (ticks, tick) = published::cap_and_tick(&config);
+            (ticks, tick, ticks as f64 * tick)
+        }
+    };
+    let summary = ComparisonSummary {
+        experiment: experiment.into(),
+        model: model.name().into(),
+        replicates: n,
+        seed: opts.seed,
+        cap_minutes: cap_seconds / 60.0,
+        cap_ticks,
+        tick_seconds,
+        arms: Arms {
+            cdm,
+            threshold: thr,
+        },
+        mann_whitney_p: mw.p,
+        vargha_delaney_a: a,
+        a_ci95: ci,
+        paper: PaperFigures::of(config.setup),
+    };
+    let recorded = runs
+        .into_iter()
+        .filter(|(_, i, _)| *i == 0)
+        .map(|(arm, _, r)| (arm, r))
+        .collect();
+    Ok(Comparison {
+        model,
+        config,
+        summary,
+        rows,
+        recorded,
+        method: mw.method,
+    })
+}

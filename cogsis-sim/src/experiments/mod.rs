@@ -1,0 +1,234 @@
+//! The experiments: `training`, `homeostasis`, `conflict`, `traversal` and `ablation`, one
+//! module each.
+//!
+//! Replicate `i` of an experiment with seed `s` uses the replicate seed
+//! [`replicate_seed`](crate::seed::replicate_seed)`(s, i)`, shared by both arms: paired
+//! replicates start from the same pose (unless the published model's start-pose mechanism
+//! unpairs them). Replicates run in parallel on a rayon pool of `jobs` threads and are
+//! collected in replicate order, so the results do not depend on `jobs`.
+
+pub mod ablation;
+pub mod comparison;
+pub mod training;
+pub mod traversal;
+
+use serde::Serialize;
+
+use crate::config::{Config, Setup};
+use crate::error::{SimError, SimErrorKind};
+use crate::models::Cause;
+
+pub use ablation::Ablation;
+pub use comparison::{Comparison, Row};
+pub use training::Training;
+pub use traversal::Traversal;
+
+/// The experiments the simulator runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Experiment {
+    /// Online learning in the homeostasis arena: does the robot learn charge→blue and
+    /// warmth→red? The robot roams for the whole cap with failures ignored (training is not
+    /// a survival test; the paper's robot was taken out after roaming both lamps).
+    Training,
+    /// CDM vs threshold in the homeostasis setup.
+    Homeostasis,
+    /// CDM vs threshold in the conflict setup.
+    Conflict,
+    /// Time to reach each lamp from the other one (the paper's appendix figure).
+    Traversal,
+    /// The published model with each of its mechanisms switched off alone, in a setup.
+    Ablation(Setup),
+}
+
+impl Experiment {
+    /// Lower-case name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Experiment::Training => "training",
+            Experiment::Homeostasis => "homeostasis",
+            Experiment::Conflict => "conflict",
+            Experiment::Traversal => "traversal",
+            Experiment::Ablation(_) => "ablation",
+        }
+    }
+
+    /// The setup whose preset the experiment uses unless given a configuration.
+    pub const fn setup(self) -> Setup {
+        match self {
+            Experiment::Conflict => Setup::Conflict,
+            Experiment::Ablation(s) => s,
+            _ => Setup::Homeostasis,
+        }
+    }
+
+    /// The default number of replicates per arm (the paper's: 25 homeostasis, 26 conflict).
+    pub const fn default_replicates(self) -> usize {
+        match self {
+            Experiment::Homeostasis => 25,
+            Experiment::Conflict => 26,
+            Experiment::Training => 10,
+            Experiment::Traversal => 50,
+            Experiment::Ablation(_) => 200,
+        }
+    }
+}
+
+/// Which world-and-robot model a comparison runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Model {
+    /// The model as the paper intends it ([`crate::models::intended`]).
+    Intended,
+    /// The authors' published simulation ([`crate::models::published`]).
+    Published,
+}
+
+impl Model {
+    /// Lower-case name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Model::Intended => "intended",
+            Model::Published => "published",
+        }
+    }
+}
+
+/// Which models a comparison runs: one, or both side by side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Models {
+    /// Only the intended model.
+    Intended,
+    /// Only the published model.
+    Published,
+    /// Both, published first (the default).
+    #[default]
+    Both,
+}
+
+impl Models {
+    /// The models to run, in report order.
+    pub fn list(self) -> &'static [Model] {
+        match self {
+            Models::Intended => &[Model::Intended],
+            Models::Published => &[Model::Published],
+            Models::Both => &[Model::Published, Model::Intended],
+        }
+    }
+}
+
+/// Options of an experiment run.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Replicates per arm (at least 1).
+    pub replicates: usize,
+    /// Experiment seed.
+    pub seed: u64,
+    /// Worker threads (at least 1).
+    pub jobs: usize,
+    /// Configuration; `None` takes the experiment's preset.
+    pub config: Option<Config>,
+    /// Which models `homeostasis` and `conflict` run.
+    pub models: Models,
+}
+
+/// The outcome of an experiment.
+#[derive(Debug, Clone)]
+pub enum Outcome {
+    /// `homeostasis` or `conflict`: one comparison per model, in report order.
+    Comparison(Vec<Comparison>),
+    /// `training`.
+    Training(Box<Training>),
+    /// `traversal`.
+    Traversal(Box<Traversal>),
+    /// `ablation`.
+    Ablation(Box<Ablation>),
+}
+
+/// The name of a run's end in the result tables: `survived` or the failing need's name.
+pub fn cause_name(config: &Config, cause: Cause) -> String {
+    match cause {
+        Cause::Survived => "survived".into(),
+        Cause::Failed(i) => config
+            .needs
+            .get(i)
+            .map_or_else(|| format!("need {i}"), |n| n.name.clone()),
+    }
+}
+
+fn pool(jobs: usize) -> Result<rayon::ThreadPool, SimError> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| {
+            SimError::new(
+                SimErrorKind::Invalid,
+                format!("cannot start {jobs} threads: {e}"),
+            )
+        })
+}
+
+fn check_options(opts: &Options) -> Result<(), SimError> {
+    if opts.replicates == 0 {
+        return Err(SimError::new(
+            SimErrorKind::Invalid,
+            "--replicates must be at least 1",
+        ));
+    }
+    if opts.replicates > 1_000_000 {
+        return Err(SimError::new(
+            SimErrorKind::Invalid,
+            "--replicates must be at most 1000000",
+        ));
+    }
+    if opts.jobs == 0 || opts.jobs > 1024 {
+        return Err(SimError::new(
+            SimErrorKind::Invalid,
+            "--jobs must lie between 1 and 1024",
+        ));
+    }
+    Ok(())
+}
+
+/// Runs `experiment`; `progress` is called once per finished replicate (from worker
+/// threads).
+///
+/// # Errors
+/// Bad options or configuration, a controller error, or statistics on degenerate data.
+pub fn run_experiment(
+    experiment: Experiment,
+    opts: &Options,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Outcome, SimError> {
+    check_options(opts)?;
+    let config = match &opts.config {
+        Some(c) => {
+            c.validate()?;
+            c.clone()
+        }
+        None => Config::preset(experiment.setup()),
+    };
+    let pool = pool(opts.jobs)?;
+    pool.install(|| match experiment {
+        Experiment::Homeostasis | Experiment::Conflict => opts
+            .models
+            .list()
+            .iter()
+            .map(|&m| comparison::compare(m, experiment.name(), config.clone(), opts, progress))
+            .collect::<Result<Vec<_>, _>>()
+            .map(Outcome::Comparison),
+        Experiment::Training => training::training(config, opts, progress),
+        Experiment::Traversal => traversal::traversal(config, opts, progress),
+        Experiment::Ablation(_) => ablation::ablation(config, opts, progress),
+    })
+}
+
+/// The number of runs an experiment makes (for a progress bar).
+pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
+    let per = match experiment {
+        Experiment::Training => 1,
+        Experiment::Traversal => opts.config.as_ref().map_or(2, |c| c.lamps.len().max(1)),
+        Experiment::Ablation(_) => 2 * ablation::rows(),
+        _ => 2 * opts.models.list().len(),
+    };
+    per * opts.replicates
+}

@@ -1,0 +1,121 @@
+//! `training`: online learning of the internal image in the homeostasis arena.
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::config::Config;
+use crate::error::SimError;
+use crate::experiments::{Options, Outcome};
+use crate::models::RunResult;
+use crate::models::intended::cogsis::{self, CogsisBrain};
+use crate::models::intended::run::{RunSpec, run, start_pose};
+use crate::models::intended::world::World;
+use crate::seed::{flock_seed, replicate_seed};
+
+/// `summary.json` of `training`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrainingSummary {
+    /// `"training"`.
+    pub experiment: String,
+    /// Replicates.
+    pub replicates: usize,
+    /// The learned internal image per replicate, in the paper's layout: rows charge,
+    /// temperature (the config's needs in reverse order for the two-need presets), columns
+    /// red, green, blue, entries 0/1.
+    pub learned: Vec<Vec<[u8; 3]>>,
+    /// The expected image in the same layout.
+    pub expected: Vec<[u8; 3]>,
+    /// Share of replicates whose final image equals the expected one.
+    pub success_rate: f64,
+}
+
+/// One training replicate's row of `training.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TrainingRow {
+    /// Replicate index.
+    pub replicate: usize,
+    /// Replicate seed.
+    pub seed: u64,
+    /// Whether the final image equals the expected one.
+    pub learned: bool,
+    /// When the image first equalled the expected one, minutes (empty if never).
+    pub learned_minutes: Option<f64>,
+}
+
+/// A training outcome.
+#[derive(Debug, Clone)]
+pub struct Training {
+    /// The configuration used.
+    pub config: Config,
+    /// `summary.json`.
+    pub summary: TrainingSummary,
+    /// `training.csv`.
+    pub rows: Vec<TrainingRow>,
+    /// Recorded run of replicate 0.
+    pub recorded: RunResult,
+}
+
+pub(crate) fn training(
+    config: Config,
+    opts: &Options,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Outcome, SimError> {
+    let world = World::new(&config);
+    let results: Vec<Result<RunResult, SimError>> = (0..opts.replicates)
+        .into_par_iter()
+        .map(|i| {
+            let seed = replicate_seed(opts.seed, i);
+            let dm = cogsis::cdm(flock_seed(seed))?;
+            let spec = RunSpec {
+                record: i == 0,
+                learning: true,
+                ignore_failures: true,
+                ..RunSpec::default()
+            };
+            let pose = start_pose(&config, seed);
+            let mut b = CogsisBrain::with_urgencies(&config, dm, true)?;
+            let r = run(&config, &world, &mut b, pose, spec)?;
+            progress();
+            Ok(r)
+        })
+        .collect();
+    let mut rows = Vec::new();
+    let mut learned = Vec::new();
+    let mut recorded = None;
+    for (i, r) in results.into_iter().enumerate() {
+        let r = r?;
+        let ok = r.memory == config.memory;
+        learned.push(paper_layout(&r.memory));
+        rows.push(TrainingRow {
+            replicate: i,
+            seed: replicate_seed(opts.seed, i),
+            learned: ok,
+            learned_minutes: r.learned_at.map(|t| t / 60.0),
+        });
+        if i == 0 {
+            recorded = Some(r);
+        }
+    }
+    let successes = rows.iter().filter(|r| r.learned).count();
+    let summary = TrainingSummary {
+        experiment: "training".into(),
+        replicates: opts.replicates,
+        learned,
+        expected: paper_layout(&config.memory),
+        success_rate: successes as f64 / opts.replicates as f64,
+    };
+    Ok(Outcome::Training(Box::new(Training {
+        config,
+        summary,
+        rows,
+        recorded: recorded.unwrap_or_else(RunResult::empty),
+    })))
+}
+
+/// The paper's layout: rows charge then temperature, i.e. the needs in reverse order.
+fn paper_layout(m: &[[bool; 3]]) -> Vec<[u8; 3]> {
+    m.iter()
+        .rev()
+        .map(|r| [u8::from(r[0]), u8::from(r[1]), u8::from(r[2])])
+        .collect()
+}

@@ -1,0 +1,50 @@
+//! The intended model: the arena, lamps and robot as the paper describes them, with
+//! `cogsis-control`'s [`CogsisController`](cogsis_control::CogsisController) driving the
+//! robot through the [`brain::Brain`] seam, stepped on the simulated time base by [`run`].
+
+pub mod brain;
+pub mod cogsis;
+pub mod fixed;
+pub mod run;
+pub mod world;
+
+use crate::config::Config;
+use crate::error::SimError;
+use crate::models::{Arm, RunResult};
+use crate::seed::flock_seed;
+use run::{RunSpec, run, start_pose};
+use world::World;
+
+/// Runs one replicate of `arm` in the intended model, with `cogsis-control`'s controller:
+/// the CDM arm decides with the reference flock (its start seeded by [`flock_seed`]), the
+/// threshold arm with the paper's thresholds. With `record` the run keeps its trace and
+/// timeline for the plots.
+///
+/// # Errors
+/// A controller error.
+pub fn run_arm(
+    config: &Config,
+    world: &World,
+    arm: Arm,
+    seed: u64,
+    record: bool,
+) -> Result<RunResult, SimError> {
+    let pose = start_pose(config, seed);
+    let spec = RunSpec {
+        record,
+        ..RunSpec::default()
+    };
+    let r = match arm {
+        Arm::Cdm => {
+            let dm = cogsis::cdm(flock_seed(seed))?;
+            let mut b = cogsis::CogsisBrain::with_urgencies(config, dm, false)?;
+            run(config, world, &mut b, pose, spec)?
+        }
+        Arm::Threshold => {
+            let dm = cogsis::threshold(config)?;
+            let mut b = cogsis::CogsisBrain::with_raw_values(config, dm)?;
+            run(config, world, &mut b, pose, spec)?
+        }
+    };
+    Ok(r)
+}

@@ -1,0 +1,140 @@
+//! The world-and-robot models the experiments run.
+//!
+//! - [`intended`]: the model as the paper intends it, run by the crates of this workspace
+//!   (`cogsis-control`'s controller with the `cogsis-cdm` flock or the threshold control).
+//! - [`published`]: the authors' published simulation, mechanism by mechanism, each behind a
+//!   switch of its own ([`published::Mechanisms`]).
+
+pub mod intended;
+pub mod published;
+
+use crate::config::{Channel, channel_name};
+
+/// The two arms of a comparison.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Arm {
+    /// The flocking CDM decides.
+    Cdm,
+    /// The paper's fixed thresholds decide.
+    Threshold,
+}
+
+impl Arm {
+    /// Both arms, CDM first.
+    pub const ALL: [Arm; 2] = [Arm::Cdm, Arm::Threshold];
+
+    /// Lower-case name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Arm::Cdm => "cdm",
+            Arm::Threshold => "threshold",
+        }
+    }
+}
+
+/// What the controller was doing in a tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Behaviour {
+    /// Nothing to seek or flee: straight ahead.
+    Wander,
+    /// Climbing the gradient of a colour.
+    Seek(#[serde(with = "crate::config::channel_format")] Channel),
+    /// Descending the gradient of a colour.
+    Flee(#[serde(with = "crate::config::channel_format")] Channel),
+    /// Stopped while a need is being met.
+    Dwell,
+}
+
+impl Behaviour {
+    /// Short label for tables and legends.
+    pub fn label(self) -> String {
+        match self {
+            Behaviour::Wander => "wander".into(),
+            Behaviour::Seek(c) => format!("seek {}", channel_name(c)),
+            Behaviour::Flee(c) => format!("flee {}", channel_name(c)),
+            Behaviour::Dwell => "dwell".into(),
+        }
+    }
+}
+
+/// Why a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Cause {
+    /// Still alive at the cap.
+    Survived,
+    /// The need with this index crossed its fail point.
+    Failed(usize),
+}
+
+/// One recorded control tick.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct TracePoint {
+    /// Simulated time, seconds.
+    pub t: f64,
+    /// Position x, cm.
+    pub x: f64,
+    /// Position y, cm.
+    pub y: f64,
+    /// What the controller was doing.
+    pub behaviour: Behaviour,
+    /// Bit mask of the active needs.
+    pub active: u32,
+}
+
+/// One recorded sensor period.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TimelinePoint {
+    /// Simulated time, seconds.
+    pub t: f64,
+    /// Internal variables after the update, in need order.
+    pub values: Vec<f64>,
+    /// Bit mask of the needs active in the tick that followed.
+    pub active: u32,
+}
+
+/// The outcome of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunResult {
+    /// Simulated seconds until the run ended (failure, cap or goal).
+    pub seconds: f64,
+    /// Control ticks (the published model: loops) until the run ended.
+    pub ticks: u64,
+    /// Whether the run was still alive at the cap (censored survival).
+    pub censored: bool,
+    /// Times the published wall rules would have let the robot leave the arena (it is kept
+    /// inside instead); always 0 in the intended model.
+    pub escapes: u32,
+    /// Why it ended (`Survived` also for a reached goal or a missed goal at the cap).
+    pub cause: Cause,
+    /// Whether the goal zone was reached (always `false` without a goal).
+    pub reached: bool,
+    /// First time (s) the internal image equalled the configured memory, with learning on.
+    pub learned_at: Option<f64>,
+    /// The internal image at the end.
+    pub memory: Vec<[bool; 3]>,
+    /// Per-tick trace (empty unless recorded).
+    pub trace: Vec<TracePoint>,
+    /// Per-period timeline (empty unless recorded).
+    pub timeline: Vec<TimelinePoint>,
+}
+
+impl RunResult {
+    /// A result with nothing in it (a placeholder once a recorded run has been moved out).
+    pub fn empty() -> Self {
+        RunResult {
+            seconds: 0.0,
+            ticks: 0,
+            censored: false,
+            escapes: 0,
+            cause: Cause::Survived,
+            reached: false,
+            learned_at: None,
+            memory: Vec::new(),
+            trace: Vec::new(),
+            timeline: Vec::new(),
+        }
+    }
+}

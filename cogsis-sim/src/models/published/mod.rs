@@ -1,0 +1,41 @@
+//! The published model: the authors' published simulation, mechanism by mechanism.
+//!
+//! One module per part of the published loop, each mechanism findable in one place:
+//! [`mechanisms`] (the switches), [`light`] (sensing and integer light, mechanisms 1–2),
+//! [`body`] (the robot's pose, logo headings and the soft wall box, mechanism 8),
+//! [`internals`] (start values, calibration, the update cadence and failure checks,
+//! mechanisms 3–5 and 11), [`tick`] (the robot's tick, the in-tick probing and both
+//! threshold arms, mechanisms 6–7 and 9–10) and [`run`] (the loop, the start pose and the
+//! clock, mechanisms 3, 12–13).
+
+pub mod mechanisms;
+
+pub use mechanisms::Mechanisms;
+
+use crate::config::Config;
+use crate::error::{SimError, SimErrorKind};
+use crate::models::{Arm, RunResult};
+
+/// The cap (loops) and the seconds per loop of the published model under `config`.
+pub fn cap_and_tick(config: &Config) -> (u64, f64) {
+    let m = &config.published;
+    match m.clock {
+        mechanisms::Clock::Loops => (m.cap_loops, mechanisms::LOOP_SECONDS),
+        mechanisms::Clock::Simulated => {
+            let tick = config.timing.tick();
+            (config.timing.cap_ticks(), tick)
+        }
+    }
+}
+
+/// Runs one replicate of `arm` in the published model.
+///
+/// # Errors
+/// A configuration the published model cannot run.
+pub fn run_arm(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResult, SimError> {
+    let _ = (config, arm, seed, record);
+    Err(SimError::new(
+        SimErrorKind::Invalid,
+        "the published model is not built yet",
+    ))
+}

@@ -1,0 +1,220 @@
+//! What a run leaves behind: an [`Outcome`] rendered into its files (JSON, CSV, SVG plots),
+//! the tables printed on stdout ([`table`]), and the atomic writing of a result set
+//! ([`files`]).
+
+use serde::Serialize;
+
+pub mod files;
+pub mod plot;
+pub mod table;
+
+pub use files::{check_writable, write_all, write_file};
+
+use crate::error::{SimError, SimErrorKind};
+use crate::experiments::{Ablation, Comparison, Outcome};
+use crate::models::{Arm, RunResult};
+
+/// A rendered output file: its name in the output folder and its contents.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct File {
+    /// File name (no folder).
+    pub name: String,
+    /// Contents.
+    pub bytes: Vec<u8>,
+}
+
+fn json<T: Serialize>(name: &str, value: &T) -> Result<File, SimError> {
+    let mut bytes = serde_json::to_vec_pretty(value)
+        .map_err(|e| SimError::new(SimErrorKind::Io, format!("cannot encode {name}: {e}")))?;
+    bytes.push(b'\n');
+    Ok(File {
+        name: name.into(),
+        bytes,
+    })
+}
+
+fn csv<T: Serialize>(name: &str, rows: &[T]) -> Result<File, SimError> {
+    let e = |e: csv::Error| SimError::new(SimErrorKind::Io, format!("cannot encode {name}: {e}"));
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for r in rows {
+        w.serialize(r).map_err(e)?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|x| SimError::new(SimErrorKind::Io, format!("cannot encode {name}: {x}")))?;
+    Ok(File {
+        name: name.into(),
+        bytes,
+    })
+}
+
+fn svg(name: &str, text: String) -> File {
+    File {
+        name: name.into(),
+        bytes: text.into_bytes(),
+    }
+}
+
+fn named(prefix: &str, name: &str) -> String {
+    format!("{prefix}{name}")
+}
+
+/// The files of one model's comparison, their names under `prefix` (`""` or `"published/"`).
+fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError> {
+    let s = &c.summary;
+    let title = format!(
+        "{}, {} model: survival, {} replicates per arm",
+        s.experiment, s.model, s.replicates
+    );
+    let sub = format!(
+        "Mann–Whitney–Wilcoxon p = {}, Vargha–Delaney A = {:.2} (95% CI {:.2}–{:.2}); paper {:.2}; seed {}; dashed: the cap",
+        table::p_text(s.mann_whitney_p),
+        s.vargha_delaney_a,
+        s.a_ci95[0],
+        s.a_ci95[1],
+        s.paper.a,
+        s.seed
+    );
+    let runs: Vec<(String, &RunResult)> = c
+        .recorded
+        .iter()
+        .map(|(arm, r)| {
+            let label = match arm {
+                Arm::Cdm => "CDM, replicate 0",
+                Arm::Threshold => "threshold, replicate 0",
+            };
+            (label.to_string(), r)
+        })
+        .collect();
+    Ok(vec![
+        json(&named(prefix, "summary.json"), &c.summary)?,
+        csv(&named(prefix, "survival.csv"), &c.rows)?,
+        svg(
+            &named(prefix, "boxplot.svg"),
+            plot::boxplot(
+                &title,
+                &sub,
+                &[
+                    ("cdm", &s.arms.cdm.survival_minutes),
+                    ("threshold", &s.arms.threshold.survival_minutes),
+                ],
+                s.cap_minutes,
+            )?,
+        ),
+        svg(
+            &named(prefix, "trace.svg"),
+            plot::trace(
+                &format!(
+                    "{}, {} model: robot path, coloured by behaviour",
+                    s.experiment, s.model
+                ),
+                &c.config,
+                &runs,
+            )?,
+        ),
+        svg(
+            &named(prefix, "timeline.svg"),
+            plot::timeline(
+                &format!(
+                    "{}, {} model: internal sensors and decisions",
+                    s.experiment, s.model
+                ),
+                &c.config,
+                &runs,
+            )?,
+        ),
+    ])
+}
+
+fn ablation_files(a: &Ablation) -> Result<Vec<File>, SimError> {
+    Ok(vec![
+        json("summary.json", &a.summary)?,
+        csv("ablation.csv", &a.rows)?,
+        svg(
+            "ablation.svg",
+            plot::forest(&a.title(), &a.subtitle(), &a.rows)?,
+        ),
+    ])
+}
+
+/// Renders every output file of `outcome`.
+///
+/// # Errors
+/// Encoding or drawing errors.
+pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
+    match outcome {
+        Outcome::Comparison(list) => {
+            let mut files = Vec::new();
+            let nested = list.len() > 1;
+            for c in list {
+                let prefix = if nested {
+                    format!("{}/", c.model.name())
+                } else {
+                    String::new()
+                };
+                files.extend(comparison_files(c, &prefix)?);
+            }
+            Ok(files)
+        }
+        Outcome::Ablation(a) => ablation_files(a),
+        Outcome::Training(t) => {
+            let runs = vec![("training, replicate 0".to_string(), &t.recorded)];
+            Ok(vec![
+                json("summary.json", &t.summary)?,
+                csv("training.csv", &t.rows)?,
+                svg(
+                    "trace.svg",
+                    plot::trace("training: robot path, online learning on", &t.config, &runs)?,
+                ),
+                svg(
+                    "timeline.svg",
+                    plot::timeline("training: internal sensors and decisions", &t.config, &runs)?,
+                ),
+            ])
+        }
+        Outcome::Traversal(t) => {
+            let arms: Vec<(String, &[f64])> = t
+                .summary
+                .targets
+                .iter()
+                .map(|a| {
+                    (
+                        format!("to {} ({})", crate::config::channel_name(a.channel), a.need),
+                        a.traversal_seconds.as_slice(),
+                    )
+                })
+                .collect();
+            let arm_refs: Vec<(&str, &[f64])> =
+                arms.iter().map(|(n, d)| (n.as_str(), *d)).collect();
+            let cap = arms
+                .iter()
+                .flat_map(|a| a.1.iter().copied())
+                .fold(60.0f64, f64::max);
+            let runs: Vec<(String, &RunResult)> = t
+                .recorded
+                .iter()
+                .map(|(n, r)| (format!("seeking the {n} zone, replicate 0"), r))
+                .collect();
+            let sub = format!(
+                "seconds to reach the lamp's zone from the other lamp; paper: upper quartile 45 s, budget 54 s; seed {}",
+                t.summary.seed
+            );
+            Ok(vec![
+                json("summary.json", &t.summary)?,
+                svg(
+                    "boxplot.svg",
+                    plot::boxplot_seconds(
+                        &format!("traversal: {} replicates per lamp", t.summary.replicates),
+                        &sub,
+                        &arm_refs,
+                        cap,
+                    )?,
+                ),
+                svg(
+                    "trace.svg",
+                    plot::trace("traversal: robot path", &t.config, &runs)?,
+                ),
+            ])
+        }
+    }
+}

@@ -1,0 +1,222 @@
+//! Readable text tables of an experiment's outcome (what the CLI prints).
+
+use std::fmt::Write;
+use std::time::Duration;
+
+use crate::experiments::comparison::ArmSummary;
+use crate::experiments::{Ablation, Comparison, Outcome, Row};
+use crate::stats::{self, Method};
+
+/// p for a table: three decimals, or scientific below 0.001.
+pub fn p_text(p: f64) -> String {
+    if p < 0.001 {
+        format!("{p:.1e}")
+    } else {
+        format!("{p:.3}")
+    }
+}
+
+fn causes(rows: &[Row], arm: &str) -> String {
+    let mut causes: Vec<(String, usize)> = Vec::new();
+    for r in rows.iter().filter(|r| r.arm == arm) {
+        match causes.iter_mut().find(|c| c.0 == r.cause) {
+            Some(c) => c.1 += 1,
+            None => causes.push((r.cause.clone(), 1)),
+        }
+    }
+    causes.sort();
+    let causes: Vec<String> = causes.iter().map(|(c, n)| format!("{c} {n}")).collect();
+    causes.join(", ")
+}
+
+fn arm_line(out: &mut String, model: &str, name: &str, arm: &ArmSummary, rows: &[Row]) {
+    let m = &arm.survival_minutes;
+    let q = stats::quartiles(m);
+    let ticks: Vec<f64> = arm.survival_ticks.iter().map(|&t| t as f64).collect();
+    let _ = writeln!(
+        out,
+        "  {model:<10} {name:<10} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>8.0} {:>5}   {}",
+        m.iter().copied().fold(f64::INFINITY, f64::min),
+        q[0],
+        q[1],
+        q[2],
+        m.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        stats::median(&ticks),
+        arm.censored,
+        causes(rows, name)
+    );
+}
+
+/// The side-by-side table of one or more models' comparisons.
+fn comparisons(out: &mut String, list: &[Comparison], secs: f64, jobs: &str) {
+    let Some(first) = list.first() else {
+        return;
+    };
+    let s = &first.summary;
+    let _ = writeln!(
+        out,
+        "{}: {} replicates per arm, seed {} ({secs:.2} s wall, {jobs})",
+        s.experiment, s.replicates, s.seed
+    );
+    let _ = writeln!(
+        out,
+        "  {:<10} {:<10} {:>7} {:>7} {:>7} {:>7} {:>7} {:>8} {:>5}   end of run",
+        "model", "arm", "min", "q1", "median", "q3", "max", "ticks", "cap"
+    );
+    for c in list {
+        let s = &c.summary;
+        arm_line(out, &s.model, "cdm", &s.arms.cdm, &c.rows);
+        arm_line(out, &s.model, "threshold", &s.arms.threshold, &c.rows);
+    }
+    let _ = writeln!(
+        out,
+        "  (survival in minutes; ticks: median control ticks; cap: runs alive at the cap)"
+    );
+    for c in list {
+        let s = &c.summary;
+        let method = match c.method {
+            Method::Exact => "exact",
+            Method::Normal => "normal approx.",
+        };
+        let ticks = |a: &ArmSummary| {
+            stats::median(
+                &a.survival_ticks
+                    .iter()
+                    .map(|&t| t as f64)
+                    .collect::<Vec<_>>(),
+            )
+        };
+        let ratio = ticks(&s.arms.cdm) / ticks(&s.arms.threshold);
+        let escapes = s.arms.cdm.escapes + s.arms.threshold.escapes;
+        let _ = writeln!(
+            out,
+            "  {:<10} p = {} ({method}), A = {:.3} [{:.3}, {:.3}], median ratio cdm/threshold {:.2}; cap {:.0} ticks = {:.1} min{}",
+            s.model,
+            p_text(s.mann_whitney_p),
+            s.vargha_delaney_a,
+            s.a_ci95[0],
+            s.a_ci95[1],
+            ratio,
+            s.cap_ticks as f64,
+            s.cap_minutes,
+            if escapes > 0 {
+                format!("; {escapes} wall escapes prevented")
+            } else {
+                String::new()
+            }
+        );
+    }
+    let p = &s.paper;
+    let _ = writeln!(
+        out,
+        "  paper (published simulation), {} per arm: p = {}, A = {:.2}",
+        p.replicates, p.p, p.a
+    );
+}
+
+fn ablation(out: &mut String, a: &Ablation, secs: f64, jobs: &str) {
+    let s = &a.summary;
+    let _ = writeln!(
+        out,
+        "ablation, {}: published model, {} replicates per arm and row, seed {} ({secs:.2} s wall, {jobs})",
+        s.setup, s.replicates, s.seed
+    );
+    let _ = writeln!(
+        out,
+        "  {:<22} {:>9} {:>9} {:>9} {:>6} {:>15} {:>6} {:>6}",
+        "mechanism off", "cdm med", "thr med", "p", "A", "A 95% CI", "cens c", "cens t"
+    );
+    for r in &a.rows {
+        let _ = writeln!(
+            out,
+            "  {:<22} {:>9.0} {:>9.0} {:>9} {:>6.3} {:>15} {:>6} {:>6}",
+            r.mechanism,
+            r.cdm_median_ticks,
+            r.threshold_median_ticks,
+            p_text(r.p),
+            r.a,
+            format!("[{:.3}, {:.3}]", r.a_lo, r.a_hi),
+            r.censored_cdm,
+            r.censored_threshold
+        );
+    }
+    let _ = writeln!(
+        out,
+        "  (medians in loops of 0.45 s; cens: runs alive at the cap of {} loops)",
+        s.cap_ticks
+    );
+}
+
+/// The table for `outcome`, with the wall time of the run and its worker threads.
+pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
+    let mut out = String::new();
+    let secs = elapsed.as_secs_f64();
+    let jobs = format!("{jobs} jobs");
+    match outcome {
+        Outcome::Comparison(list) => comparisons(&mut out, list, secs, &jobs),
+        Outcome::Ablation(a) => ablation(&mut out, a, secs, &jobs),
+        Outcome::Training(t) => {
+            let s = &t.summary;
+            let _ = writeln!(
+                out,
+                "training: {} replicates ({secs:.2} s wall, {jobs}); memory rows charge, temperature; columns r g b",
+                s.replicates
+            );
+            let _ = writeln!(out, "  expected {:?}", s.expected);
+            for (r, m) in t.rows.iter().zip(&s.learned) {
+                let when = r
+                    .learned_minutes
+                    .map_or("never".to_string(), |m| format!("{m:.2} min"));
+                let _ = writeln!(
+                    out,
+                    "  replicate {:>3}: {:?} {} (learned at {when})",
+                    r.replicate,
+                    m,
+                    if r.learned { "ok" } else { "WRONG" },
+                );
+            }
+            let times: Vec<f64> = t.rows.iter().filter_map(|r| r.learned_minutes).collect();
+            let _ = writeln!(
+                out,
+                "  success rate {:.2}; median time to learn {:.2} min",
+                s.success_rate,
+                stats::median(&times)
+            );
+        }
+        Outcome::Traversal(t) => {
+            let s = &t.summary;
+            let _ = writeln!(
+                out,
+                "traversal: {} replicates per lamp, seed {} ({secs:.2} s wall, {jobs})",
+                s.replicates, s.seed
+            );
+            let _ = writeln!(
+                out,
+                "  {:<22} {:>7} {:>7} {:>7} {:>8}",
+                "target", "q1 (s)", "median", "q3", "reached"
+            );
+            for a in &s.targets {
+                let _ = writeln!(
+                    out,
+                    "  {:<22} {:>7.1} {:>7.1} {:>7.1} {:>4}/{}",
+                    format!(
+                        "{} lamp ({})",
+                        crate::config::channel_name(a.channel),
+                        a.need
+                    ),
+                    a.quartiles[0],
+                    a.quartiles[1],
+                    a.quartiles[2],
+                    a.reached,
+                    s.replicates
+                );
+            }
+            let _ = writeln!(
+                out,
+                "  paper (lab): upper quartile {} s; the control threshold 2.5 leaves {} s",
+                s.paper_upper_quartile_seconds, s.threshold_budget_seconds
+            );
+        }
+    }
+    out
+}
