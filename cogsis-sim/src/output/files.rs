@@ -33,7 +33,17 @@ pub fn write_all(dir: &Path, files: &[File]) -> Result<(), SimError> {
     let staged: Result<Vec<_>, SimError> = files
         .iter()
         .map(|f| {
-            let prefix = format!(".{}.", f.name);
+            // A name may hold a sub-folder ("published/summary.json").
+            let target = dir.join(&f.name);
+            let folder = target.parent().unwrap_or(dir);
+            std::fs::create_dir_all(folder).map_err(io(format!(
+                "cannot create output folder {}",
+                folder.display()
+            )))?;
+            let leaf = target
+                .file_name()
+                .map_or_else(|| f.name.clone(), |n| n.to_string_lossy().into_owned());
+            let prefix = format!(".{leaf}.");
             let mut builder = tempfile::Builder::new();
             builder.prefix(&prefix).suffix(".tmp");
             #[cfg(unix)]
@@ -41,7 +51,7 @@ pub fn write_all(dir: &Path, files: &[File]) -> Result<(), SimError> {
                 use std::os::unix::fs::PermissionsExt;
                 builder.permissions(std::fs::Permissions::from_mode(0o644));
             }
-            let mut tmp = builder.tempfile_in(dir).map_err(io(format!(
+            let mut tmp = builder.tempfile_in(folder).map_err(io(format!(
                 "cannot write to output folder {}",
                 dir.display()
             )))?;

@@ -8,34 +8,32 @@
 //! threshold arms, mechanisms 6–7 and 9–10) and [`run`] (the loop, the start pose and the
 //! clock, mechanisms 3, 12–13).
 
+pub mod body;
+pub mod internals;
+pub mod light;
 pub mod mechanisms;
+pub mod params;
+pub mod run;
+pub mod tick;
 
 pub use mechanisms::Mechanisms;
 
 use crate::config::Config;
-use crate::error::{SimError, SimErrorKind};
+use crate::error::SimError;
 use crate::models::{Arm, RunResult};
 
-/// The cap (loops) and the seconds per loop of the published model under `config`.
+/// The cap (loops) and the seconds per loop of the published model under `config` (0 loops
+/// for a configuration it cannot run).
 pub fn cap_and_tick(config: &Config) -> (u64, f64) {
-    let m = &config.published;
-    match m.clock {
-        mechanisms::Clock::Loops => (m.cap_loops, mechanisms::LOOP_SECONDS),
-        mechanisms::Clock::Simulated => {
-            let tick = config.timing.tick();
-            (config.timing.cap_ticks(), tick)
-        }
-    }
+    params::Params::new(config).map_or((0, mechanisms::LOOP_SECONDS), |p| {
+        (p.cap_loops, p.loop_seconds)
+    })
 }
 
-/// Runs one replicate of `arm` in the published model.
+/// Runs one replicate of `arm` in the published model ([`run::run`]).
 ///
 /// # Errors
 /// A configuration the published model cannot run.
 pub fn run_arm(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResult, SimError> {
-    let _ = (config, arm, seed, record);
-    Err(SimError::new(
-        SimErrorKind::Invalid,
-        "the published model is not built yet",
-    ))
+    run::run(config, arm, seed, record)
 }
