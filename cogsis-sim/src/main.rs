@@ -127,8 +127,7 @@ fn experiment_of(
         (Experiment::Homeostasis | Experiment::Conflict, m) => match m {
             Some(ModelArg::Published) => Models::Published,
             Some(ModelArg::Intended) => Models::Intended,
-            Some(ModelArg::Both) => Models::Both,
-            None => Models::Intended,
+            Some(ModelArg::Both) | None => Models::Both,
         },
         (Experiment::Ablation(_), None | Some(ModelArg::Published)) => Models::Published,
         (Experiment::Ablation(_), Some(_)) => {

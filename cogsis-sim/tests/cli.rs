@@ -162,11 +162,12 @@ fn results_do_not_depend_on_jobs() {
             d.to_str().unwrap(),
         ]);
         assert!(out.status.success());
-        summaries.push(std::fs::read(d.join("summary.json")).unwrap());
-        summaries.push(std::fs::read(d.join("survival.csv")).unwrap());
+        for model in ["published", "intended"] {
+            summaries.push(std::fs::read(d.join(model).join("summary.json")).unwrap());
+            summaries.push(std::fs::read(d.join(model).join("survival.csv")).unwrap());
+        }
     }
-    assert_eq!(summaries[0], summaries[2]);
-    assert_eq!(summaries[1], summaries[3]);
+    assert_eq!(summaries[..4], summaries[4..]);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -18,6 +18,9 @@ pub struct Light {
     lamps: Vec<([f64; 2], usize, f64, f64)>,
     sensing: Sensing,
     values: LightValues,
+    /// A field given by a function of the (true) position, for tests of what reads it.
+    #[cfg(test)]
+    scripted: Option<fn([f64; 2]) -> [f64; 3]>,
 }
 
 impl Light {
@@ -39,6 +42,17 @@ impl Light {
                 .collect(),
             sensing: config.published.sensing,
             values: config.published.light,
+            #[cfg(test)]
+            scripted: None,
+        }
+    }
+
+    /// A light that reads `field` at the robot's true position (tests).
+    #[cfg(test)]
+    pub fn scripted(config: &Config, field: fn([f64; 2]) -> [f64; 3]) -> Self {
+        Light {
+            scripted: Some(field),
+            ..Light::new(config)
         }
     }
 
@@ -72,6 +86,10 @@ impl Light {
 
     /// What the robot at arena-centred `p` (cm) reads, per channel.
     pub fn read(&self, p: [f64; 2]) -> [f64; 3] {
+        #[cfg(test)]
+        if let Some(f) = self.scripted {
+            return f(p);
+        }
         let q = self.sensed_point(p);
         match self.values {
             LightValues::Integer => {

@@ -80,6 +80,8 @@ pub struct Robot<'a> {
     taxis: Taxis,
     target: Target,
     ticks: u64,
+    /// Polls so far (the two at the centre before the start included).
+    pub polls: u64,
     /// The first need found failed, if any.
     pub failed: Option<usize>,
     /// What the last tick did, for the trace.
@@ -148,6 +150,7 @@ impl<'a> Robot<'a> {
             taxis: FRESH,
             target: None,
             ticks: 0,
+            polls: 0,
             failed: None,
             behaviour: Behaviour::Wander,
         };
@@ -238,6 +241,7 @@ impl<'a> Robot<'a> {
 
     /// A poll: read the light, hand it to the CDM side, check failure.
     fn poll(&mut self) {
+        self.polls += 1;
         self.last_rgb = self.rgb;
         self.rgb = self.light.read([self.body.x, self.body.y]);
         self.pending = self.rgb;
@@ -500,4 +504,188 @@ fn first(seek: impl Fn(Channel) -> bool, flee: impl Fn(Channel) -> bool) -> Targ
                 .find(|&c| flee(c))
                 .map(|c| (c, false))
         })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::published::Mechanisms;
+
+    fn near(a: f64, b: f64) -> bool {
+        (a - b).abs() < 1e-9
+    }
+
+    /// Red rising to the east (x), nothing else.
+    fn east(p: [f64; 2]) -> [f64; 3] {
+        [50.0 + p[0], 0.0, 0.0]
+    }
+
+    /// A threshold robot in the conflict setup with a flat battery (seeks red), heading
+    /// `h` at the centre, in `field`.
+    fn seeker(config: &Config, p: &'static Params, l: &'static Light, h: f64) -> Robot<'static> {
+        let mut r = Robot::new(config, p, l, Arm::Threshold, (0.0, 0.0, h), 1).unwrap();
+        r.internals.values[1] = 2.0; // charge < 2.5
+        r
+    }
+
+    fn leak<T>(t: T) -> &'static T {
+        Box::leak(Box::new(t))
+    }
+
+    #[test]
+    fn in_tick_probe_moves_and_polls() {
+        let c = Config::conflict();
+        let p = leak(Params::new(&c).unwrap());
+        let l = leak(Light::scripted(&c, east));
+        // Heading north (0): the reading does not change going north, so a forward tick.
+        let mut r = seeker(&c, p, l, 0.0);
+        assert_eq!(r.polls, 2, "two polls at the centre before the start");
+        r.tick();
+        // P0 and P1 (now ≥ last: forward one 5 cm step north).
+        assert_eq!(r.polls, 4);
+        assert!(near(r.body.x, 0.0) && near(r.body.y, 5.0));
+        assert_eq!(r.behaviour, Behaviour::Seek(Channel::Red));
+        // Heading west (270): red falls, so the next tick probes inside the tick.
+        r.body.heading = 270.0;
+        r.tick(); // forward west (the last reading was from the same spot)
+        assert!(near(r.body.x, -5.0));
+        let polls = r.polls;
+        r.tick();
+        // P0 (x = −5, red 45 < 50 at the previous tick's last poll): P1, start (45), left
+        // (35° left of west = 235°) and right (305°) both at x = −5 − 5·sin 55° (40.9): the
+        // start beats both, so back and turn about (305 + 145 = 90, east), one step.
+        assert_eq!(r.polls - polls, 5);
+        assert!(near(r.body.heading, 90.0), "{}", r.body.heading);
+        assert!(near(r.body.x, 0.0) && near(r.body.y, 5.0));
+        // Heading 30: left (355°) reads less than right (65°), which beats the start: on
+        // along the right branch, 5 cm out and one more step.
+        let mut r = seeker(&c, p, l, 30.0);
+        r.rgb = [1000.0, 0.0, 0.0];
+        r.tick(); // P0 then P1 < 1000: probe
+        assert!(near(r.body.heading, 65.0), "{}", r.body.heading);
+        let (s, co) = 65f64.to_radians().sin_cos();
+        assert!(near(r.body.x, 10.0 * s) && near(r.body.y, 10.0 * co));
+    }
+
+    #[test]
+    fn probe_turns_about_when_start_is_best() {
+        // A peak at the start point: both branches read less, so the robot turns about.
+        fn peak(p: [f64; 2]) -> [f64; 3] {
+            [100.0 - (p[0] * p[0] + p[1] * p[1]), 0.0, 0.0]
+        }
+        let c = Config::conflict();
+        let p = leak(Params::new(&c).unwrap());
+        let l = leak(Light::scripted(&c, peak));
+        let mut r = seeker(&c, p, l, 90.0);
+        r.last_rgb = [1000.0, 0.0, 0.0];
+        r.rgb = [1000.0, 0.0, 0.0]; // the previous tick's last poll read more
+        r.tick();
+        // Heading 90 + 180 = 270 after the probe, one step from the start point.
+        assert!(near(r.body.heading, 270.0), "{}", r.body.heading);
+        assert!(near(r.body.x, -5.0) && near(r.body.y, 0.0));
+    }
+
+    #[test]
+    fn cdm_arm_probes_at_once_after_wandering() {
+        let c = Config::conflict();
+        let p = leak(Params::new(&c).unwrap());
+        let l = leak(Light::scripted(&c, east));
+        let mut r = Robot::new(&c, p, l, Arm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
+        r.wandering = true;
+        r.cdm_decisions = [false, true]; // wants charge: seek red
+        let before = r.polls;
+        r.tick();
+        // P0, then straight into the probe: start, left, right (no P1).
+        assert_eq!(r.polls - before, 4);
+        assert!(!r.wandering);
+    }
+
+    #[test]
+    fn sleep_is_nine_idle_loops_then_a_normal_tick() {
+        let c = Config::conflict();
+        let p = leak(Params::new(&c).unwrap());
+        let l = leak(Light::scripted(&c, east));
+        let mut r = Robot::new(&c, p, l, Arm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
+        // Wants charge while charging: the tick sleeps 10 after its move.
+        r.cdm_decisions = [false, true];
+        r.internals.in_zone = [true, true];
+        r.tick();
+        assert!(r.sleeping);
+        let polls = r.polls;
+        for _ in 0..9 {
+            r.tick();
+            assert_eq!(r.behaviour, Behaviour::Dwell);
+        }
+        assert_eq!(r.polls, polls, "no poll while asleep");
+        r.tick(); // the 10th loop: a normal tick, which re-arms the sleep
+        assert!(r.polls > polls && r.sleeping && r.sleep_left == 10);
+    }
+
+    #[test]
+    fn updates_every_ten_cdm_steps_from_the_last_poll_across_a_sleep() {
+        let c = Config::conflict();
+        let p = leak(Params::new(&c).unwrap());
+        // Red 30 everywhere: charging and heating.
+        fn lit(_: [f64; 2]) -> [f64; 3] {
+            [30.0, 0.0, 0.0]
+        }
+        let l = leak(Light::scripted(&c, lit));
+        let mut r = Robot::new(&c, p, l, Arm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
+        // The first CDM step updates (C++ timestep 0), from the centre polls' reading.
+        r.cdm_step().unwrap();
+        assert!((r.internals.values[1] - 5.2).abs() < 1e-6);
+        // Nine more steps: no update; the 11th updates again.
+        for _ in 0..9 {
+            r.cdm_step().unwrap();
+        }
+        assert!((r.internals.values[1] - 5.2).abs() < 1e-6);
+        // A sleeping robot does not poll; the update reads the last poll before the sleep.
+        r.pending = [0.0; 3];
+        r.sleeping = true;
+        r.sleep_left = 5;
+        r.tick();
+        r.cdm_step().unwrap();
+        assert!(
+            (r.internals.values[1] - 5.1).abs() < 1e-6,
+            "dark last poll: no charge"
+        );
+        assert_eq!(r.internals.in_zone, [false, false]);
+    }
+
+    #[test]
+    fn threshold_arms_as_published() {
+        // Conflict: hot and flat seeks red (seek wins) and never sleeps.
+        let c = Config::conflict();
+        let p = leak(Params::new(&c).unwrap());
+        let l = leak(Light::scripted(&c, east));
+        let mut r = seeker(&c, p, l, 0.0);
+        r.internals.values[0] = 30.0;
+        r.internals.in_zone = [false, true];
+        assert_eq!(r.choose(), Some((Channel::Red, true)));
+        r.tick();
+        assert!(!r.sleeping);
+        // With the switch off, the cues cancel (wander) and it can sleep.
+        let mut off = c.clone();
+        off.published = Mechanisms {
+            threshold_conflict: ThresholdConflict::Intended,
+            ..Mechanisms::PUBLISHED
+        };
+        let p2 = leak(Params::new(&off).unwrap());
+        let mut r = seeker(&off, p2, l, 0.0);
+        r.internals.values[0] = 30.0;
+        assert_eq!(r.choose(), None);
+        // Homeostasis: cold and flat seeks red (warmth first); its dwell reads the CDM.
+        let h = Config::homeostasis();
+        let ph = leak(Params::new(&h).unwrap());
+        let mut r = Robot::new(&h, ph, l, Arm::Threshold, (0.0, 0.0, 0.0), 1).unwrap();
+        r.internals.values = [15.0, 2.0];
+        assert_eq!(r.choose(), Some((Channel::Red, true)));
+        r.internals.in_zone = [true, false];
+        assert!(
+            !r.being_met(),
+            "its own decision wants warmth, but the CDM's does not"
+        );
+        r.cdm_decisions = [true, false];
+        assert!(r.being_met());
+    }
 }
