@@ -5,6 +5,7 @@ use core::fmt;
 
 use crate::attractor::{Attractor, ContextSampling};
 use crate::decision::MAX_NEEDS;
+use crate::flock::UpdateOrder;
 use crate::habituation::Habituation;
 use crate::motive::Motive;
 use crate::neighbours::NeighbourSearch;
@@ -227,6 +228,11 @@ pub struct FlockConfig<T> {
     pub max_strength: T,
     /// Neighbour search strategy (automatic).
     pub search: NeighbourSearch,
+    /// The order agents are updated in within a step: [`UpdateOrder::Synchronous`] (the
+    /// default), or [`UpdateOrder::Sequential`], the authors' C++ core. Absent from a
+    /// serialized configuration, it is the default.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub update: UpdateOrder,
 }
 
 impl<T: Real> Default for FlockConfig<T> {
@@ -259,6 +265,22 @@ impl<T: Real> FlockConfig<T> {
             decision: DecisionConfig::default(),
             max_strength: f(1.0e6),
             search: NeighbourSearch::Auto,
+            update: UpdateOrder::Synchronous,
+        }
+    }
+
+    /// The reference model as the authors' C++ CDM core runs it: [`reference`](Self::reference)
+    /// with [`UpdateOrder::Sequential`] (agents updated one after another, in place). That
+    /// is the one difference from the core that changes the flock's decisions measurably:
+    /// with it, the steps to a quorum match the core's for strong and weak urgencies alike
+    /// (the `latency` tests). The core's other differences (it wraps only one sign of a
+    /// difference on the torus, its field does not wrap, it holds the virtual goal as a point
+    /// and re-projects it on step 1 too) are not reproduced; each alone moves those medians by
+    /// less than their seed-to-seed spread.
+    pub fn published() -> Self {
+        FlockConfig {
+            update: UpdateOrder::Sequential,
+            ..Self::reference()
         }
     }
 
@@ -426,6 +448,8 @@ impl<T: Real> FlockConfig<T> {
             return Err(ConfigError::new("decision.quorum", OutOfRange, "in (0, 1]"));
         }
         let max_m = positive("max_strength", self.max_strength)?;
+        // `update`: every `UpdateOrder` is valid with every other field (the sequential
+        // order searches all pairs whatever `search` says), so there is nothing to check.
         // Derived values must stay finite for every allowed strength: the precision
         // 1/(2σ²) and the context force's bound 2 · m · gain / (σ √(2π)) · ctx_mult summed
         // over all attractors.
@@ -501,6 +525,39 @@ mod tests {
         let e = bad.validate().unwrap_err();
         assert_eq!(e.field(), "motion.max_step");
         assert!(std::format!("{e}").contains("motion.max_step"));
+    }
+
+    #[test]
+    fn published_is_the_reference_updated_sequentially() {
+        let p = FlockConfig::<f32>::published();
+        assert_eq!(p.validate(), Ok(()));
+        assert_eq!(p.update, UpdateOrder::Sequential);
+        assert_eq!(
+            FlockConfig::<f32>::default().update,
+            UpdateOrder::Synchronous
+        );
+        assert_eq!(
+            FlockConfig {
+                update: UpdateOrder::Synchronous,
+                ..p
+            },
+            FlockConfig::reference()
+        );
+    }
+
+    #[cfg(feature = "serde")]
+    #[test]
+    fn update_order_serializes_and_defaults_when_absent() {
+        let p = FlockConfig::<f64>::published();
+        let json = serde_json::to_string(&p).unwrap();
+        assert!(json.contains("\"update\":\"Sequential\""), "{json}");
+        assert_eq!(serde_json::from_str::<FlockConfig<f64>>(&json).unwrap(), p);
+        // A configuration written before the field existed reads as synchronous.
+        let mut v: serde_json::Value = serde_json::from_str(&json).unwrap();
+        v.as_object_mut().unwrap().remove("update");
+        let old: FlockConfig<f64> = serde_json::from_value(v).unwrap();
+        assert_eq!(old, FlockConfig::reference());
+        assert!(serde_json::from_str::<UpdateOrder>("\"InPlace\"").is_err());
     }
 
     #[test]

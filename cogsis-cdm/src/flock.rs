@@ -8,6 +8,11 @@
 //! so later agents saw earlier agents' new positions; the synchronous update is the
 //! deliberate deviation that makes the result independent of storage order.
 //!
+//! [`UpdateOrder::Sequential`] (see [`FlockConfig::update`], and [`FlockConfig::published`])
+//! reproduces the published order instead: agents are updated one at a time in storage order,
+//! in place, each reading the positions, headings and average headings that the agents before
+//! it already have after their update in the same step.
+//!
 //! For each agent i, with neighbours N_i (the other agents within the neighbourhood radius,
 //! minimum-image distance):
 //! 1. lattice force `f_g = Σ φ_α(‖q_j − q_i‖_σ) n_ij` and the heading sum
@@ -55,6 +60,41 @@ use crate::motive::Motive;
 use crate::neighbours::{AUTO_GRID_MIN_AGENTS, Grid, NeighbourSearch};
 use crate::scalar::{Real, Vec2};
 use crate::world::World;
+
+/// In which order the agents of a step are updated ([`FlockConfig::update`]).
+///
+/// Measured on the reference flock (seeds 0..30, constant urgencies, steps until 7 of 15
+/// agents are within 7 of the need's attractor), the order does not matter for strong
+/// urgencies (charge urgency 4: a median 42 steps in both orders, the authors' C++ core 44)
+/// but does for weak ones: with only the temperature urgency at 0.22 its quorum takes 646
+/// steps synchronously and 1,266 sequentially (the core: 1,258), and the flock drifts
+/// through the zero-urgency charge attractor after 452 and 672 steps (the core: 680). A
+/// sequential flock's average headings already include the headings its earlier agents took
+/// in the same step, so its heading follows the context force with less lag: it turns
+/// faster, orbits the temperature attractor on its first pass without a quorum and comes
+/// back only after a loop through the charge attractor and round the world (the
+/// `latency` tests).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum UpdateOrder {
+    /// All agents read the same snapshot of the previous step (the default). The result does
+    /// not depend on storage order: permuting the agents permutes the result, bit for bit.
+    /// Evaluated [`LANES`] agents at a time.
+    #[default]
+    Synchronous,
+    /// The authors' C++ core (`CDM::go`): one agent after another in storage order, in place.
+    /// Agent i's neighbour sums read agents `0..i` as they are after their update in this
+    /// step and agents `i+1..` as they were before it; agent 0 therefore moves exactly as in
+    /// a synchronous step. Everything else (the model, its arithmetic and the exact neighbour
+    /// sums) is that of the synchronous step. The neighbours are searched among all pairs
+    /// (the positions change during the step, so a cell list would go stale), `O(N²)` per
+    /// step whatever [`FlockConfig::search`] says, and the agents are updated one at a time
+    /// (one lane of the synchronous step's lane update), so the step is several times
+    /// slower than the synchronous one (`cargo bench -p cogsis-benches --bench flock`,
+    /// `flock/step/sequential`). Allocation-free like the synchronous step. The permutation
+    /// property of the synchronous order does not hold: the result depends on storage order.
+    Sequential,
+}
 
 /// One agent of the flock.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -343,6 +383,7 @@ pub(crate) struct Core<T, const A: usize> {
     quorum: u32,
     max_strength: T,
     grid: Option<Grid<T>>,
+    update: UpdateOrder,
     fixed: FixedPoint<T>,
     steps: u64,
     occupancy: [u32; A],
@@ -382,11 +423,13 @@ impl<T: Real, const A: usize> Core<T, A> {
         );
         let quorum = (cfg.decision.quorum.to_f64() * agents as f64).floor();
         let quorum = if quorum < 1.0 { 1 } else { quorum as u32 };
-        let use_grid = match cfg.search {
-            NeighbourSearch::AllPairs => false,
-            NeighbourSearch::Grid => true,
-            NeighbourSearch::Auto => agents >= AUTO_GRID_MIN_AGENTS,
-        };
+        // The sequential update searches all pairs (positions change during its step).
+        let use_grid = cfg.update == UpdateOrder::Synchronous
+            && match cfg.search {
+                NeighbourSearch::AllPairs => false,
+                NeighbourSearch::Grid => true,
+                NeighbourSearch::Auto => agents >= AUTO_GRID_MIN_AGENTS,
+            };
         let grid = if use_grid {
             Grid::plan(&world, cfg.neighbour_radius, cell_capacity)
         } else {
@@ -409,6 +452,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             quorum,
             max_strength: cfg.max_strength,
             grid,
+            update: cfg.update,
             fixed: FixedPoint::new(&cfg.lattice),
             steps: 0,
             occupancy: [0; A],
@@ -591,6 +635,11 @@ impl<T: Real, const A: usize> Core<T, A> {
                 }
             }
         }
+        self.finish(pairs, occupancy);
+    }
+
+    /// Ends a step: the neighbour count, the step counter, the occupancies and the decision.
+    fn finish(&mut self, pairs: u64, occupancy: [u32; A]) {
         self.pairs = pairs;
         self.steps += 1;
         let mut active = NeedSet::new();
@@ -601,6 +650,50 @@ impl<T: Real, const A: usize> Core<T, A> {
         }
         self.occupancy = occupancy;
         self.active = active;
+    }
+
+    /// One sequential step ([`UpdateOrder::Sequential`]): agent by agent in storage order, in
+    /// place. `pos` and `dir` (at least `agents.len()` long) hold each agent's position and
+    /// fixed-point heading sum as they are now, refreshed after each agent's update; agent i's
+    /// neighbour sums are taken from them (all pairs, the same arithmetic as the grid
+    /// search's pairs) and its update is the synchronous step's lane update for one lane.
+    fn step_sequential(
+        &mut self,
+        agents: &mut [Agent<T>],
+        pos: &mut [Vec2<T>],
+        dir: &mut [[i32; 2]],
+    ) {
+        let n = agents.len().min(pos.len()).min(dir.len());
+        let hs = self.fixed.heading_scale;
+        let fixed_heading = |a: &Agent<T>| {
+            let h = a.heading + a.average_heading;
+            [to_fixed(h.x * hs), to_fixed(h.y * hs)]
+        };
+        for ((a, p), d) in agents.iter().zip(pos.iter_mut()).zip(dir.iter_mut()) {
+            *p = a.position;
+            *d = fixed_heading(a);
+        }
+        let recompute = self
+            .steps
+            .is_multiple_of(u64::from(self.motive.update_every));
+        let mut occupancy = [0u32; A];
+        let mut pairs = 0u64;
+        for i in 0..n {
+            let mut block = [Acc::default(); LANES];
+            let qi = pos[i];
+            for (j, (&qj, &dj)) in pos[..n].iter().zip(&dir[..n]).enumerate() {
+                if j != i {
+                    self.accumulate(qi, qj, dj, &mut block[0]);
+                }
+            }
+            pairs += u64::from(block[0].count);
+            self.update_lanes(agents, &[i; LANES], &block, 1, recompute, &mut occupancy);
+            if let Some(a) = agents.get(i) {
+                pos[i] = a.position;
+                dir[i] = fixed_heading(a);
+            }
+        }
+        self.finish(pairs, occupancy);
     }
 
     /// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is
@@ -1033,9 +1126,15 @@ macro_rules! common_methods {
             self.core.pairs
         }
 
-        /// Whether the step uses the grid (cell list) rather than all pairs.
+        /// Whether the step uses the grid (cell list) rather than all pairs (never with
+        /// [`UpdateOrder::Sequential`]).
         pub fn uses_grid(&self) -> bool {
             self.core.grid.is_some()
+        }
+
+        /// The order the agents are updated in within a step ([`FlockConfig::update`]).
+        pub fn update_order(&self) -> UpdateOrder {
+            self.core.update
         }
 
         /// Sets a need's attractor strength directly (saturated at `max_strength`).
@@ -1150,7 +1249,10 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
     /// Without the grid the step visits each pair once and keeps one accumulator per agent
     /// on the stack (`40 · N` bytes during the step).
     pub fn advance(&mut self) -> NeedSet {
-        if self.core.grid.is_none() {
+        if self.core.update == UpdateOrder::Sequential {
+            self.core
+                .step_sequential(&mut self.agents, &mut self.pos, &mut self.dir);
+        } else if self.core.grid.is_none() {
             self.advance_all_pairs();
         } else {
             self.core.step(
@@ -1246,6 +1348,11 @@ impl<T: Real> DynFlock<T> {
 
     /// Advances one step with the current strengths; returns the active needs.
     pub fn advance(&mut self) -> NeedSet {
+        if self.core.update == UpdateOrder::Sequential {
+            self.core
+                .step_sequential(&mut self.agents, &mut self.pos, &mut self.dir);
+            return self.core.active;
+        }
         let acc = if self.core.grid.is_none() {
             self.acc.fill(Acc::default());
             Some(&mut self.acc[..])
@@ -1359,6 +1466,8 @@ mod tests {
     use super::*;
     use rand_core::SeedableRng;
 
+    const DT: Duration = Duration::from_millis(225);
+
     #[test]
     fn reference_flock_fits_the_controller_budget() {
         // The reference configuration: 15 agents, all pairs, 2 needs + neutral (DESIGN.md §5:
@@ -1370,6 +1479,110 @@ mod tests {
             size,
             core::mem::size_of::<Flock<f32, 15, 0, DEFAULT_ATTRACTORS>>()
         );
+    }
+
+    /// A flock of the published configuration stepped `steps` times from seed `seed`.
+    fn published_flock(seed: u64, steps: u32) -> Flock<f32, 15> {
+        let mut f = Flock::<f32, 15>::new(
+            &FlockConfig::published(),
+            &mut rand_pcg::Pcg32::seed_from_u64(seed),
+        )
+        .unwrap();
+        for _ in 0..steps {
+            f.core.set_urgencies(&[0.22, 1.0]).unwrap();
+            f.advance();
+        }
+        f
+    }
+
+    #[test]
+    fn sequential_step_is_agent_by_agent_in_place() {
+        // Agent k after a sequential step is agent k after a synchronous step of the flock
+        // whose agents 0..k have already moved: bit for bit, through goal re-projections
+        // (steps 0 and 25) and habituation.
+        for (seed, before) in [(1, 0), (2, 24), (3, 25), (4, 140)] {
+            let start = published_flock(seed, before);
+            assert_eq!(start.update_order(), UpdateOrder::Sequential);
+            assert!(!start.uses_grid());
+            let mut seq = start.clone();
+            seq.core.set_urgencies(&[0.22, 1.0]).unwrap();
+            seq.advance();
+            let mut pairs = 0;
+            for k in 0..15 {
+                let mut sync = start.clone();
+                sync.core.update = UpdateOrder::Synchronous;
+                sync.agents[..k].copy_from_slice(&seq.agents[..k]);
+                sync.core.set_urgencies(&[0.22, 1.0]).unwrap();
+                sync.advance();
+                assert_eq!(
+                    sync.agents[k], seq.agents[k],
+                    "seed {seed}, step {before}, agent {k}"
+                );
+                if k == 0 {
+                    // Agent 0 reads nobody's new state: a plain synchronous step.
+                    let mut plain = start.clone();
+                    plain.core.update = UpdateOrder::Synchronous;
+                    plain.core.set_urgencies(&[0.22, 1.0]).unwrap();
+                    plain.advance();
+                    assert_eq!(plain.agents[0], seq.agents[0]);
+                }
+                pairs += sync.neighbour_pairs();
+            }
+            assert_eq!(seq.steps(), before as u64 + 1);
+            // Occupancies and the decision are counted after the whole step.
+            let w = seq.world();
+            for k in 0..seq.attractor_count() {
+                let c = seq.attractor(k).unwrap().centre;
+                let n = seq
+                    .agents()
+                    .iter()
+                    .filter(|a| w.distance_sq(a.position(), c) <= 49.0)
+                    .count();
+                assert_eq!(seq.occupancy(k), Some(n as u32));
+            }
+            assert!(pairs > 0 && seq.neighbour_pairs() > 0);
+        }
+    }
+
+    #[test]
+    fn sequential_order_depends_on_storage_order_and_agrees_with_dyn_flock() {
+        let cfg = FlockConfig::<f32>::published();
+        let start = Flock::<f32, 15>::new(&cfg, &mut rand_pcg::Pcg32::seed_from_u64(5)).unwrap();
+        let mut reversed = start.agents;
+        reversed.reverse();
+        let mut a = start.clone();
+        let mut b = Flock::<f32, 15>::with_agents(&cfg, reversed).unwrap();
+        let mut d = DynFlock::from_agents(&cfg, start.agents.to_vec()).unwrap();
+        let mut grid_cfg = cfg.clone();
+        grid_cfg.search = NeighbourSearch::Grid;
+        let mut g = Flock::<f32, 15, 64>::with_agents(&grid_cfg, start.agents).unwrap();
+        assert!(!g.uses_grid() && !d.uses_grid());
+        let mut differs = false;
+        for _ in 0..200 {
+            let u = [0.22, 0.0];
+            assert_eq!(a.step(&u, DT).unwrap(), d.step(&u, DT).unwrap());
+            b.step(&u, DT).unwrap();
+            g.step(&u, DT).unwrap();
+            assert_eq!(a.agents(), d.agents());
+            assert_eq!(a.agents(), g.agents());
+            let mut back = b.agents;
+            back.reverse();
+            differs |= back != a.agents;
+        }
+        assert!(differs, "the sequential result depends on storage order");
+    }
+
+    #[test]
+    fn sequential_single_agent_is_the_synchronous_one() {
+        // Nobody to read: both orders are the same step.
+        let one = [Agent::new(Vec2::new(50.0, 5.0), Vec2::new(0.0, 1.0))];
+        let mut s = Flock::<f32, 1>::with_agents(&FlockConfig::published(), one).unwrap();
+        let mut y = Flock::<f32, 1>::with_agents(&FlockConfig::reference(), one).unwrap();
+        for t in 0..600u32 {
+            let u = [if t < 300 { 2.0 } else { 0.0 }, 0.5];
+            assert_eq!(s.step(&u, DT), y.step(&u, DT));
+            assert_eq!(s.agents(), y.agents(), "step {t}");
+        }
     }
 
     #[test]
