@@ -12,6 +12,9 @@
 //!   urgencies `[0.5, 2.0]`.
 //! - `flock/step/running/f32/15` and `.../f64/15`: the same flocks running, one live flock
 //!   stepped on and on (the mean over the states it passes through while criterion measures).
+//! - `flock/step/sequential/f32/15` and `flock/step/sequential/running/f32/15`: the same, with
+//!   `FlockConfig::published()` (`UpdateOrder::Sequential`: agent by agent, in place, as the
+//!   authors' C++ core), from its own state after 25 steps and running.
 //! - `flock/step/f32/{100, 1000, 10000}`: `DynFlock<f32>`, automatic search (the grid from
 //!   `AUTO_GRID_MIN_AGENTS` agents on), in a world scaled to keep the **reference world's
 //!   density** (15 agents per 60 × 60): side `60 √(N/15)`, attractors and start moved with it,
@@ -138,6 +141,27 @@ fn step(c: &mut Criterion) {
     });
     let mut running = d.clone();
     g.bench_function(BenchmarkId::new("running/f64", 15), |b| {
+        b.iter(|| black_box(running.step(black_box(&URGENCIES), DT).ok()))
+    });
+    // The sequential update (the published order).
+    let mut seq = Flock::<f32, 15>::new(
+        &FlockConfig::published(),
+        &mut rand_pcg::Pcg32::seed_from_u64(1),
+    )
+    .unwrap();
+    for _ in 0..25 {
+        seq.step(&URGENCIES, DT).unwrap();
+    }
+    report(
+        "flock/step/sequential/f32/15",
+        60.0,
+        seq.uses_grid(),
+        seq.neighbour_pairs(),
+        15,
+    );
+    bench_step(&mut g, BenchmarkId::new("sequential/f32", 15), &seq);
+    let mut running = seq.clone();
+    g.bench_function(BenchmarkId::new("sequential/running/f32", 15), |b| {
         b.iter(|| black_box(running.step(black_box(&URGENCIES), DT).ok()))
     });
     for n in [100usize, 1_000, 10_000] {
