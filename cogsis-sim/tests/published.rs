@@ -58,8 +58,8 @@ fn homeostasis_snapshot() {
 
 fn expected_conflict() -> Vec<(u64, Cause, u32, String)> {
     vec![
-        (1356, Cause::Failed(1), 0, "293541.645".into()),
-        (2436, Cause::Failed(1), 0, "487095.074".into()),
+        (1441, Cause::Failed(0), 0, "277737.225".into()),
+        (1311, Cause::Failed(1), 0, "262814.928".into()),
         (1151, Cause::Failed(0), 0, "204048.420".into()),
         (756, Cause::Failed(0), 0, "132097.157".into()),
     ]
@@ -67,8 +67,8 @@ fn expected_conflict() -> Vec<(u64, Cause, u32, String)> {
 
 fn expected_homeostasis() -> Vec<(u64, Cause, u32, String)> {
     vec![
-        (195, Cause::Failed(1), 0, "42445.075".into()),
-        (195, Cause::Failed(1), 0, "39020.454".into()),
+        (195, Cause::Failed(1), 0, "42318.958".into()),
+        (147, Cause::Failed(1), 0, "30485.692".into()),
         (131, Cause::Failed(1), 0, "27866.386".into()),
         (131, Cause::Failed(1), 0, "29709.586".into()),
     ]
@@ -167,7 +167,7 @@ fn ablation_writes_a_row_per_switch() {
     assert_eq!(names.first(), Some(&"none"));
     assert_eq!(names.last(), Some(&"all"));
     assert!(names.contains(&"sensing") && names.contains(&"threshold_conflict"));
-    assert_eq!(names.len(), 15);
+    assert_eq!(names.len(), 16);
     let svg = std::fs::read_to_string(dir.join("ablation.svg")).unwrap();
     assert!(svg.contains("sensing off"));
     assert!(dir.join("summary.json").is_file());

@@ -13,7 +13,7 @@ use crate::models::published::mechanisms::{LightValues, Sensing};
 use crate::models::published::params::PIXELS_PER_CM;
 
 /// The lamps, precomputed: (x, y) in arena-centred cm, channel, peak, 1 / (2σ²).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Light {
     lamps: Vec<([f64; 2], usize, f64, f64)>,
     sensing: Sensing,

@@ -201,6 +201,20 @@ switch!(
     }
 );
 
+switch!(
+    /// 14. The flock's update order.
+    FlockOrder {
+        /// As the authors' C++ core: agents updated one after another, in place (each sees
+        /// the earlier agents' new headings and positions); `cogsis-cdm`'s
+        /// `UpdateOrder::Sequential`. It is what makes the flock's latency at weak urgencies
+        /// (the conflict setup's heat) match the core's.
+        Sequential = "sequential",
+        /// Every agent reads the same snapshot of the previous step (`cogsis-cdm`'s
+        /// reference flock).
+        Synchronous = "synchronous",
+    }
+);
+
 /// Every mechanism of the published simulation, each switchable alone.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -231,6 +245,8 @@ pub struct Mechanisms {
     pub start_pose: StartPose,
     /// 13. The clock.
     pub clock: Clock,
+    /// 14. The flock's update order.
+    pub flock: FlockOrder,
     /// The cap in loops with the published clock (default 20,000 loops, 150 minutes at
     /// 0.45 s per loop).
     pub cap_loops: u64,
@@ -311,6 +327,7 @@ switches!(
     failure: Failure::AtUpdate,
     start_pose: StartPose::Paired,
     clock: Clock::Simulated,
+    flock: FlockOrder::Synchronous,
 );
 
 /// The switch called `name`.
@@ -334,7 +351,7 @@ mod tests {
             s.turn_off(&mut m);
         }
         assert_eq!(m, Mechanisms::INTENDED);
-        assert_eq!(SWITCHES.len(), 13);
+        assert_eq!(SWITCHES.len(), 14);
     }
 
     #[test]

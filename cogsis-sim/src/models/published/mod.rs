@@ -5,8 +5,8 @@
 //! [`body`] (the robot's pose, logo headings and the soft wall box, mechanism 8),
 //! [`internals`] (start values, calibration, the update cadence and failure checks,
 //! mechanisms 3–5 and 11), [`tick`] (the robot's tick, the in-tick probing and both
-//! threshold arms, mechanisms 6–7 and 9–10) and [`run`] (the loop, the start pose and the
-//! clock, mechanisms 3, 12–13).
+//! threshold arms, mechanisms 6–7 and 9–10, and the flock's update order, mechanism 14) and
+//! [`run`] (the loop, the start pose and the clock, mechanisms 3, 12–13).
 
 pub mod body;
 pub mod internals;

@@ -12,17 +12,18 @@
 
 use core::time::Duration;
 
-use cogsis_cdm::DecisionMaker;
+use cogsis_cdm::{DecisionMaker, FlockConfig, UpdateOrder};
+use rand_core::SeedableRng;
 
 use crate::config::Setup;
 use crate::config::{Channel, Config, Polarity};
 use crate::error::{SimError, SimErrorKind};
-use crate::models::intended::cogsis::{self, Cdm};
+use crate::models::intended::cogsis::Cdm;
 use crate::models::published::body::Body;
 use crate::models::published::internals::Internals;
 use crate::models::published::light::Light;
 use crate::models::published::mechanisms::{
-    Dwell, Failure, Probing, Schedule, ThresholdConflict, ThresholdHomeostasis,
+    Dwell, Failure, FlockOrder, Probing, Schedule, ThresholdConflict, ThresholdHomeostasis,
 };
 use crate::models::published::params::{BRANCH_LENGTH, Params};
 use crate::models::{Arm, Behaviour};
@@ -92,6 +93,23 @@ fn bad(msg: String) -> SimError {
     SimError::new(SimErrorKind::Controller, msg)
 }
 
+/// The reference flock (15 agents, `f32`) in the update order of mechanism 14, its start
+/// drawn from `seed`.
+///
+/// # Errors
+/// Not for the reference parameters.
+pub fn flock(order: FlockOrder, seed: u64) -> Result<Cdm, SimError> {
+    let config = FlockConfig {
+        update: match order {
+            FlockOrder::Sequential => UpdateOrder::Sequential,
+            FlockOrder::Synchronous => UpdateOrder::Synchronous,
+        },
+        ..FlockConfig::reference()
+    };
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+    Cdm::new(&config, &mut rng).map_err(|e| bad(format!("CDM: {e}")))
+}
+
 impl<'a> Robot<'a> {
     /// A robot for `arm` at `pose` ((x, y) arena-centred cm, logo heading), its flock (if
     /// any) started from `flock_seed`. As the published code, it polls twice at the arena
@@ -120,7 +138,7 @@ impl<'a> Robot<'a> {
             }
         };
         let flock = if needs_flock {
-            Some(cogsis::cdm(flock_seed)?)
+            Some(flock(m.flock, flock_seed)?)
         } else {
             None
         };
