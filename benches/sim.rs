@@ -58,6 +58,28 @@ fn bench(c: &mut Criterion) {
         );
     }
     g.finish();
+
+    // The published model, 2,000 loops with failures switched off (the needs' fail points
+    // removed, so every run lasts the same number of loops): 4,000 sequential flock steps in
+    // the CDM arm, none in the conflict threshold arm (its background CDM is read by nobody).
+    let mut published = Config::conflict();
+    for n in &mut published.needs {
+        n.fail = None;
+    }
+    published.published.cap_loops = 2_000;
+    let mut g = c.benchmark_group("published conflict replicate, 2,000 loops");
+    g.sample_size(20);
+    for arm in [Arm::Cdm, Arm::Threshold] {
+        g.bench_function(format!("{} arm", arm.name()), |b| {
+            b.iter(|| {
+                black_box(
+                    cogsis_sim::models::published::run_arm(&published, arm, black_box(seed), false)
+                        .unwrap(),
+                )
+            })
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(benches, bench);

@@ -67,7 +67,7 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
         s.experiment, s.model, s.replicates
     );
     let sub = format!(
-        "Mann–Whitney–Wilcoxon p = {}, Vargha–Delaney A = {:.2} (95% CI {:.2}–{:.2}); paper {:.2}; seed {}; dashed: the cap",
+        "p = {}, A = {:.2} (95% CI {:.2}–{:.2}), paper A = {:.2}; seed {}; dashed: cap",
         table::p_text(s.mann_whitney_p),
         s.vargha_delaney_a,
         s.a_ci95[0],
