@@ -85,6 +85,12 @@ pub type CmmViewMut<'a> = CmmBase<&'a mut [u64]>;
 #[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
 pub type Cmm = CmmBase<alloc::vec::Vec<u64>>;
 
+/// The most words a heap-backed [`Cmm`] can ask for: a `Vec<u64>` may not exceed
+/// `isize::MAX` bytes.
+#[cfg(feature = "alloc")]
+#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
+pub const MAX_HEAP_WORDS: usize = isize::MAX.unsigned_abs() / core::mem::size_of::<u64>();
+
 /// Checks a shape and returns (words per row, words needed).
 fn shape_words(inputs: usize, outputs: usize, capacity: usize) -> Result<(usize, usize), CmmError> {
     if inputs == 0 || outputs == 0 {
@@ -158,16 +164,30 @@ impl<const W: usize> CmmBase<[u64; W]> {
 impl CmmBase<alloc::vec::Vec<u64>> {
     /// An empty `inputs × outputs` memory on the heap.
     ///
+    /// The allocation is fallible: a shape the heap cannot hold is an error, never a panic or
+    /// an abort.
+    ///
     /// # Errors
     /// [`CmmError::EmptyShape`] if a side is zero; [`CmmError::Capacity`] if the word count
-    /// overflows `usize`.
+    /// overflows `usize` or exceeds [`MAX_HEAP_WORDS`] (then `capacity_words` is
+    /// [`MAX_HEAP_WORDS`]), or if the allocator refuses the words (then `capacity_words` is 0).
     pub fn new(inputs: usize, outputs: usize) -> Result<Self, CmmError> {
-        let (wpr, needed) = shape_words(inputs, outputs, usize::MAX - 1)?;
+        let (wpr, needed) = shape_words(inputs, outputs, MAX_HEAP_WORDS)?;
+        let mut words = alloc::vec::Vec::new();
+        if words.try_reserve_exact(needed).is_err() {
+            return Err(CmmError::Capacity {
+                inputs,
+                outputs,
+                needed_words: needed,
+                capacity_words: 0,
+            });
+        }
+        words.resize(needed, 0);
         Ok(Self {
             inputs,
             outputs,
             wpr,
-            words: alloc::vec![0; needed],
+            words,
         })
     }
 

@@ -56,7 +56,7 @@ pub enum CmmError {
         value: i8,
     },
     /// The requested shape needs more words than the fixed storage holds (or than `usize` can
-    /// count).
+    /// count, or than the heap can give a `Cmm`).
     Capacity {
         /// Requested number of inputs.
         inputs: usize,
@@ -64,7 +64,8 @@ pub enum CmmError {
         outputs: usize,
         /// Words the shape needs (`inputs × ⌈outputs / 64⌉`; `usize::MAX` on overflow).
         needed_words: usize,
-        /// Words the storage holds.
+        /// Words the storage holds. For a heap `Cmm`: `MAX_HEAP_WORDS` when the
+        /// shape exceeds it, 0 when the allocator refused the words.
         capacity_words: usize,
     },
     /// A shape with zero inputs or zero outputs was requested.

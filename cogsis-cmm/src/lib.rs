@@ -17,9 +17,9 @@ mod storage;
 
 /// The `bitvec` crate this one is built with, so bit patterns come from the same version.
 pub use bitvec;
-#[cfg(feature = "alloc")]
-pub use cmm::Cmm;
 pub use cmm::{Associations, CmmBase, CmmView, CmmViewMut, FixedCmm, Threshold, words_for};
+#[cfg(feature = "alloc")]
+pub use cmm::{Cmm, MAX_HEAP_WORDS};
 pub use error::CmmError;
 pub use image::{Error, ErrorKind, ErrorType, InternalImage};
 pub use pattern::{Pattern, PatternMut};

@@ -53,6 +53,43 @@ fn empty_and_oversized_shapes() {
     );
 }
 
+/// Shapes too big for the heap are a `Capacity` error: more words than a `Vec` may hold
+/// (was a "capacity overflow" panic) and words the allocator refuses (was an abort on a
+/// 512 GB allocation). The second case relies on the allocator refusing 512 GB, which
+/// `malloc` does on any machine with less memory (Linux's default overcommit heuristic
+/// refuses a single request larger than RAM + swap).
+#[test]
+fn heap_shapes_beyond_memory_are_capacity_errors() {
+    let words = usize::MAX / 2;
+    assert_eq!(
+        Cmm::new(words, 64).unwrap_err(),
+        CmmError::Capacity {
+            inputs: words,
+            outputs: 64,
+            needed_words: words,
+            capacity_words: cogsis_cmm::MAX_HEAP_WORDS,
+        }
+    );
+    assert_eq!(cogsis_cmm::MAX_HEAP_WORDS, (isize::MAX as usize) / 8);
+    assert!(Cmm::new(cogsis_cmm::MAX_HEAP_WORDS + 1, 64).is_err());
+    let rows = 1usize << 36; // 2^36 words = 512 GiB
+    let e = Cmm::new(rows, 64).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Capacity);
+    assert_eq!(
+        e,
+        CmmError::Capacity {
+            inputs: rows,
+            outputs: 64,
+            needed_words: rows,
+            capacity_words: 0,
+        }
+    );
+    // A shape that fits still works, zeroed.
+    let m = Cmm::new(1000, 640).unwrap();
+    assert_eq!(m.as_words().len(), 10_000);
+    assert!(m.as_words().iter().all(|&w| w == 0));
+}
+
 #[test]
 fn length_mismatches_leave_memory_unchanged() {
     let mut m = FixedCmm::<{ words_for(3, 70) }>::new(3, 70).unwrap();
