@@ -47,13 +47,39 @@ pub enum Crossing {
 }
 
 /// A level-crossing detector with hysteresis (see the [module docs](self)).
+///
+/// With the `serde` feature, deserializing applies the checks of [`new`](Self::new): a
+/// non-finite level or a negative or non-finite hysteresis is an error.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "RawThresholdDetector"))]
 pub struct ThresholdDetector {
     crossing: Crossing,
     level: f32,
     hysteresis: f32,
     active: bool,
+}
+
+/// The serialized form of a [`ThresholdDetector`], checked before it becomes one.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(rename = "ThresholdDetector")]
+struct RawThresholdDetector {
+    crossing: Crossing,
+    level: f32,
+    hysteresis: f32,
+    active: bool,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<RawThresholdDetector> for ThresholdDetector {
+    type Error = SensorError;
+
+    fn try_from(raw: RawThresholdDetector) -> Result<Self, SensorError> {
+        let mut d = ThresholdDetector::new(raw.crossing, raw.level, raw.hysteresis)?;
+        d.active = raw.active;
+        Ok(d)
+    }
 }
 
 impl ThresholdDetector {
@@ -124,11 +150,37 @@ pub enum Change {
 }
 
 /// A large-change detector (see the [module docs](self)).
+///
+/// With the `serde` feature, deserializing applies the checks of [`new`](Self::new) and
+/// [`update`](Self::update): `min_change` finite and positive, the reference (if any) finite.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "RawChangeDetector"))]
 pub struct ChangeDetector {
     min_change: f32,
     reference: Option<f32>,
+}
+
+/// The serialized form of a [`ChangeDetector`], checked before it becomes one.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(rename = "ChangeDetector")]
+struct RawChangeDetector {
+    min_change: f32,
+    reference: Option<f32>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<RawChangeDetector> for ChangeDetector {
+    type Error = SensorError;
+
+    fn try_from(raw: RawChangeDetector) -> Result<Self, SensorError> {
+        let mut d = ChangeDetector::new(raw.min_change)?;
+        if let Some(r) = raw.reference {
+            d.reference = Some(finite(r, "detector reference")?);
+        }
+        Ok(d)
+    }
 }
 
 impl ChangeDetector {

@@ -123,12 +123,49 @@ pub enum Status {
 
 /// A simulated internal sensor: a value that drains every period and is restored (or
 /// driven up) while its source acts. See the [module docs](self).
+///
+/// With the `serde` feature, deserializing checks what [`new`](Self::new) and the steps
+/// guarantee: a [valid](HomeostaticConfig::validate) configuration, a finite value within the
+/// limits, and `failed` set if the value is past the fail point. A document that breaks one of
+/// these is an error, never a variable that panics or turns NaN later.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "RawHomeostaticVariable"))]
 pub struct HomeostaticVariable {
     config: HomeostaticConfig,
     value: f32,
     failed: bool,
+}
+
+/// The serialized form of a [`HomeostaticVariable`], checked before it becomes one.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(rename = "HomeostaticVariable")]
+struct RawHomeostaticVariable {
+    config: HomeostaticConfig,
+    value: f32,
+    failed: bool,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<RawHomeostaticVariable> for HomeostaticVariable {
+    type Error = SensorError;
+
+    fn try_from(raw: RawHomeostaticVariable) -> Result<Self, SensorError> {
+        let mut v = HomeostaticVariable::new(raw.config)?;
+        let value = finite(raw.value, "value")?;
+        if value < raw.config.min || value > raw.config.max {
+            return Err(SensorError::config("value outside the limits"));
+        }
+        v.value = value;
+        v.failed = raw.failed;
+        if !v.failed && raw.config.fail.is_some_and(|fp| fp.fails(value)) {
+            return Err(SensorError::config(
+                "failed is false but the value is past the fail point",
+            ));
+        }
+        Ok(v)
+    }
 }
 
 impl HomeostaticVariable {
@@ -195,9 +232,22 @@ impl HomeostaticVariable {
     /// One sensor period with a graded source: `value ← clamp(value − fall + s · rise)`, for a
     /// source strength `s` in `[0, 1]` (a robot half in the light). `s` outside `[0, 1]` is
     /// clamped; NaN or infinite `s` is an error and changes nothing.
+    ///
+    /// Saturating: with a valid configuration the value stays finite and within the limits
+    /// whatever the magnitudes. A sum beyond `f32`'s range (a rise of 3e38 near a maximum of
+    /// 3e38) is clamped to the limit; an intermediate overflow whose true result is in range
+    /// (`value − fall` below `−f32::MAX`, then a large rise) is recomputed as
+    /// `value + (s · rise − fall)`, so it does not saturate early.
     pub fn step_scaled(&mut self, source: f32) -> Result<Status, SensorError> {
         let s = finite(source, "source strength")?.clamp(0.0, 1.0);
-        let v = self.value - self.config.fall + s * self.config.rise;
+        let gain = s * self.config.rise; // in [0, rise]: finite
+        let mut v = self.value - self.config.fall + gain;
+        if !v.is_finite() {
+            // `gain − fall` is a difference of two numbers in [0, f32::MAX], so finite; adding
+            // the finite value gives a finite number, or ±∞ (never NaN) only when the exact
+            // result lies beyond f32's range, which the clamp saturates to the limit.
+            v = self.value + (gain - self.config.fall);
+        }
         self.value = v.clamp(self.config.min, self.config.max);
         self.update_failure();
         Ok(self.status())
@@ -376,6 +426,94 @@ mod tests {
                     proptest::prop_assert!(v.value().is_finite());
                     proptest::prop_assert!((preset.min..=preset.max).contains(&v.value()));
                 }
+            }
+        }
+    }
+
+    /// Finite valid configurations at the edge of f32's range: a sum beyond the range
+    /// saturates at the limit, and an intermediate overflow (`value − fall < −f32::MAX`)
+    /// whose exact result is in range does not saturate early (it used to jump to `min`).
+    #[test]
+    fn extreme_configs_saturate_exactly() {
+        let wide = HomeostaticConfig {
+            start: f32::MAX,
+            rise: f32::MAX,
+            fall: 0.0,
+            min: -f32::MAX,
+            max: f32::MAX,
+            fail: None,
+        };
+        let mut v = HomeostaticVariable::new(wide).unwrap();
+        v.step(true).unwrap();
+        assert_eq!(v.value(), f32::MAX, "rise beyond the range saturates");
+        let mut v = HomeostaticVariable::new(HomeostaticConfig {
+            start: 3e38,
+            rise: 3e38,
+            max: 3.2e38,
+            ..wide
+        })
+        .unwrap();
+        v.step(true).unwrap();
+        assert_eq!(v.value(), 3.2e38);
+        let mut v = HomeostaticVariable::new(HomeostaticConfig {
+            start: -2e38,
+            rise: 3e38,
+            fall: 3e38,
+            ..wide
+        })
+        .unwrap();
+        v.step(true).unwrap();
+        assert_eq!(v.value(), -2e38, "-2e38 - 3e38 + 3e38");
+        v.step(false).unwrap();
+        assert_eq!(v.value(), -f32::MAX, "fall beyond the range saturates");
+    }
+
+    /// A strategy for a limit or parameter, rich in the corners: ±f32::MAX, huge, subnormal,
+    /// zero.
+    fn edge_f32() -> impl proptest::strategy::Strategy<Value = f32> {
+        use proptest::prelude::*;
+        use std::vec; // prop_oneof! expands to vec! (this crate is no_std)
+        prop_oneof![
+            Just(0.0f32),
+            Just(f32::MAX),
+            Just(-f32::MAX),
+            Just(3e38f32),
+            Just(-3e38f32),
+            Just(f32::MIN_POSITIVE),
+            Just(1e-45f32),
+            Just(-1e-45f32),
+            -1e38f32..1e38,
+            -100.0f32..100.0,
+            any::<u32>()
+                .prop_map(f32::from_bits)
+                .prop_filter("finite", |v| v.is_finite()),
+        ]
+    }
+
+    proptest::proptest! {
+        /// Any finite valid configuration keeps the value finite and within the limits for
+        /// any finite sources.
+        #[test]
+        fn valid_configs_stay_finite(
+            a in edge_f32(), b in edge_f32(), c in edge_f32(),
+            rise in edge_f32(), fall in edge_f32(),
+            sources in proptest::collection::vec(0.0f32..=1.0, 1..40),
+        ) {
+            let mut lims = [a, b, c];
+            lims.sort_by(f32::total_cmp);
+            let config = HomeostaticConfig {
+                start: lims[1],
+                rise: rise.abs(),
+                fall: fall.abs(),
+                min: lims[0],
+                max: lims[2],
+                fail: None,
+            };
+            let mut v = HomeostaticVariable::new(config).unwrap();
+            for s in sources {
+                v.step_scaled(s).unwrap();
+                proptest::prop_assert!(v.value().is_finite(), "{config:?}");
+                proptest::prop_assert!((config.min..=config.max).contains(&v.value()));
             }
         }
     }
