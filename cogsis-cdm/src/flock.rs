@@ -241,6 +241,10 @@ fn unfix<T: Real>(v: i64, unit: f64) -> T {
     T::from_f64(v as f64 * unit)
 }
 
+/// Forces whose largest component is below this (2⁻⁶⁴) are scaled up by its reciprocal
+/// before their direction is taken (see `update_lanes`).
+const TINY_FORCE: f64 = 5.421_010_862_427_522e-20;
+
 /// Agents per snapshot tile of the all-pairs search (stack arrays of `TILE + LANES`; the
 /// reference flock fits in one).
 const TILE: usize = 32;
@@ -954,11 +958,16 @@ impl<T: Real, const A: usize> Core<T, A> {
         let uy = T::Lanes::select(social, uy + fgy + gy * pull, uy);
         // 5. Turn toward u by at most max_turn, step along the new heading. u is scaled by
         // its largest component first, so neither tiny nor huge forces lose the unit length
-        // of the heading to underflow or overflow of |u|².
+        // of the heading to underflow or overflow of |u|². A largest component below 2⁻⁶⁴
+        // (a subnormal force, whose reciprocal would overflow to ∞) is first scaled up by
+        // 2⁶⁴, exactly: the same direction, and the same bits wherever 1/big was finite. A
+        // non-finite u (an overflowing force) does not move the agent, as u = 0.
         let big = T::Lanes::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
-        let moving = big.gt(zero) & big.finite();
-        let inv_big = one / big;
-        let (vx, vy) = (ux * inv_big, uy * inv_big);
+        let moving = big.gt(zero) & ux.finite() & uy.finite();
+        let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
+        let up = T::Lanes::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
+        let inv_big = one / (big * up);
+        let (vx, vy) = ((ux * up) * inv_big, (uy * up) * inv_big);
         let vn = (vx * vx + vy * vy).sqrt();
         let un = big * vn;
         let inv_vn = one / vn;
@@ -983,7 +992,8 @@ impl<T: Real, const A: usize> Core<T, A> {
         let m = &self.motion;
         let lo = T::Lanes::select(isolated, s(m.min_step_isolated), s(m.min_step));
         let len = s(m.step_gain) * un;
-        let len = T::Lanes::select(len.lt(lo), lo, len);
+        // NaN (0 · ∞: no gain, an overflowing |u|) becomes the shortest step.
+        let len = T::Lanes::select(len.ge(lo), len, lo);
         let len = T::Lanes::select(len.gt(s(m.max_step)), s(m.max_step), len);
         let (stx, sty) = (nx * len, ny * len);
         // Wrap onto the torus (as `World::wrap1`).
@@ -1025,7 +1035,13 @@ impl<T: Real, const A: usize> Core<T, A> {
         let (px, py) = (px.to_array(), py.to_array());
         let (nx, ny) = (nx.to_array(), ny.to_array());
         let (avx, avy) = (avx.to_array(), avy.to_array());
-        let (gx, gy) = ((gx - stx).to_array(), (gy - sty).to_array());
+        // The goal offset is reduced by the step; a reduction that would overflow (a step
+        // and an offset near the type's largest value) leaves the offset as it was.
+        let (gx2, gy2) = (gx - stx, gy - sty);
+        let (gx, gy) = (
+            T::Lanes::select(gx2.finite(), gx2, gx).to_array(),
+            T::Lanes::select(gy2.finite(), gy2, gy).to_array(),
+        );
         let divisor = divisor.to_array();
         for (l, &i) in idx.iter().enumerate().take(count) {
             if let Some(ag) = agents.get_mut(i) {
