@@ -152,7 +152,9 @@ impl<T: Real> Default for MotionConfig<T> {
 pub struct StartConfig<T> {
     /// Centre of the start square ((15, 30)).
     pub centre: Vec2<T>,
-    /// Half-width of the start square (2): each coordinate uniform in `centre ± spread`.
+    /// Half-width of the start square (2): each coordinate uniform in `centre ± spread`. A
+    /// flock of more than 15 agents starts in a larger square, see
+    /// [`FlockConfig::start_spread`].
     pub spread: T,
     /// Initial heading of every agent, radians (0 = east).
     pub heading: T,

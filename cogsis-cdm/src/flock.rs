@@ -367,6 +367,53 @@ impl<T: Real> PairBatch<T> {
     }
 }
 
+/// Agents that start in the configured square as they are (the reference flock).
+pub const START_REFERENCE_AGENTS: usize = 15;
+
+impl<T: Real> FlockConfig<T> {
+    /// The half-side of the start square for a flock of `agents` agents: each coordinate of
+    /// a new agent is uniform in `start.centre ± start_spread(agents)`.
+    ///
+    /// Up to [`START_REFERENCE_AGENTS`] (15, the reference flock) it is `start.spread`
+    /// itself. A larger flock would pile up in that square (100,000 agents in ±2 would all be
+    /// neighbours: a quadratic step), so each agent beyond the fifteenth adds one cell of the
+    /// α-lattice, `lattice.d²` (6.25 square units), to the square's area:
+    /// `√(spread² + (d/2)² · (agents − 15))`. A large flock then starts at about the spacing
+    /// of a flock in formation (one agent per d², about 35 neighbours each in the reference
+    /// model), and a step costs in proportion to the number of agents. The square never
+    /// exceeds the world: the half-side is at most `world_size / 2` (a uniform start over the
+    /// whole torus), unless `start.spread` is larger. A world too small for the agents at that
+    /// spacing (more than about 590 agents in the reference 60 × 60 world) is dense whatever
+    /// the start, and its step is as slow as its density makes it.
+    ///
+    /// ```
+    /// use cogsis_cdm::FlockConfig;
+    /// let mut c = FlockConfig::<f32>::reference();
+    /// assert_eq!(c.start_spread(15), 2.0); // the reference start, unchanged
+    /// assert_eq!(c.start_spread(1_000), 30.0); // the whole reference world
+    /// c.world_size = 1_000.0;
+    /// assert!((c.start_spread(100_000) - 395.3).abs() < 0.1); // √(2² + 1.25² · 99,985)
+    /// ```
+    pub fn start_spread(&self, agents: usize) -> T {
+        let spread = self.start.spread;
+        if agents <= START_REFERENCE_AGENTS {
+            return spread;
+        }
+        let half_d = self.lattice.d.to_f64() * 0.5;
+        let s0 = spread.to_f64();
+        let extra = (agents - START_REFERENCE_AGENTS) as f64;
+        let grown = libm::sqrt(s0 * s0 + half_d * half_d * extra);
+        let half_world = self.world_size.to_f64() * 0.5;
+        // Not NaN: every term is finite or +∞ and non-negative.
+        let s = if grown < half_world {
+            grown
+        } else {
+            half_world
+        };
+        if s > s0 { T::from_f64(s) } else { spread }
+    }
+}
+
 /// Everything but the agents: derived parameters and the decision state, for up to `A`
 /// attractors. No heap.
 #[derive(Clone, Debug)]
@@ -480,14 +527,16 @@ impl<T: Real, const A: usize> Core<T, A> {
         }
     }
 
-    /// Places `agents` uniformly in the start square, all with the start heading.
+    /// Places `agents` uniformly in the start square (of half-side
+    /// [`FlockConfig::start_spread`]), all with the start heading.
     fn place<R: Rng + ?Sized>(&self, cfg: &FlockConfig<T>, rng: &mut R, agents: &mut [Agent<T>]) {
         let s = cfg.start;
+        let spread = cfg.start_spread(agents.len());
         let heading = Vec2::new(s.heading.cos(), s.heading.sin());
         let mut uniform = || {
             // 53 random bits → [0, 1) → [-1, 1).
             let u = (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
-            T::from_f64(2.0 * u - 1.0) * s.spread
+            T::from_f64(2.0 * u - 1.0) * spread
         };
         for a in agents.iter_mut() {
             let x = s.centre.x + uniform();
@@ -1233,8 +1282,9 @@ pub struct Flock<
 impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
     Flock<T, N, CELLS, ATTRACTORS>
 {
-    /// A flock placed by `rng` in the configured start square. Fails (naming the field) on an
-    /// invalid configuration, or with field `"agents"` when `N == 0`.
+    /// A flock placed by `rng` in the configured start square (for `N > 15` a larger one,
+    /// see [`FlockConfig::start_spread`]). Fails (naming the field) on an invalid
+    /// configuration, or with field `"agents"` when `N == 0`.
     pub fn new<R: Rng + ?Sized>(cfg: &FlockConfig<T>, rng: &mut R) -> Result<Self, ConfigError> {
         let mut f = Self::blank(cfg)?;
         f.core.place(cfg, rng, &mut f.agents);
@@ -1316,7 +1366,10 @@ pub struct DynFlock<T: Real> {
 
 #[cfg(feature = "alloc")]
 impl<T: Real> DynFlock<T> {
-    /// A flock of `agents` agents placed by `rng`.
+    /// A flock of `agents` agents placed by `rng` in the start square, whose half-side grows
+    /// with the number of agents beyond 15 ([`FlockConfig::start_spread`]), so that a large
+    /// flock starts at about the spacing of a flock in formation rather than piled up in the
+    /// reference square (where every agent would neighbour every other: a quadratic step).
     pub fn new<R: Rng + ?Sized>(
         cfg: &FlockConfig<T>,
         agents: usize,

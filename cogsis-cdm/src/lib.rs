@@ -27,7 +27,7 @@ pub use config::{
 pub use decision::{
     DecisionError, DecisionMaker, Error, ErrorKind, ErrorType, MAX_NEEDS, NeedSet, check_urgencies,
 };
-pub use flock::{Agent, Flock, UpdateOrder};
+pub use flock::{Agent, Flock, START_REFERENCE_AGENTS, UpdateOrder};
 #[cfg(feature = "alloc")]
 pub use flock::{AgentView, AttractorState, DynFlock, FlockSnapshot};
 pub use habituation::Habituation;

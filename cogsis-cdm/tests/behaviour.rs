@@ -382,3 +382,74 @@ fn saturated_lattice_terms_stay_antisymmetric() {
         ("lattice.b", ConfigErrorKind::OutOfRange)
     );
 }
+
+/// The 15-agent reference start is exactly the published placement: each coordinate
+/// `centre + (2u − 1) · 2` from 53 random bits, in draw order, for `f32` and `f64`.
+#[test]
+fn reference_start_is_unchanged() {
+    fn check<T: Real>() {
+        let cfg = FlockConfig::<T>::default();
+        assert_eq!(cfg.start_spread(15), cfg.start.spread);
+        for seed in 0..4 {
+            let f = Flock::<T, 15>::new(&cfg, &mut rng(seed)).unwrap();
+            let mut r = rng(seed);
+            let mut uniform = || {
+                let u =
+                    (rand_core::Rng::next_u64(&mut r) >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+                T::from_f64(2.0 * u - 1.0) * cfg.start.spread
+            };
+            for a in f.agents() {
+                let x = cfg.start.centre.x + uniform();
+                let y = cfg.start.centre.y + uniform();
+                assert_eq!(a.position(), Vec2::new(x, y));
+            }
+        }
+    }
+    check::<f32>();
+    check::<f64>();
+    // Fewer agents, or a configured square already large enough, start as configured.
+    let mut cfg = FlockConfig::<f32>::default();
+    assert_eq!(cfg.start_spread(1), 2.0);
+    cfg.start.spread = 30.0;
+    assert_eq!(cfg.start_spread(1_000), 30.0);
+    cfg.start.spread = 0.0;
+    assert_eq!(cfg.start_spread(15), 0.0);
+}
+
+/// Issue 10 item 13: 20,000 agents from the reference start used to pile up in ±2 (every
+/// agent the neighbour of every other, 6.7 s per step). The square now grows by one lattice
+/// cell (d² = 6.25) per agent beyond 15, capped by the world: in a world of side 1,000 the
+/// half-side is √(4 + 1.5625 · 19,985) ≈ 176.8 and an agent has tens of neighbours, not
+/// 19,999. (Speed itself is measured by `cargo run --release -p cogsis-examples --example
+/// big_flock`.)
+#[test]
+fn large_flocks_start_spread_out() {
+    let cfg = FlockConfig::<f32> {
+        world_size: 1_000.0,
+        ..FlockConfig::default()
+    };
+    let n = 20_000;
+    let spread = cfg.start_spread(n);
+    assert!((spread - 176.8).abs() < 0.1, "{spread}");
+    let mut f = DynFlock::new(&cfg, n, &mut rng(1)).unwrap();
+    let c = cfg.start.centre;
+    let w = f.world();
+    let mut far = 0;
+    for a in f.agents() {
+        let d = w.delta(c, a.position());
+        assert!(
+            d.x.abs() <= spread + 1e-3 && d.y.abs() <= spread + 1e-3,
+            "{d:?}"
+        );
+        far += usize::from(d.x.abs() > 0.9 * spread);
+    }
+    assert!(far > n / 20, "the whole square is used: {far}");
+    f.step(&[0.0, 1.0], DT).unwrap();
+    let per_agent = f.neighbour_pairs() as f64 / n as f64;
+    assert!(
+        (5.0..60.0).contains(&per_agent),
+        "{per_agent} neighbours per agent"
+    );
+    // In the reference world the same flock covers the whole torus (half-side 30).
+    assert_eq!(FlockConfig::<f32>::default().start_spread(n), 30.0);
+}
