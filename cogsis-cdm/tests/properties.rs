@@ -6,7 +6,7 @@ use core::time::Duration;
 
 use cogsis_cdm::{
     Agent, Attractor, ContextSampling, DecisionMaker, DynFlock, Flock, FlockConfig, Habituation,
-    LatticeConfig, MotionConfig, NeighbourSearch, Real, Vec2,
+    LatticeConfig, MotionConfig, NeighbourSearch, Real, UpdateOrder, Vec2,
 };
 use proptest::prelude::*;
 use rand_core::SeedableRng;
@@ -381,12 +381,16 @@ proptest! {
         cfg in corner_config(),
         seed in any::<u64>(),
         grid in any::<bool>(),
+        sequential in any::<bool>(),
         schedule in prop::collection::vec((corner_non_negative(), corner_non_negative()), 1..4),
     ) {
         prop_assert_eq!(cfg.validate(), Ok(()));
         let mut cfg = cfg;
         if grid {
             cfg.search = NeighbourSearch::Grid;
+        }
+        if sequential {
+            cfg.update = UpdateOrder::Sequential;
         }
         let mut f = Flock::<f32, 15, 64>::new(&cfg, &mut rand_pcg::Pcg32::seed_from_u64(seed)).unwrap();
         let w = f.world().size();
