@@ -1,4 +1,4 @@
-//! The analysis of the authors' published simulation (mechanism 14), reproduced on their own
+//! The analysis of the authors' published simulation, reproduced on their own
 //! logs: each log line is one run's wall-clock survival in nanoseconds (the published
 //! simulation had no simulated clock). The paper's conflict figure uses all 26 runs per arm;
 //! its homeostasis figure the last 25 of the 52 logged (R's `tail(25)`); p is R's exact
