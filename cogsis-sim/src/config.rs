@@ -21,6 +21,7 @@ use cogsis_sensors::{
 };
 use serde::{Deserialize, Serialize};
 
+use crate::models::intended::cogsis::NEEDS;
 use crate::models::published::Mechanisms;
 
 /// A colour channel of the robot's RGB sensor: `cogsis_sensors`' channel (red 0, green 1,
@@ -405,6 +406,77 @@ impl fmt::Display for ConfigError {
 
 impl std::error::Error for ConfigError {}
 
+/// The bounds [`Config::validate`] holds every value to.
+///
+/// They are physical for a lab robot (the paper's arena is 224 × 108 cm, its lamps give
+/// 159.6 at the bulb, its robot steps 5 cm per 0.45 s tick) with ample room either side, and
+/// they keep every number a run computes finite: positions and squared distances in `f64`,
+/// the colour readings, internal values and urgencies the controller takes in `f32`, the
+/// plot coordinates in `i32` pixels.
+pub mod limits {
+    /// Shortest arena side, cm.
+    pub const ARENA_MIN: f64 = 1.0;
+    /// Longest arena side, cm: 1 km. A lab robot at the reference 5 cm per tick needs 2.5
+    /// simulated hours to cross it; positions stay exact to far below a step in `f32`
+    /// (the controller's unit) and the arena's squared diagonal (2·10¹⁰) is far from
+    /// overflow. Also the bound of the robot's step and wall margin.
+    pub const ARENA_MAX: f64 = 1e5;
+    /// Largest lamp coordinate and proximity range, cm (10 km: a lamp may stand outside
+    /// the arena).
+    pub const COORDINATE_MAX: f64 = 1e6;
+    /// Largest light level (lamp peak, zone threshold, colour event threshold), in the
+    /// sensor's units (the reference lamp gives 159.6): the light of all lamps together
+    /// stays finite in `f32`.
+    pub const LIGHT_MAX: f64 = 1e6;
+    /// Most lamps.
+    pub const LAMPS_MAX: usize = 64;
+    /// Smallest and largest lamp spread σ, cm.
+    pub const SPREAD_MIN: f64 = 0.01;
+    /// Largest lamp spread σ, cm.
+    pub const SPREAD_MAX: f64 = 1e6;
+    /// Largest internal value (start, rise, fall, limits, fail point, control threshold).
+    pub const VALUE_MAX: f64 = 1e6;
+    /// Smallest urgency baseline (the largest is [`VALUE_MAX`]).
+    pub const BASELINE_MIN: f64 = 1e-3;
+    /// Shortest robot step (and proximity range), cm.
+    pub const STEP_MIN: f64 = 1e-3;
+    /// Smallest chromotaxis probe angle, degrees (the largest is 90).
+    pub const PROBE_MIN_DEG: f64 = 0.01;
+    /// Shortest CDM step, seconds.
+    pub const CDM_STEP_MIN: f64 = 1e-6;
+    /// Longest CDM step and control tick, seconds (one hour).
+    pub const TICK_MAX: f64 = 3600.0;
+    /// Most control ticks within the cap (and most loops of the published cap).
+    pub const CAP_TICKS_MAX: u64 = 100_000_000;
+    /// Most CDM steps one run may take: 5·10⁸, the tick bound at the published model's 5
+    /// steps per loop (about 65,000 reference runs of 29 minutes; minutes of one core).
+    pub const RUN_CDM_STEPS_MAX: u64 = 500_000_000;
+    /// Most CDM steps one experiment may take, over all its runs: 2·10¹⁰ (a million
+    /// reference replicates per arm; hours on two cores).
+    pub const EXPERIMENT_CDM_STEPS_MAX: u64 = 20_000_000_000;
+    /// The most CDM steps a loop of the published model takes (5 in its homeostasis setup).
+    pub const PUBLISHED_STEPS_PER_LOOP: u64 = 5;
+    /// Largest configuration file, bytes (1 MiB).
+    pub const FILE_MAX_BYTES: u64 = 1 << 20;
+}
+
+/// A number as error messages show it: plain where that is short (`0.225`, `1740`), in
+/// exponent form otherwise (`1e308`, `1e-300`), never a 309-digit integer.
+pub fn num(v: f64) -> String {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
+/// An `f32` as the `f64` of its shortest decimal form (`0.1f32` → `0.1`, not
+/// `0.10000000149011612`), for messages and range checks.
+fn wide(v: f32) -> f64 {
+    v.to_string().parse().unwrap_or(f64::from(v))
+}
+
 const PEAK: f64 = 159.6;
 const SPREAD: f64 = 50.0;
 
@@ -530,39 +602,67 @@ impl Config {
         )
     }
 
-    /// Checks every value; the message names the first offending field.
+    /// Checks every value against the bounds of [`limits`]; the message names the first
+    /// offending field by its path in a configuration file (`lamps[0].peak`), with its value.
+    ///
+    /// Every configuration this accepts runs to its cap: the controller and the world take
+    /// every value it lets through, and the work a run asks for is bounded
+    /// ([`Config::cdm_steps_per_run`]).
     ///
     /// # Errors
     /// [`ConfigErrorKind::Invalid`].
     pub fn validate(&self) -> Result<(), ConfigError> {
+        use limits::*;
         fn bad(msg: String) -> Result<(), ConfigError> {
             Err(ConfigError::new(ConfigErrorKind::Invalid, msg))
         }
-        fn pos(name: &str, v: f64) -> Result<(), ConfigError> {
-            if v.is_finite() && v > 0.0 {
+        /// `v` must be a finite number in `[lo, hi]`.
+        fn within(name: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+            if v.is_finite() && (lo..=hi).contains(&v) {
                 Ok(())
             } else {
-                bad(format!("{name} must be a positive number, got {v}"))
+                bad(format!(
+                    "{name} must lie in [{}, {}], got {}",
+                    num(lo),
+                    num(hi),
+                    num(v)
+                ))
             }
         }
-        fn fin(name: &str, v: f64) -> Result<(), ConfigError> {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                bad(format!("{name} must be finite, got {v}"))
-            }
+        /// `v` must be a finite number with `|v| ≤ max`.
+        fn magnitude(name: &str, v: f64, max: f64) -> Result<(), ConfigError> {
+            within(name, v, -max, max)
         }
-        pos("arena.width", self.arena.width)?;
-        pos("arena.height", self.arena.height)?;
-        for (i, l) in self.lamps.iter().enumerate() {
-            fin(&format!("lamps[{i}].position[0]"), l.position[0])?;
-            fin(&format!("lamps[{i}].position[1]"), l.position[1])?;
-            fin(&format!("lamps[{i}].peak"), l.peak)?;
-            pos(&format!("lamps[{i}].spread"), l.spread)?;
-        }
-        if self.needs.is_empty() || self.needs.len() > 8 {
+        within("arena.width", self.arena.width, ARENA_MIN, ARENA_MAX)?;
+        within("arena.height", self.arena.height, ARENA_MIN, ARENA_MAX)?;
+        if self.lamps.len() > LAMPS_MAX {
             return bad(format!(
-                "needs must hold 1 to 8 needs, got {}",
+                "lamps must hold at most {LAMPS_MAX} lamps, got {}",
+                self.lamps.len()
+            ));
+        }
+        for (i, l) in self.lamps.iter().enumerate() {
+            magnitude(
+                &format!("lamps[{i}].position[0]"),
+                l.position[0],
+                COORDINATE_MAX,
+            )?;
+            magnitude(
+                &format!("lamps[{i}].position[1]"),
+                l.position[1],
+                COORDINATE_MAX,
+            )?;
+            magnitude(&format!("lamps[{i}].peak"), l.peak, LIGHT_MAX)?;
+            within(
+                &format!("lamps[{i}].spread"),
+                l.spread,
+                SPREAD_MIN,
+                SPREAD_MAX,
+            )?;
+        }
+        if self.needs.len() != NEEDS {
+            return bad(format!(
+                "needs must hold exactly {NEEDS} needs (the CogSis controller's: temperature, charge), got {}",
                 self.needs.len()
             ));
         }
@@ -575,22 +675,61 @@ impl Config {
         }
         for (i, n) in self.needs.iter().enumerate() {
             let p = format!("needs[{i}]");
+            for (field, v) in [
+                ("start", n.start),
+                ("rise", n.rise),
+                ("fall", n.fall),
+                ("min", n.min),
+                ("max", n.max),
+            ] {
+                magnitude(&format!("{p}.{field}"), wide(v), VALUE_MAX)?;
+            }
+            if let Some(f) = n.fail {
+                magnitude(&format!("{p}.fail.value"), wide(f.value), VALUE_MAX)?;
+            }
+            if n.min < 0.0 {
+                return bad(format!(
+                    "{p}.min must not be negative (the threshold arm reads the value itself as its urgency, which cannot be negative), got {}",
+                    num(wide(n.min))
+                ));
+            }
             n.homeostatic()
                 .validate()
                 .or_else(|e| bad(format!("{p} ({}): {e}", n.name)))?;
-            fin(&format!("{p}.zone_threshold"), f64::from(n.zone_threshold))?;
-            pos(&format!("{p}.baseline"), f64::from(n.baseline))?;
+            magnitude(
+                &format!("{p}.zone_threshold"),
+                wide(n.zone_threshold),
+                LIGHT_MAX,
+            )?;
+            within(
+                &format!("{p}.baseline"),
+                wide(n.baseline),
+                BASELINE_MIN,
+                VALUE_MAX,
+            )?;
             if let Some(t) = n.control_threshold {
-                fin(&format!("{p}.control_threshold"), f64::from(t))?;
+                magnitude(&format!("{p}.control_threshold"), wide(t), VALUE_MAX)?;
             }
         }
-        fin("colour_event_threshold", self.colour_event_threshold)?;
-        pos("robot.step", self.robot.step)?;
-        fin("robot.probe_angle_deg", self.robot.probe_angle_deg)?;
-        if !(self.robot.wall_margin.is_finite() && self.robot.wall_margin >= 0.0) {
-            return bad("robot.wall_margin must be a non-negative number".into());
-        }
-        pos("robot.proximity_range", self.robot.proximity_range)?;
+        magnitude(
+            "colour_event_threshold",
+            self.colour_event_threshold,
+            LIGHT_MAX,
+        )?;
+        within("robot.step", self.robot.step, STEP_MIN, ARENA_MAX)?;
+        within(
+            "robot.probe_angle_deg",
+            self.robot.probe_angle_deg,
+            PROBE_MIN_DEG,
+            90.0,
+        )?;
+        within("robot.wall_margin", self.robot.wall_margin, 0.0, ARENA_MAX)?;
+        within(
+            "robot.proximity_range",
+            self.robot.proximity_range,
+            STEP_MIN,
+            COORDINATE_MAX,
+        )?;
         for (f, v, lim) in [
             (
                 "robot.start_half_width",
@@ -605,22 +744,88 @@ impl Config {
         ] {
             if !(v.is_finite() && (0.0..=lim).contains(&v)) {
                 return bad(format!(
-                    "{f} must lie in [0, {lim}] (half the arena), got {v}"
+                    "{f} must lie in [0, {}] (half the arena), got {}",
+                    num(lim),
+                    num(v)
                 ));
             }
         }
-        pos("timing.cdm_step", self.timing.cdm_step)?;
-        if self.timing.cdm_steps_per_tick == 0 {
-            return bad("timing.cdm_steps_per_tick must be at least 1".into());
+        let t = &self.timing;
+        within("timing.cdm_step", t.cdm_step, CDM_STEP_MIN, TICK_MAX)?;
+        if t.cdm_steps_per_tick == 0 {
+            return bad("timing.cdm_steps_per_tick must be at least 1, got 0".into());
         }
-        if self.timing.ticks_per_sensor_period == 0 {
-            return bad("timing.ticks_per_sensor_period must be at least 1".into());
+        if t.tick() > TICK_MAX {
+            return bad(format!(
+                "timing.cdm_step × timing.cdm_steps_per_tick (one control tick) must be at most {} s, got {} s",
+                num(TICK_MAX),
+                num(t.tick())
+            ));
         }
-        pos("timing.cap", self.timing.cap)?;
-        if self.timing.cap_ticks() > 100_000_000 {
-            return bad("timing.cap is more than 10^8 control ticks".into());
+        if t.ticks_per_sensor_period == 0 {
+            return bad("timing.ticks_per_sensor_period must be at least 1, got 0".into());
+        }
+        if !(t.cap.is_finite() && t.cap > 0.0) {
+            return bad(format!(
+                "timing.cap must be a positive number of seconds, got {}",
+                num(t.cap)
+            ));
+        }
+        if t.cap_ticks() > CAP_TICKS_MAX {
+            return bad(format!(
+                "timing.cap is {} control ticks of {} s, more than the {} a run may take",
+                num(t.cap_ticks() as f64),
+                num(t.tick()),
+                num(CAP_TICKS_MAX as f64)
+            ));
+        }
+        if self.cdm_steps_per_run() > RUN_CDM_STEPS_MAX {
+            return bad(format!(
+                "a run asks for {} control ticks (timing.cap / tick) × {} CDM steps per tick (timing.cdm_steps_per_tick) = {} CDM steps, more than the {} a run may take",
+                num(t.cap_ticks() as f64),
+                t.cdm_steps_per_tick,
+                num(self.cdm_steps_per_run() as f64),
+                num(RUN_CDM_STEPS_MAX as f64)
+            ));
+        }
+        let loops = self.published.cap_loops;
+        if loops > CAP_TICKS_MAX {
+            return bad(format!(
+                "published.cap_loops must be at most {}, got {}",
+                num(CAP_TICKS_MAX as f64),
+                num(loops as f64)
+            ));
+        }
+        if self.published_cdm_steps_per_run() > RUN_CDM_STEPS_MAX {
+            return bad(format!(
+                "a run of the published model asks for up to {} loops (published.cap_loops or timing.cap / tick) × {} CDM steps per loop (timing.cdm_steps_per_tick, at least {PUBLISHED_STEPS_PER_LOOP}) = {} CDM steps, more than the {} a run may take",
+                num(loops.max(t.cap_ticks()) as f64),
+                u64::from(t.cdm_steps_per_tick).max(PUBLISHED_STEPS_PER_LOOP),
+                num(self.published_cdm_steps_per_run() as f64),
+                num(RUN_CDM_STEPS_MAX as f64)
+            ));
         }
         Ok(())
+    }
+
+    /// The CDM steps one run of the intended model takes at most: the control ticks within
+    /// the cap times the CDM steps per tick (both arms step their decision maker that often).
+    pub fn cdm_steps_per_run(&self) -> u64 {
+        self.timing
+            .cap_ticks()
+            .saturating_mul(u64::from(self.timing.cdm_steps_per_tick))
+    }
+
+    /// An upper bound of the CDM steps one run of the published model takes: its cap (the
+    /// larger of `published.cap_loops` and the ticks within `timing.cap`, whichever clock
+    /// it runs) times the larger of `timing.cdm_steps_per_tick` and
+    /// [`limits::PUBLISHED_STEPS_PER_LOOP`] (its loops step the CDM 2 or 5 times).
+    pub fn published_cdm_steps_per_run(&self) -> u64 {
+        let steps = u64::from(self.timing.cdm_steps_per_tick).max(limits::PUBLISHED_STEPS_PER_LOOP);
+        self.published
+            .cap_loops
+            .max(self.timing.cap_ticks())
+            .saturating_mul(steps)
     }
 
     /// Pretty JSON.
@@ -650,12 +855,7 @@ impl Config {
     /// [`ConfigErrorKind::Io`], [`ConfigErrorKind::Parse`] or [`ConfigErrorKind::Invalid`];
     /// the message names the file.
     pub fn load(path: &Path) -> Result<Self, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            ConfigError::new(
-                ConfigErrorKind::Io,
-                format!("cannot read config {}: {e}", path.display()),
-            )
-        })?;
+        let text = read_config_text(path)?;
         Config::from_json(&text).map_err(|e| {
             ConfigError::new(
                 e.kind(),
@@ -663,6 +863,80 @@ impl Config {
             )
         })
     }
+}
+
+/// What kind of file system object `t` is, in words (`a folder`, `a FIFO`, …).
+pub(crate) fn kind_of(t: std::fs::FileType) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "a FIFO (named pipe)";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+        if t.is_char_device() {
+            return "a character device";
+        }
+        if t.is_block_device() {
+            return "a block device";
+        }
+    }
+    if t.is_dir() {
+        "a folder"
+    } else if t.is_symlink() {
+        "a symbolic link"
+    } else if t.is_file() {
+        "a regular file"
+    } else {
+        "not a regular file"
+    }
+}
+
+/// The text of a configuration file: only a regular file (checked before it is opened, so
+/// a FIFO without a writer cannot hang the read, and again on the open file), at most
+/// [`limits::FILE_MAX_BYTES`] (also while reading, should it grow).
+fn read_config_text(path: &Path) -> Result<String, ConfigError> {
+    use std::io::Read;
+    let io = |msg: String| ConfigError::new(ConfigErrorKind::Io, msg);
+    let cannot = |e: std::io::Error| io(format!("cannot read config {}: {e}", path.display()));
+    let max = limits::FILE_MAX_BYTES;
+    let check = |meta: &std::fs::Metadata| {
+        if !meta.is_file() {
+            return Err(io(format!(
+                "cannot read config {}: it is {}, not a regular file",
+                path.display(),
+                kind_of(meta.file_type())
+            )));
+        }
+        if meta.len() > max {
+            return Err(io(format!(
+                "cannot read config {}: it holds {} bytes, more than the {} bytes (1 MiB) a configuration may have",
+                path.display(),
+                meta.len(),
+                max
+            )));
+        }
+        Ok(())
+    };
+    check(&std::fs::metadata(path).map_err(cannot)?)?;
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    check(&file.metadata().map_err(cannot)?)?;
+    let mut bytes = Vec::new();
+    file.take(max + 1).read_to_end(&mut bytes).map_err(cannot)?;
+    if bytes.len() as u64 > max {
+        return Err(io(format!(
+            "cannot read config {}: it holds more than the {max} bytes (1 MiB) a configuration may have",
+            path.display()
+        )));
+    }
+    String::from_utf8(bytes).map_err(|_| {
+        ConfigError::new(
+            ConfigErrorKind::Parse,
+            format!("invalid config {}: not UTF-8 text", path.display()),
+        )
+    })
 }
 
 #[cfg(test)]
@@ -768,5 +1042,244 @@ mod tests {
                 .kind(),
             ConfigErrorKind::Io
         );
+    }
+
+    fn message(c: &Config) -> String {
+        let e = c.validate().unwrap_err();
+        assert_eq!(e.kind(), ConfigErrorKind::Invalid);
+        e.to_string()
+    }
+
+    /// No Debug formatting, no number written out in more than 12 digits.
+    fn readable(msg: &str) {
+        assert!(!msg.contains("{ ") && !msg.contains("Some("), "{msg}");
+        let longest = msg
+            .split(|c: char| !c.is_ascii_digit())
+            .map(str::len)
+            .max()
+            .unwrap_or(0);
+        assert!(longest <= 12, "{msg}");
+    }
+
+    #[test]
+    fn numbers_print_readably() {
+        assert_eq!(num(1e308), "1e308");
+        assert_eq!(num(-1e308), "-1e308");
+        assert_eq!(num(1e-300), "1e-300");
+        assert_eq!(num(0.225), "0.225");
+        assert_eq!(num(1740.0), "1740");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(f64::INFINITY), "inf");
+        assert_eq!(wide(0.1), 0.1);
+        assert_eq!(num(wide(1e30)), "1e30");
+    }
+
+    /// Issue 10, item 1: a CDM step no `Duration` holds panicked in the controller.
+    #[test]
+    fn timing_is_bounded() {
+        for (step, steps) in [(1e20, 2), (1e-300, 2), (3601.0, 1), (2000.0, 2), (0.0, 2)] {
+            let mut c = Config::conflict();
+            c.timing.cdm_step = step;
+            c.timing.cdm_steps_per_tick = steps;
+            c.timing.cap = 1e6;
+            let m = message(&c);
+            assert!(m.contains("timing.cdm_step"), "{m}");
+            readable(&m);
+        }
+        let mut c = Config::conflict();
+        c.timing.cdm_step = 3600.0;
+        c.timing.cdm_steps_per_tick = 1;
+        c.timing.cap = 36_000.0;
+        c.validate().unwrap();
+        c.timing.cap = f64::INFINITY;
+        assert!(message(&c).contains("timing.cap"));
+    }
+
+    /// Issue 10, item 2: arenas of 1e308 or 1e5 × 1e5 cm panicked or aborted.
+    #[test]
+    fn arena_is_bounded() {
+        for (w, h, field) in [
+            (1e308, 108.0, "arena.width"),
+            (224.0, 1e308, "arena.height"),
+            (1e5 + 1.0, 108.0, "arena.width"),
+            (0.5, 108.0, "arena.width"),
+            (f64::NAN, 108.0, "arena.width"),
+        ] {
+            let mut c = Config::conflict();
+            c.arena = Arena {
+                width: w,
+                height: h,
+            };
+            let m = message(&c);
+            assert!(m.contains(field) && m.contains("100000"), "{m}");
+            readable(&m);
+        }
+        let mut c = Config::conflict();
+        c.arena = Arena {
+            width: 1e5,
+            height: 1e5,
+        };
+        c.validate().unwrap();
+    }
+
+    /// Issue 10, item 3: 4294967295 CDM steps per tick ran for ever.
+    #[test]
+    fn work_is_bounded() {
+        let mut c = Config::conflict();
+        c.timing.cdm_steps_per_tick = u32::MAX;
+        let m = message(&c);
+        assert!(m.contains("timing.cdm_steps_per_tick"), "{m}");
+        readable(&m);
+        // 1e5 steps of 1 µs per tick: 17,400 ticks × 1e5 steps.
+        let mut c = Config::conflict();
+        c.timing.cdm_steps_per_tick = 100_000;
+        c.timing.cdm_step = 1e-6;
+        let m = message(&c);
+        assert!(
+            m.contains("timing.cdm_steps_per_tick")
+                && m.contains("timing.cap")
+                && m.contains("1.74e9 CDM steps"),
+            "{m}"
+        );
+        readable(&m);
+        // At the bounds: 1e8 ticks, of 5 steps.
+        let mut c = Config::conflict();
+        c.timing.cap = 0.45 * 1e8;
+        c.validate().unwrap();
+        c.timing.cap = 0.45 * 1e8 + 1.0;
+        assert!(message(&c).contains("timing.cap"));
+        c.timing.cdm_step = 0.09;
+        c.timing.cdm_steps_per_tick = 5;
+        c.timing.cap = 0.45 * 1e8;
+        c.validate().unwrap();
+        assert_eq!(c.cdm_steps_per_run(), limits::RUN_CDM_STEPS_MAX);
+        c.timing.cdm_step = 0.075;
+        c.timing.cdm_steps_per_tick = 6;
+        let m = message(&c);
+        assert!(m.contains("more than the 500000000 a run may take"), "{m}");
+        let mut c = Config::conflict();
+        c.published.cap_loops = u64::MAX;
+        assert!(message(&c).contains("published.cap_loops"));
+        c.published.cap_loops = 100_000_000;
+        c.validate().unwrap();
+        c.timing.cdm_steps_per_tick = 6;
+        c.timing.cdm_step = 0.075;
+        assert!(message(&c).contains("published.cap_loops"));
+    }
+
+    /// Issue 10, item 7: every value a run rejects is rejected here, by its path.
+    #[test]
+    fn every_value_a_run_rejects_is_named_by_its_path() {
+        type Edit = fn(&mut Config);
+        let cases: &[(&str, Edit)] = &[
+            ("lamps[0].peak", |c| c.lamps[0].peak = 1e308),
+            ("lamps[0].peak", |c| c.lamps[0].peak = -1e308),
+            ("lamps[0].position[1]", |c| c.lamps[0].position[1] = 1e308),
+            ("lamps[0].spread", |c| c.lamps[0].spread = 1e-300),
+            ("colour_event_threshold", |c| {
+                c.colour_event_threshold = 1e308
+            }),
+            ("colour_event_threshold", |c| {
+                c.colour_event_threshold = -1e308;
+            }),
+            ("robot.probe_angle_deg", |c| c.robot.probe_angle_deg = 1e308),
+            ("robot.probe_angle_deg", |c| c.robot.probe_angle_deg = 91.0),
+            ("robot.probe_angle_deg", |c| c.robot.probe_angle_deg = 0.0),
+            ("robot.step", |c| c.robot.step = 1e308),
+            ("robot.step", |c| c.robot.step = 1e-300),
+            ("robot.wall_margin", |c| c.robot.wall_margin = 1e308),
+            ("robot.proximity_range", |c| c.robot.proximity_range = 1e308),
+            ("needs must hold exactly 2", |c| {
+                c.needs.pop();
+                c.memory.pop();
+            }),
+            ("needs must hold exactly 2", |c| {
+                c.needs.push(c.needs[0].clone());
+                c.memory.push([false; 3]);
+            }),
+            ("needs[1].min", |c| {
+                c.needs[1].min = -1.0;
+            }),
+            ("needs[0].baseline", |c| c.needs[0].baseline = 1e-30),
+            ("needs[0].fail.value", |c| {
+                c.needs[0].fail = Some(cogsis_sensors::FailPoint {
+                    value: 1e30,
+                    direction: cogsis_sensors::FailDirection::AtOrAbove,
+                });
+            }),
+            ("needs[0].control_threshold", |c| {
+                c.needs[0].control_threshold = Some(-1e30);
+            }),
+            ("needs[1].zone_threshold", |c| {
+                c.needs[1].zone_threshold = 1e30
+            }),
+            ("needs[0].max", |c| c.needs[0].max = f32::MAX),
+            ("lamps must hold at most 64", |c| {
+                c.lamps = vec![c.lamps[0]; 65];
+            }),
+        ];
+        for (field, edit) in cases {
+            let mut c = Config::conflict();
+            edit(&mut c);
+            let m = message(&c);
+            assert!(m.contains(field), "{field}: {m}");
+            readable(&m);
+        }
+    }
+
+    /// What validate() accepts, the intended model's controller accepts: at the bounds.
+    #[test]
+    fn values_at_the_bounds_build_both_controllers() {
+        use crate::models::intended::cogsis::{CogsisBrain, cdm, threshold};
+        let mut c = Config::conflict();
+        c.lamps[0].peak = -limits::LIGHT_MAX;
+        c.colour_event_threshold = limits::LIGHT_MAX;
+        c.robot.probe_angle_deg = 90.0;
+        c.robot.step = limits::STEP_MIN;
+        c.robot.wall_margin = limits::ARENA_MAX;
+        c.needs[1].min = 0.0;
+        c.validate().unwrap();
+        CogsisBrain::with_urgencies(&c, cdm(1).unwrap(), true).unwrap();
+        CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+        c.robot.probe_angle_deg = limits::PROBE_MIN_DEG;
+        c.robot.step = limits::ARENA_MAX;
+        c.timing.cdm_step = limits::CDM_STEP_MIN;
+        c.timing.cap = 1.0;
+        c.validate().unwrap();
+        CogsisBrain::with_urgencies(&c, cdm(1).unwrap(), false).unwrap();
+        CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+    }
+
+    /// Issue 10, item 6: `/dev/zero` read without bound, a FIFO without a writer hung.
+    #[cfg(unix)]
+    #[test]
+    fn config_files_are_regular_and_small() {
+        let dir = std::env::temp_dir().join(format!("cogsis-sim-config-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let big = dir.join("big.json");
+        std::fs::write(&big, vec![b' '; (limits::FILE_MAX_BYTES + 1) as usize]).unwrap();
+        let fifo = dir.join("fifo.json");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        let mut cases = vec![
+            (Path::new("/dev/zero").to_path_buf(), "a character device"),
+            (dir.clone(), "a folder"),
+            (big, "1 MiB"),
+        ];
+        if made.is_ok_and(|s| s.success()) {
+            cases.push((fifo, "a FIFO"));
+        }
+        for (path, what) in cases {
+            let e = Config::load(&path).unwrap_err();
+            assert_eq!(e.kind(), ConfigErrorKind::Io);
+            assert!(e.to_string().contains(what), "{e}");
+        }
+        // A link to a regular file is read.
+        let file = dir.join("c.json");
+        std::fs::write(&file, Config::conflict().to_json().unwrap()).unwrap();
+        let link = dir.join("link.json");
+        std::os::unix::fs::symlink(&file, &link).unwrap();
+        assert_eq!(Config::load(&link).unwrap(), Config::conflict());
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

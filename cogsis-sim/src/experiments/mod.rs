@@ -207,6 +207,7 @@ pub fn run_experiment(
         }
         None => Config::preset(experiment.setup()),
     };
+    check_work(experiment, opts, &config)?;
     let pool = pool(opts.jobs)?;
     pool.install(|| match experiment {
         Experiment::Homeostasis | Experiment::Conflict => opts
@@ -222,6 +223,49 @@ pub fn run_experiment(
     })
 }
 
+/// The CDM steps an experiment takes at most under `config`: its runs, each bounded by
+/// [`Config::cdm_steps_per_run`] (intended model) or [`Config::published_cdm_steps_per_run`]
+/// (published model).
+pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) -> u128 {
+    let replicates = opts.replicates as u128;
+    let intended = u128::from(config.cdm_steps_per_run());
+    let published = u128::from(config.published_cdm_steps_per_run());
+    match experiment {
+        Experiment::Training => replicates * intended,
+        Experiment::Traversal => replicates * config.lamps.len() as u128 * intended,
+        Experiment::Ablation(_) => replicates * 2 * ablation::rows() as u128 * published,
+        Experiment::Homeostasis | Experiment::Conflict => opts
+            .models
+            .list()
+            .iter()
+            .map(|m| match m {
+                Model::Intended => 2 * replicates * intended,
+                Model::Published => 2 * replicates * published,
+            })
+            .sum(),
+    }
+}
+
+/// Refuses an experiment that asks for more than
+/// [`EXPERIMENT_CDM_STEPS_MAX`](crate::config::limits::EXPERIMENT_CDM_STEPS_MAX) CDM steps.
+fn check_work(experiment: Experiment, opts: &Options, config: &Config) -> Result<(), SimError> {
+    use crate::config::{limits::EXPERIMENT_CDM_STEPS_MAX, num};
+    let total = total_cdm_steps(experiment, opts, config);
+    if total <= u128::from(EXPERIMENT_CDM_STEPS_MAX) {
+        return Ok(());
+    }
+    Err(SimError::new(
+        SimErrorKind::Config,
+        format!(
+            "{} asks for {} CDM steps in all ({} runs, from --replicates; each up to timing.cap / tick × timing.cdm_steps_per_tick steps), more than the {} an experiment may take: lower --replicates or timing.cap",
+            experiment.name(),
+            num(total as f64),
+            total_runs(experiment, opts),
+            num(EXPERIMENT_CDM_STEPS_MAX as f64)
+        ),
+    ))
+}
+
 /// The number of runs an experiment makes (for a progress bar).
 pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
     let per = match experiment {
@@ -231,4 +275,34 @@ pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
         _ => 2 * opts.models.list().len(),
     };
     per * opts.replicates
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue 10, item 3: the work of a whole experiment is bounded too.
+    #[test]
+    fn an_experiment_asking_too_much_is_refused_before_it_runs() {
+        let mut config = Config::conflict();
+        config.timing.cap *= 2.0;
+        let opts = |replicates| Options {
+            replicates,
+            seed: 1,
+            jobs: 1,
+            config: Some(config.clone()),
+            models: Models::Intended,
+        };
+        let e = run_experiment(Experiment::Conflict, &opts(1_000_000), &|| {}).unwrap_err();
+        assert_eq!(e.kind(), SimErrorKind::Config);
+        let m = e.to_string();
+        assert!(
+            m.contains("--replicates") && m.contains("timing.cap") && m.contains("2e10"),
+            "{m}"
+        );
+        assert_eq!(
+            total_cdm_steps(Experiment::Conflict, &opts(10), &config),
+            10 * 2 * 7733 * 2
+        );
+    }
 }

@@ -100,12 +100,12 @@ fn controller_config(
 }
 
 fn image(config: &Config, learning: bool) -> Result<Image, SimError> {
-    let mut img = Image::new(NEEDS, COLOURS).map_err(|e| bad(format!("internal image: {e:?}")))?;
+    let mut img = Image::new(NEEDS, COLOURS).map_err(|e| bad(format!("internal image: {e}")))?;
     if !learning {
         for (i, row) in config.memory.iter().enumerate() {
             for (j, &on) in row.iter().enumerate() {
                 img.set(i, j, on)
-                    .map_err(|e| bad(format!("internal image: {e:?}")))?;
+                    .map_err(|e| bad(format!("internal image: {e}")))?;
             }
         }
     }
@@ -116,8 +116,35 @@ fn polarity(config: &Config) -> [Polarity; NEEDS] {
     [config.needs[0].polarity, config.needs[1].polarity]
 }
 
-fn dt(config: &Config) -> Duration {
-    Duration::from_secs_f64(config.timing.tick().max(0.0))
+/// The control tick as a [`Duration`]; a tick no `Duration` holds (not in a validated
+/// configuration) is an error, not a panic.
+fn dt(config: &Config) -> Result<Duration, SimError> {
+    let tick = config.timing.tick();
+    Duration::try_from_secs_f64(tick).map_err(|_| {
+        bad(format!(
+            "timing.cdm_step × timing.cdm_steps_per_tick (one control tick) must be a non-negative number of seconds a run can count, got {}",
+            crate::config::num(tick)
+        ))
+    })
+}
+
+/// A controller error in words, without Debug formatting: the input's message, or the
+/// kind of a component's error.
+fn control_error<D: DecisionMaker>(
+    e: &cogsis_control::ControlError<
+        D::Error,
+        <Image as cogsis_cmm::ErrorType>::Error,
+        core::convert::Infallible,
+    >,
+) -> String {
+    use cogsis_cdm::Error as _;
+    use cogsis_cmm::Error as _;
+    match e {
+        cogsis_control::ControlError::Input(s) => format!("bad tick input: {s}"),
+        cogsis_control::ControlError::Decision(d) => format!("decision maker: {}", d.kind()),
+        cogsis_control::ControlError::Image(i) => format!("internal image: {}", i.kind()),
+        cogsis_control::ControlError::Actuator(a) => match *a {},
+    }
 }
 
 /// The flocking CDM of the reference model, its agents placed by `seed`.
@@ -126,7 +153,7 @@ fn dt(config: &Config) -> Duration {
 /// The flock rejects its configuration (not expected for the reference).
 pub fn cdm(seed: u64) -> Result<Cdm, SimError> {
     let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
-    Cdm::new(&FlockConfig::reference(), &mut rng).map_err(|e| bad(format!("CDM: {e:?}")))
+    Cdm::new(&FlockConfig::reference(), &mut rng).map_err(|e| bad(format!("CDM: {e}")))
 }
 
 /// The paper's threshold control for `config`'s needs: a restore need is active below its
@@ -144,7 +171,7 @@ pub fn threshold(config: &Config) -> Result<ThresholdControl<NEEDS>, SimError> {
             (None, _) => Rule::below(f32::MIN),
         }
     };
-    ThresholdControl::new([rule(0), rule(1)]).map_err(|e| bad(format!("threshold control: {e:?}")))
+    ThresholdControl::new([rule(0), rule(1)]).map_err(|e| bad(format!("threshold control: {e}")))
 }
 
 impl<D: DecisionMaker> CogsisBrain<D> {
@@ -157,11 +184,11 @@ impl<D: DecisionMaker> CogsisBrain<D> {
         need_count(config)?;
         let cfg = controller_config(config, Need::urgency_mapping, learning);
         let ctl = CogsisController::new(dm, image(config, learning)?, LastCommand::default(), cfg)
-            .map_err(|e| bad(format!("controller: {e:?}")))?;
+            .map_err(|e| bad(format!("controller: {e}")))?;
         Ok(CogsisBrain {
             ctl,
             polarity: polarity(config),
-            dt: dt(config),
+            dt: dt(config)?,
         })
     }
 
@@ -173,11 +200,11 @@ impl<D: DecisionMaker> CogsisBrain<D> {
         need_count(config)?;
         let cfg = controller_config(config, |_| UrgencyMapping::Identity, false);
         let ctl = CogsisController::new(dm, image(config, false)?, LastCommand::default(), cfg)
-            .map_err(|e| bad(format!("controller: {e:?}")))?;
+            .map_err(|e| bad(format!("controller: {e}")))?;
         Ok(CogsisBrain {
             ctl,
             polarity: polarity(config),
-            dt: dt(config),
+            dt: dt(config)?,
         })
     }
 
@@ -225,7 +252,7 @@ impl<D: DecisionMaker> Brain for CogsisBrain<D> {
         let rec = self
             .ctl
             .tick(&input)
-            .map_err(|e| BrainError(e.to_string()))?;
+            .map_err(|e| BrainError(control_error::<D>(&e)))?;
         let motion = match rec.command {
             Command::Stop => Motion::default(),
             Command::Move(m) => Motion {
@@ -318,6 +345,19 @@ mod tests {
         one.memory.pop();
         assert!(threshold(&one).is_err());
         assert!(CogsisBrain::with_urgencies(&one, cdm(1).unwrap(), false).is_err());
+    }
+
+    /// Issue 10, item 1: a tick no `Duration` holds panicked here.
+    #[test]
+    fn a_tick_no_duration_holds_is_an_error() {
+        let mut c = Config::conflict();
+        c.timing.cdm_step = 1e20;
+        let e = CogsisBrain::with_urgencies(&c, cdm(1).unwrap(), false).unwrap_err();
+        assert!(
+            e.to_string().contains("timing.cdm_step") && e.to_string().contains("2e20"),
+            "{e}"
+        );
+        assert!(CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).is_err());
     }
 
     #[test]
