@@ -4,9 +4,13 @@
 //!   (`cogsis-control`'s controller with the `cogsis-cdm` flock or the threshold control).
 //! - [`published`]: the authors' published simulation, mechanism by mechanism, each behind a
 //!   switch of its own ([`published::Mechanisms`]).
+//!
+//! Both fill a [`RunResult`]; a recorded run's trace and timeline come from a
+//! [`record::Recorder`], which keeps them bounded whatever the cap.
 
 pub mod intended;
 pub mod published;
+pub mod record;
 
 use crate::config::{Channel, channel_name};
 
@@ -115,9 +119,11 @@ pub struct RunResult {
     pub learned_at: Option<f64>,
     /// The internal image at the end.
     pub memory: Vec<[bool; 3]>,
-    /// Per-tick trace (empty unless recorded).
+    /// Per-tick trace (empty unless recorded), bounded: every tick of the plotted window,
+    /// the rest thinned to a fixed number of points once it outgrows it
+    /// ([`record::Recorder`]).
     pub trace: Vec<TracePoint>,
-    /// Per-period timeline (empty unless recorded).
+    /// Per-period timeline (empty unless recorded), bounded the same way.
     pub timeline: Vec<TimelinePoint>,
 }
 

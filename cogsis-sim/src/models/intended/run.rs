@@ -7,13 +7,14 @@ use rand_pcg::Pcg64;
 use crate::config::Config;
 use crate::models::intended::brain::{Brain, BrainError, Senses};
 use crate::models::intended::world::{Internals, Pose, World};
+use crate::models::record::Recorder;
 use crate::models::{Cause, RunResult, TimelinePoint, TracePoint};
 use crate::seed::{mix, unit};
 
 /// What to run for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct RunSpec {
-    /// Record the per-tick trace and per-period timeline.
+    /// Record the per-tick trace and per-period timeline (bounded: [`Recorder`]).
     pub record: bool,
     /// Stop as soon as the robot is in this need's zone (traversal); failures are then
     /// ignored.
@@ -60,10 +61,10 @@ pub fn run<B: Brain>(
     let mut internals = Internals::new(&config.needs)
         .map_err(|e| BrainError(format!("internal variables: {e}")))?;
     let mut in_zone = vec![false; config.needs.len()];
-    let mut trace = Vec::new();
-    let mut timeline = Vec::new();
+    let mut rec = Recorder::new(spec.record);
     let mut learned_at = None;
-    let result = |ticks: u64, cause, reached: bool, learned_at, brain: &B, trace, timeline| {
+    let result = |ticks: u64, cause, reached: bool, learned_at, brain: &B, rec: Recorder| {
+        let (trace, timeline) = rec.finish();
         let censored = ticks >= cap_ticks && cause == Cause::Survived && !reached;
         RunResult {
             seconds: if censored {
@@ -98,23 +99,14 @@ pub fn run<B: Brain>(
                     false,
                     learned_at,
                     brain,
-                    trace,
-                    timeline,
+                    rec,
                 ));
             }
         }
         if let Some(g) = spec.goal_zone
             && in_zone.get(g).copied().unwrap_or(false)
         {
-            return Ok(result(
-                k,
-                Cause::Survived,
-                true,
-                learned_at,
-                brain,
-                trace,
-                timeline,
-            ));
+            return Ok(result(k, Cause::Survived, true, learned_at, brain, rec));
         }
         if k == cap_ticks {
             break;
@@ -131,8 +123,8 @@ pub fn run<B: Brain>(
         if spec.learning && new_period && learned_at.is_none() && brain.memory() == config.memory {
             learned_at = Some(t);
         }
-        if spec.record {
-            trace.push(TracePoint {
+        if rec.is_on() {
+            rec.tick(TracePoint {
                 t,
                 x: pose.x,
                 y: pose.y,
@@ -140,7 +132,7 @@ pub fn run<B: Brain>(
                 active: act.active.bits(),
             });
             if new_period || k == 0 {
-                timeline.push(TimelinePoint {
+                rec.period(TimelinePoint {
                     t,
                     values: internals.values().iter().map(|&v| f64::from(v)).collect(),
                     active: act.active.bits(),
@@ -155,7 +147,6 @@ pub fn run<B: Brain>(
         false,
         learned_at,
         brain,
-        trace,
-        timeline,
+        rec,
     ))
 }
