@@ -16,6 +16,7 @@ use crate::config::{Channel, Config};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::ablation::AblationRow;
 use crate::models::intended::world::World;
+use crate::models::record::{EXCERPT_LENGTH, EXCERPT_START};
 use crate::models::{Behaviour, RunResult, TracePoint};
 
 static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
@@ -37,6 +38,22 @@ fn err<E: std::fmt::Display>(what: &str) -> impl Fn(E) -> SimError + '_ {
 const DARK_RED: RGBColor = RGBColor(200, 30, 30);
 const DARK_BLUE: RGBColor = RGBColor(30, 70, 200);
 const GREY: RGBColor = RGBColor(120, 120, 120);
+
+/// The most cells of the lamp-light background along the arena's longer side: the grid is
+/// 4 cm cells up to a 512 cm side, coarser beyond, so a plot's size does not grow with the
+/// arena.
+pub const MAX_CELLS: usize = 128;
+
+/// `v` clamped into `[lo, hi]` (NaN to `lo`): whatever reaches a chart lies within its
+/// ranges, so that no pixel coordinate overflows.
+fn clip(v: f64, lo: f64, hi: f64) -> f64 {
+    if v.is_nan() { lo } else { v.clamp(lo, hi) }
+}
+
+/// A chart's upper bound: `v` if finite and positive, else 1.
+fn bound(v: f64) -> f64 {
+    if v.is_finite() && v > 0.0 { v } else { 1.0 }
+}
 
 fn channel_colour(c: Channel) -> RGBColor {
     match c {
@@ -255,7 +272,7 @@ fn boxplot_inner(
             .axis_desc_style((FAMILY, 14))
             .draw()
             .map_err(err("boxplot"))?;
-        for &level in lines {
+        for &level in lines.iter().filter(|l| (0.0..=ymax).contains(*l)) {
             chart
                 .draw_series(DashedLineSeries::new(
                     [(-0.5, level), (n as f64 - 0.5, level)],
@@ -272,13 +289,17 @@ fn boxplot_inner(
             let colour = if i == 0 { DARK_BLUE } else { DARK_RED };
             let x = i as f64;
             let (w, cap) = (0.28, 0.12);
-            let [q1, med, q3] = b.quartiles;
-            let [lo, hi] = b.whiskers;
+            let [q1, med, q3] = b.quartiles.map(|v| clip(v, 0.0, ymax));
+            let [lo, hi] = b.whiskers.map(|v| clip(v, 0.0, ymax));
             // Replicates as faint dots, spread deterministically across the box.
             chart
                 .draw_series(data.iter().enumerate().map(|(k, &v)| {
                     let jitter = (((k as f64 * 0.618_034) % 1.0) - 0.5) * 1.6 * w;
-                    Circle::new((x + jitter, v), 2, colour.mix(0.4).filled())
+                    Circle::new(
+                        (x + jitter, clip(v, 0.0, ymax)),
+                        2,
+                        colour.mix(0.4).filled(),
+                    )
                 }))
                 .map_err(err("boxplot"))?;
             chart
@@ -300,8 +321,9 @@ fn boxplot_inner(
             chart
                 .draw_series(
                     data.iter()
-                        .filter(|&&v| v < lo || v > hi)
-                        .map(|&v| Circle::new((x, v), 4, colour.stroke_width(1))),
+                        .map(|&v| clip(v, 0.0, ymax))
+                        .filter(|&v| v < lo || v > hi)
+                        .map(|v| Circle::new((x, v), 4, colour.stroke_width(1))),
                 )
                 .map_err(err("boxplot"))?;
         }
@@ -314,8 +336,8 @@ fn boxplot_inner(
 /// last five minutes of a shorter run.
 pub fn excerpt(trace: &[TracePoint]) -> (f64, f64) {
     let end = trace.last().map_or(0.0, |p| p.t);
-    let start = (end - 300.0).clamp(0.0, 330.0);
-    (start, (start + 300.0).min(end))
+    let start = clip(end - EXCERPT_LENGTH, 0.0, EXCERPT_START);
+    (start, (start + EXCERPT_LENGTH).min(end))
 }
 
 fn behaviour_colour(b: Behaviour) -> RGBColor {
@@ -338,7 +360,7 @@ fn arena_panel(
     run: &RunResult,
 ) -> Result<(), SimError> {
     let world = World::new(config);
-    let (w, h) = (config.arena.width, config.arena.height);
+    let (w, h) = (bound(config.arena.width), bound(config.arena.height));
     let (t0, t1) = excerpt(&run.trace);
     let caption = format!(
         "{label}: {:.1}–{:.1} min of a run that ended at {:.1} min",
@@ -362,8 +384,8 @@ fn arena_panel(
         .axis_desc_style((FAMILY, 12))
         .draw()
         .map_err(err("trace"))?;
-    // Lamp light as a tinted background, 4 cm cells.
-    let cell = 4.0;
+    // Lamp light as a tinted background, 4 cm cells (coarser in a large arena).
+    let cell = (w.max(h) / MAX_CELLS as f64).max(4.0);
     let (nx, ny) = ((w / cell).ceil() as usize, (h / cell).ceil() as usize);
     let mut cells = Vec::with_capacity(nx * ny);
     for i in 0..nx {
@@ -422,7 +444,10 @@ fn arena_panel(
         };
         chart
             .draw_series(std::iter::once(PathElement::new(
-                vec![(a.x, a.y), (b.x, b.y)],
+                vec![
+                    (clip(a.x, 0.0, w), clip(a.y, 0.0, h)),
+                    (clip(b.x, 0.0, w), clip(b.y, 0.0, h)),
+                ],
                 style,
             )))
             .map_err(err("trace"))?;
@@ -432,28 +457,38 @@ fn arena_panel(
         .draw_series(
             pts.iter()
                 .filter(|p| p.behaviour == Behaviour::Dwell)
-                .map(|p| Circle::new((p.x, p.y), 4, BLACK.stroke_width(1))),
+                .map(|p| {
+                    Circle::new(
+                        (clip(p.x, 0.0, w), clip(p.y, 0.0, h)),
+                        4,
+                        BLACK.stroke_width(1),
+                    )
+                }),
         )
         .map_err(err("trace"))?;
     if let (Some(s), Some(e)) = (pts.first(), pts.last()) {
+        let (s, e) = (
+            (clip(s.x, 0.0, w), clip(s.y, 0.0, h)),
+            (clip(e.x, 0.0, w), clip(e.y, 0.0, h)),
+        );
         chart
             .draw_series([
-                Circle::new((s.x, s.y), 6, RGBColor(20, 170, 60).filled()),
-                Circle::new((e.x, e.y), 6, WHITE.filled()),
+                Circle::new(s, 6, RGBColor(20, 170, 60).filled()),
+                Circle::new(e, 6, WHITE.filled()),
             ])
             .map_err(err("trace"))?;
         chart
-            .draw_series(std::iter::once(Circle::new(
-                (e.x, e.y),
-                6,
-                BLACK.stroke_width(1),
-            )))
+            .draw_series(std::iter::once(Circle::new(e, 6, BLACK.stroke_width(1))))
             .map_err(err("trace"))?;
     }
+    // A lamp beyond the walls is drawn on them, towards where it stands.
     for lamp in &config.lamps {
         chart
             .draw_series(std::iter::once(TriangleMarker::new(
-                (lamp.position[0], lamp.position[1]),
+                (
+                    clip(lamp.position[0], 0.0, w),
+                    clip(lamp.position[1], 0.0, h),
+                ),
                 8,
                 channel_colour(lamp.channel).filled(),
             )))
@@ -564,13 +599,15 @@ pub fn timeline(
         let blocks = body.split_evenly((runs.len().max(1), 1));
         for (area, (label, run)) in blocks.iter().zip(runs) {
             let (upper, lower) = area.split_vertically(block * 2 / 3);
-            let t_end = (run.seconds / 60.0).max(0.1);
-            let vmax = config
-                .needs
-                .iter()
-                .map(|n| f64::from(n.fail.map_or(n.max, |f| f.value.max(n.start))))
-                .fold(1.0f64, f64::max)
-                * 1.05;
+            let t_end = bound(run.seconds / 60.0).max(0.1);
+            let vmax = bound(
+                config
+                    .needs
+                    .iter()
+                    .map(|n| f64::from(n.fail.map_or(n.max, |f| f.value.max(n.start))))
+                    .fold(1.0f64, f64::max)
+                    * 1.05,
+            );
             let mut chart = ChartBuilder::on(&upper)
                 .caption(
                     format!("{label}: internal sensors (run ended at {t_end:.1} min)"),
@@ -591,9 +628,11 @@ pub fn timeline(
             for (i, &c) in colours.iter().enumerate() {
                 chart
                     .draw_series(LineSeries::new(
-                        run.timeline
-                            .iter()
-                            .filter_map(|p| p.values.get(i).map(|&v| (p.t / 60.0, v))),
+                        run.timeline.iter().filter_map(|p| {
+                            p.values
+                                .get(i)
+                                .map(|&v| (clip(p.t / 60.0, 0.0, t_end), clip(v, 0.0, vmax)))
+                        }),
                         c.stroke_width(2),
                     ))
                     .map_err(err("timeline"))?;
@@ -603,7 +642,8 @@ pub fn timeline(
                     (need.and_then(|n| n.fail.map(|f| f64::from(f.value))), 0.9),
                     (need.and_then(|n| n.control_threshold.map(f64::from)), 0.4),
                 ] {
-                    if let Some(level) = level {
+                    // A level outside the chart is not drawn.
+                    if let Some(level) = level.filter(|l| (0.0..=vmax).contains(l)) {
                         chart
                             .draw_series(DashedLineSeries::new(
                                 [(0.0, level), (t_end, level)],
@@ -646,16 +686,39 @@ pub fn timeline(
                 .draw()
                 .map_err(err("timeline"))?;
             for (i, &c) in colours.iter().enumerate() {
-                let tick = config.timing.tick() / 60.0;
-                // Merge consecutive active ticks into bands.
+                let bit = u32::try_from(i)
+                    .ok()
+                    .and_then(|i| 1u32.checked_shl(i))
+                    .unwrap_or(0);
+                // Merge consecutive active points into bands. A point stands for the time
+                // up to the next one (one tick, or more where a long run's record is
+                // thinned); the last for as long as the one before it.
+                let trace = &run.trace;
+                let span = |k: usize| {
+                    let gap = |a: usize, b: usize| trace[b].t - trace[a].t;
+                    if k + 1 < trace.len() {
+                        gap(k, k + 1)
+                    } else if k > 0 {
+                        gap(k - 1, k)
+                    } else {
+                        config.timing.tick()
+                    }
+                };
                 let mut bands: Vec<(f64, f64)> = Vec::new();
-                for p in run.trace.iter().filter(|p| p.active & (1 << i) != 0) {
-                    let t = p.t / 60.0;
+                for (k, p) in trace.iter().enumerate() {
+                    if p.active & bit == 0 {
+                        continue;
+                    }
+                    let (t, s) = (p.t / 60.0, span(k) / 60.0);
                     match bands.last_mut() {
-                        Some(b) if t - b.1 < tick * 1.5 => b.1 = t + tick,
-                        _ => bands.push((t, t + tick)),
+                        Some(b) if t - b.1 < s * 1.5 => b.1 = t + s,
+                        _ => bands.push((t, t + s)),
                     }
                 }
+                let bands: Vec<(f64, f64)> = bands
+                    .into_iter()
+                    .map(|(a, b)| (clip(a, 0.0, t_end), clip(b, 0.0, t_end)))
+                    .collect();
                 chart
                     .draw_series(bands.into_iter().map(|(a, b)| {
                         Rectangle::new([(a, i as f64 + 0.1), (b, i as f64 + 0.9)], c.filled())
@@ -666,4 +729,97 @@ pub fn timeline(
         root.present().map_err(err("timeline"))?;
     }
     Ok(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::intended::run_arm;
+    use crate::models::{Arm, TimelinePoint};
+
+    #[test]
+    fn a_huge_arena_draws_a_bounded_grid() {
+        let mut c = Config::conflict();
+        c.arena.width = 2e4;
+        c.arena.height = 2e3;
+        c.timing.cap = 30.0;
+        let world = World::new(&c);
+        let run = run_arm(&c, &world, Arm::Threshold, 1, true).unwrap();
+        let svg = trace("huge", &c, &[("run".into(), &run)]).unwrap();
+        let cells = svg.matches("<rect").count();
+        assert!(cells <= MAX_CELLS * MAX_CELLS + 100, "{cells} cells");
+        assert!(svg.len() < 3_000_000, "{} bytes", svg.len());
+        // The reference arena keeps its 4 cm cells: 56 × 27.
+        let c = Config::conflict();
+        let world = World::new(&c);
+        let mut short = c.clone();
+        short.timing.cap = 30.0;
+        let run = run_arm(&short, &world, Arm::Threshold, 1, true).unwrap();
+        let svg = trace("reference", &c, &[("run".into(), &run)]).unwrap();
+        let cells = svg.matches("<rect").count();
+        assert!((56 * 27..56 * 27 + 100).contains(&cells), "{cells} cells");
+    }
+
+    /// Extreme values (not in a validated configuration) reach the plots clamped: no
+    /// overflow inside plotters in a debug build.
+    #[test]
+    fn extreme_lamps_and_levels_do_not_overflow() {
+        for big in [1e308, -1e308, 1e30, -1e30] {
+            let mut c = Config::homeostasis();
+            c.lamps[0].position = [big, -big];
+            c.lamps[1].peak = big;
+            c.needs[0].fail = Some(cogsis_sensors::FailPoint {
+                value: big as f32,
+                direction: cogsis_sensors::FailDirection::AtOrAbove,
+            });
+            c.needs[1].control_threshold = Some(big as f32);
+            c.needs[0].max = (big as f32).abs();
+            let mut run = RunResult::empty();
+            run.seconds = 90.0;
+            run.trace = (0..200)
+                .map(|k| TracePoint {
+                    t: f64::from(k) * 0.45,
+                    x: if k == 7 { big } else { 100.0 },
+                    y: 50.0,
+                    behaviour: Behaviour::Seek(Channel::Red),
+                    active: 1,
+                })
+                .collect();
+            run.timeline = (0..40)
+                .map(|k| TimelinePoint {
+                    t: f64::from(k) * 2.25,
+                    values: vec![big, -big],
+                    active: 1,
+                })
+                .collect();
+            let runs = [("run".to_string(), &run)];
+            trace("extreme", &c, &runs).unwrap();
+            timeline("extreme", &c, &runs).unwrap();
+            boxplot("extreme", "", &[("a", &[big, 1.0, -big])], 29.0).unwrap();
+            boxplot_seconds("extreme", "", &[("a", &[big, f64::NAN])], big).unwrap();
+        }
+    }
+
+    #[test]
+    fn thinned_records_draw_bands_over_their_spans() {
+        // Points 10 ticks apart (a thinned record), all active: one band, not 20.
+        let c = Config::conflict();
+        let mut run = RunResult::empty();
+        run.seconds = 90.0;
+        run.trace = (0..20)
+            .map(|k| TracePoint {
+                t: f64::from(k) * 4.5,
+                x: 100.0,
+                y: 50.0,
+                behaviour: Behaviour::Wander,
+                active: 2,
+            })
+            .collect();
+        let svg = timeline("bands", &c, &[("run".to_string(), &run)]).unwrap();
+        let blue = format!(
+            "fill=\"#{:02X}{:02X}{:02X}\"",
+            DARK_BLUE.0, DARK_BLUE.1, DARK_BLUE.2
+        );
+        assert_eq!(svg.matches(&blue).count(), 1 + 1, "{svg}");
+    }
 }
