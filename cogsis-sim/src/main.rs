@@ -2,6 +2,9 @@
 //!
 //! Bad input (an unknown experiment, a bad number, an unreadable configuration, an unwritable
 //! output folder) prints one line on stderr and exits with code 2; nothing is written then.
+//! SIGINT, SIGTERM and SIGHUP end the program at once, except while it writes files: then
+//! the writing stops at the next file, its temporary files are removed, and the program
+//! ends by the signal (the previous results stay).
 
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -152,7 +155,86 @@ fn fail(message: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(2)
 }
 
+/// Signals while the program writes files: SIGINT, SIGTERM and SIGHUP take their default
+/// action (end the program) at once, except inside a [`Signals::defer`] section, where they
+/// are only recorded; the section's writer asks [`Deferred::received`] between files, and
+/// the signal's default action is taken when the section ends, after its temporary files
+/// are gone.
+mod signals {
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+    /// The installed handlers.
+    #[derive(Debug)]
+    pub(crate) struct Signals {
+        /// Take the default action at once (outside a deferred section).
+        now: Arc<AtomicBool>,
+        /// The last signal received, 0 for none.
+        got: Arc<AtomicUsize>,
+    }
+
+    impl Signals {
+        /// Installs the handlers (once, at the start).
+        pub(crate) fn install() -> Self {
+            let now = Arc::new(AtomicBool::new(true));
+            let got = Arc::new(AtomicUsize::new(0));
+            #[cfg(unix)]
+            for sig in [
+                signal_hook::consts::SIGINT,
+                signal_hook::consts::SIGTERM,
+                signal_hook::consts::SIGHUP,
+            ] {
+                // Handlers run in the order registered: record, then end unless deferred.
+                // A signal that cannot be hooked keeps its default action.
+                if let Ok(value) = usize::try_from(sig) {
+                    let _ = signal_hook::flag::register_usize(sig, Arc::clone(&got), value);
+                    let _ = signal_hook::flag::register_conditional_default(sig, Arc::clone(&now));
+                }
+            }
+            Signals { now, got }
+        }
+
+        /// Defers the signals until the returned guard is dropped.
+        pub(crate) fn defer(&self) -> Deferred<'_> {
+            self.now.store(false, Ordering::SeqCst);
+            Deferred { signals: self }
+        }
+    }
+
+    /// A section in which signals are recorded; dropping it takes a recorded signal's
+    /// default action.
+    #[derive(Debug)]
+    pub(crate) struct Deferred<'a> {
+        signals: &'a Signals,
+    }
+
+    impl Deferred<'_> {
+        /// Whether a signal arrived (the writer should stop).
+        pub(crate) fn received(&self) -> bool {
+            self.signals.got.load(Ordering::SeqCst) != 0
+        }
+    }
+
+    impl Drop for Deferred<'_> {
+        fn drop(&mut self) {
+            self.signals.now.store(true, Ordering::SeqCst);
+            let got = self.signals.got.load(Ordering::SeqCst);
+            if got != 0 {
+                #[cfg(unix)]
+                if let Ok(sig) = i32::try_from(got) {
+                    let _ = signal_hook::low_level::emulate_default_handler(sig);
+                }
+                // Not reached for a signal that ends the program.
+                std::process::exit(128 + i32::try_from(got).unwrap_or(0));
+            }
+        }
+    }
+}
+
+use signals::Signals;
+
 fn main() -> ExitCode {
+    let signals = Signals::install();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -196,7 +278,11 @@ fn main() -> ExitCode {
                 Ok(t) => t + "\n",
                 Err(e) => return fail(e),
             };
-            match output::write_file(&out, text.as_bytes()) {
+            let written = {
+                let _deferred = signals.defer();
+                output::write_file(&out, text.as_bytes())
+            };
+            match written {
                 Ok(()) => {
                     let _ = writeln!(
                         std::io::stdout(),
@@ -223,7 +309,9 @@ fn main() -> ExitCode {
                 Ok(x) => x,
                 Err(e) => return fail(e),
             };
-            match run(experiment, models, replicates, seed, out, config, jobs) {
+            match run(
+                &signals, experiment, models, replicates, seed, out, config, jobs,
+            ) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => fail(e),
             }
@@ -231,7 +319,9 @@ fn main() -> ExitCode {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn run(
+    signals: &Signals,
     experiment: Experiment,
     models: Models,
     replicates: Option<usize>,
@@ -255,7 +345,10 @@ fn run(
         _ => PathBuf::from("results").join(experiment.name()),
     });
     // Fail on an unusable output folder before spending time on the run.
-    output::check_writable(&dir)?;
+    {
+        let _deferred = signals.defer();
+        output::check_writable(&dir)?;
+    }
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(experiments::total_runs(experiment, &opts) as u64);
         if let Ok(style) = indicatif::ProgressStyle::with_template(
@@ -279,7 +372,10 @@ fn run(
         b.finish_and_clear();
     }
     let files = output::render(&outcome)?;
-    output::write_all(&dir, &files)?;
+    {
+        let deferred = signals.defer();
+        output::publish(&dir, &files, &|| deferred.received())?;
+    }
     let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
     // A closed stdout (`| head`) is not an error worth a panic: the files are written.
     let mut stdout = std::io::stdout().lock();

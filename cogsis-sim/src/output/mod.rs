@@ -1,6 +1,6 @@
 //! What a run leaves behind: an [`Outcome`] rendered into its files (JSON, CSV, SVG plots),
-//! the tables printed on stdout ([`table`]), and the atomic writing of a result set
-//! ([`files`]).
+//! the tables printed on stdout ([`table`]), and the all-or-nothing publishing of a result
+//! set ([`files`]).
 
 use serde::Serialize;
 
@@ -8,7 +8,7 @@ pub mod files;
 pub mod plot;
 pub mod table;
 
-pub use files::{check_writable, write_all, write_file};
+pub use files::{check_writable, publish, write_all, write_file};
 
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::{Ablation, Comparison, Outcome};
@@ -17,7 +17,7 @@ use crate::models::{Arm, RunResult};
 /// A rendered output file: its name in the output folder and its contents.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct File {
-    /// File name (no folder).
+    /// File name relative to the output folder (`summary.json`, `published/summary.json`).
     pub name: String,
     /// Contents.
     pub bytes: Vec<u8>,
