@@ -540,6 +540,74 @@ fn extreme_accepted_values_plot_without_overflow() {
 
 // The standing guard.
 
+/// Configurations at the corners of the bounds: the largest urgencies (a tiny baseline, the
+/// largest values), the largest and smallest arenas, steps and lamps.
+#[test]
+fn configs_at_the_bounds_run_bounded_and_finite() {
+    use cogsis_sim::config::limits;
+    type Edit = fn(&mut Config);
+    let corners: &[Edit] = &[
+        |c| {
+            for n in &mut c.needs {
+                n.baseline = limits::BASELINE_MIN as f32;
+                n.max = limits::VALUE_MAX as f32;
+                n.start = limits::VALUE_MAX as f32;
+                n.fail = None;
+            }
+        },
+        |c| {
+            for n in &mut c.needs {
+                n.baseline = limits::VALUE_MAX as f32;
+                n.min = 0.0;
+                n.start = 0.0;
+                n.fall = limits::VALUE_MAX as f32;
+                n.fail = None;
+            }
+        },
+        |c| {
+            c.arena.width = limits::ARENA_MAX;
+            c.arena.height = limits::ARENA_MIN;
+            c.robot.start_half_height = 0.5;
+            c.robot.step = limits::ARENA_MAX;
+            c.robot.wall_margin = limits::ARENA_MAX;
+            c.robot.proximity_range = limits::COORDINATE_MAX;
+        },
+        |c| {
+            c.arena.width = limits::ARENA_MIN;
+            c.arena.height = limits::ARENA_MIN;
+            c.robot.start_half_width = 0.0;
+            c.robot.start_half_height = 0.0;
+            c.robot.step = limits::STEP_MIN;
+            c.robot.probe_angle_deg = limits::PROBE_MIN_DEG;
+        },
+        |c| {
+            c.lamps = vec![c.lamps[0]; limits::LAMPS_MAX];
+            for (i, l) in c.lamps.iter_mut().enumerate() {
+                l.peak = limits::LIGHT_MAX;
+                l.spread = if i % 2 == 0 {
+                    limits::SPREAD_MIN
+                } else {
+                    limits::SPREAD_MAX
+                };
+                l.position = [112.0, 54.0];
+            }
+            c.colour_event_threshold = -limits::LIGHT_MAX;
+        },
+    ];
+    for (k, edit) in corners.iter().enumerate() {
+        let mut c = Config::conflict();
+        edit(&mut c);
+        c.timing.cap = 90.0;
+        c.validate().unwrap_or_else(|e| panic!("corner {k}: {e}"));
+        let world = World::new(&c);
+        for arm in Arm::ALL {
+            let r = run_arm(&c, &world, arm, 11, true)
+                .unwrap_or_else(|e| panic!("corner {k}, {arm:?}: {e}"));
+            check_run(&c, &r).unwrap_or_else(|e| panic!("corner {k}, {arm:?}: {e}"));
+        }
+    }
+}
+
 type Set = fn(&mut Config, f64);
 
 /// The configuration's numeric fields, by path, and how a value lands in each.

@@ -282,7 +282,7 @@ fn relative_name(name: &str) -> Result<&Path, SimError> {
     let p = Path::new(name);
     if name.is_empty() || !p.components().all(|c| matches!(c, Component::Normal(_))) {
         return Err(io_err(format!(
-            "cannot write result file {name:?}: not a plain relative name"
+            "cannot write result file '{name}': not a plain relative name"
         )));
     }
     Ok(p)
