@@ -41,15 +41,24 @@ fn names_in(dir: &Path) -> Vec<String> {
     v
 }
 
-/// Every file under `dir` with its bytes, sorted.
+/// Every file under `dir` (recursively, `sub/name`) with its bytes, sorted.
 fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut v: Vec<(String, Vec<u8>)> = names_in(dir)
-        .into_iter()
-        .map(|n| {
-            let bytes = std::fs::read(dir.join(&n)).unwrap_or_default();
-            (n, bytes)
-        })
-        .collect();
+    fn walk(dir: &Path, prefix: &str, out: &mut Vec<(String, Vec<u8>)>) {
+        for n in names_in(dir) {
+            let p = dir.join(&n);
+            if p.is_dir() {
+                out.push((format!("{prefix}{n}/"), Vec::new()));
+                walk(&p, &format!("{prefix}{n}/"), out);
+            } else {
+                out.push((
+                    format!("{prefix}{n}"),
+                    std::fs::read(&p).unwrap_or_default(),
+                ));
+            }
+        }
+    }
+    let mut v = Vec::new();
+    walk(dir, "", &mut v);
     v.sort();
     v
 }
@@ -96,6 +105,8 @@ fn experiment(config: &Path, out: &Path) -> Output {
     run(&[
         "experiment",
         "conflict",
+        "--model",
+        "intended",
         "-n",
         "1",
         "-j",
@@ -182,7 +193,8 @@ fn endless_work_is_refused_naming_the_fields() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Item 4: a failed write left a partial result set and `.tmp` litter.
+/// Item 4: a failed write left a partial result set and `.tmp` litter. The default run
+/// compares both models, in `published/` and `intended/`.
 #[test]
 fn a_failed_publish_leaves_the_previous_set_and_no_litter() {
     let dir = scratch("publish");
@@ -206,31 +218,49 @@ fn a_failed_publish_leaves_the_previous_set_and_no_litter() {
         }
     };
     let first = args("1")();
-    assert!(first.status.success());
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let set = [
+        "boxplot.svg",
+        "summary.json",
+        "survival.csv",
+        "timeline.svg",
+        "trace.svg",
+    ];
+    assert_eq!(names_in(&out), ["intended", "published"]);
+    assert_eq!(names_in(&out.join("intended")), set);
     // A folder named trace.svg where the set's trace.svg was.
-    std::fs::remove_file(out.join("trace.svg")).unwrap();
-    std::fs::create_dir(out.join("trace.svg")).unwrap();
+    let trace = out.join("intended").join("trace.svg");
+    std::fs::remove_file(&trace).unwrap();
+    std::fs::create_dir(&trace).unwrap();
     let before = contents(&out);
-    assert_bad(&args("2")(), "trace.svg, a folder");
+    assert_bad(&args("2")(), "intended/trace.svg, a folder");
     assert_eq!(contents(&out), before, "the previous set is intact");
     assert_eq!(names_in(&dir), ["out"], "no staging folder left");
     // A file of someone else's is never deleted either.
-    std::fs::remove_dir(out.join("trace.svg")).unwrap();
+    std::fs::remove_dir(&trace).unwrap();
     std::fs::write(out.join("notes.txt"), "mine").unwrap();
     assert_bad(&args("2")(), "notes.txt");
     std::fs::remove_file(out.join("notes.txt")).unwrap();
-    // Replacing a complete set works and leaves no litter.
+    // Replacing a complete set works and leaves no litter; a flat set replaces it too.
     assert!(args("2")().status.success());
-    assert_eq!(
-        names_in(&out),
-        [
-            "boxplot.svg",
-            "summary.json",
-            "survival.csv",
-            "timeline.svg",
-            "trace.svg"
-        ]
-    );
+    assert_eq!(names_in(&out.join("published")), set);
+    assert_eq!(names_in(&dir), ["out"]);
+    let flat = run(&[
+        "experiment",
+        "conflict",
+        "--model",
+        "intended",
+        "-n",
+        "1",
+        "-o",
+        &o,
+    ]);
+    assert!(flat.status.success());
+    assert_eq!(names_in(&out), set);
     assert_eq!(names_in(&dir), ["out"]);
     let _ = std::fs::remove_dir_all(&dir);
 }
