@@ -1,6 +1,6 @@
 //! The intended model: the arena, lamps and robot as the paper describes them, with
 //! `cogsis-control`'s [`CogsisController`](cogsis_control::CogsisController) driving the
-//! robot through the [`brain::Brain`] seam, stepped on the simulated time base by [`run`].
+//! robot through the [`brain::Brain`] seam, stepped on the simulated time base by [`run`](mod@run).
 
 pub mod brain;
 pub mod cogsis;
