@@ -11,7 +11,8 @@ pub mod table;
 pub use files::{check_writable, publish, write_all, write_file};
 
 use crate::error::{SimError, SimErrorKind};
-use crate::experiments::{Ablation, Comparison, Outcome};
+use crate::experiments::{Ablation, Comparison, Model, Outcome};
+use crate::models::published::light::Light;
 use crate::models::{Arm, RunResult};
 
 /// A rendered output file: its name in the output folder and its contents.
@@ -101,17 +102,22 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
                 s.cap_minutes,
             )?,
         ),
-        svg(
-            &named(prefix, "trace.svg"),
-            plot::trace(
-                &format!(
-                    "{}, {} model: robot path, coloured by behaviour",
-                    s.experiment, s.model
-                ),
-                &c.config,
-                &runs,
-            )?,
-        ),
+        svg(&named(prefix, "trace.svg"), {
+            let title = format!(
+                "{}, {} model: robot path over the light it senses, coloured by behaviour",
+                s.experiment, s.model
+            );
+            match c.model {
+                Model::Intended => plot::trace(&title, &c.config, &runs)?,
+                Model::Published => {
+                    let sensed = Light::new(&c.config);
+                    let (cx, cy) = (c.config.arena.width / 2.0, c.config.arena.height / 2.0);
+                    plot::trace_in(&title, &c.config, &runs, &|x, y| {
+                        sensed.read([x - cx, y - cy])
+                    })?
+                }
+            }
+        }),
         svg(
             &named(prefix, "timeline.svg"),
             plot::timeline(

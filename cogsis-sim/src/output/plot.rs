@@ -358,8 +358,8 @@ fn arena_panel(
     config: &Config,
     label: &str,
     run: &RunResult,
+    light: &dyn Fn(f64, f64) -> [f64; 3],
 ) -> Result<(), SimError> {
-    let world = World::new(config);
     let (w, h) = (bound(config.arena.width), bound(config.arena.height));
     let (t0, t1) = excerpt(&run.trace);
     let caption = format!(
@@ -391,7 +391,7 @@ fn arena_panel(
     for i in 0..nx {
         for j in 0..ny {
             let (x, y) = (i as f64 * cell, j as f64 * cell);
-            let rgb = world.light(x + cell / 2.0, y + cell / 2.0);
+            let rgb = light(x + cell / 2.0, y + cell / 2.0);
             let f = |v: f64| (v / 160.0).clamp(0.0, 1.0);
             let (r, g, b) = (f(rgb[0]), f(rgb[1]), f(rgb[2]));
             let c = RGBColor(
@@ -412,9 +412,9 @@ fn arena_panel(
         for i in 0..=nx * 2 {
             for j in 0..=ny * 2 {
                 let (x, y) = (i as f64 * cell / 2.0, j as f64 * cell / 2.0);
-                let inside = World::in_zone(need, &world.light(x, y));
-                let right = World::in_zone(need, &world.light(x + cell / 2.0, y));
-                let up = World::in_zone(need, &world.light(x, y + cell / 2.0));
+                let inside = World::in_zone(need, &light(x, y));
+                let right = World::in_zone(need, &light(x + cell / 2.0, y));
+                let up = World::in_zone(need, &light(x, y + cell / 2.0));
                 if inside != right || inside != up {
                     pts.push((x, y));
                 }
@@ -521,6 +521,22 @@ pub fn trace(
     config: &Config,
     runs: &[(String, &RunResult)],
 ) -> Result<String, SimError> {
+    let world = World::new(config);
+    trace_in(title, config, runs, &|x, y| world.light(x, y))
+}
+
+/// [`trace`] over the light as the robot senses it, `light(x, y)` per channel at the arena
+/// point (x, y) (cm from the bottom-left corner): the background and the zone edges follow it
+/// (the published model's sensing shrinks the zones).
+///
+/// # Errors
+/// Drawing errors.
+pub fn trace_in(
+    title: &str,
+    config: &Config,
+    runs: &[(String, &RunResult)],
+    light: &dyn Fn(f64, f64) -> [f64; 3],
+) -> Result<String, SimError> {
     register();
     let panel_h = 330;
     let height = 40 + 24 + panel_h * runs.len().max(1) as u32;
@@ -545,7 +561,7 @@ pub fn trace(
         )?;
         let panels = body.split_evenly((runs.len().max(1), 1));
         for (area, (label, run)) in panels.iter().zip(runs) {
-            arena_panel(area, config, label, run)?;
+            arena_panel(area, config, label, run, light)?;
         }
         root.present().map_err(err("trace"))?;
     }

@@ -14,6 +14,7 @@ use crate::models::published::light::Light;
 use crate::models::published::mechanisms::StartPose;
 use crate::models::published::params::Params;
 use crate::models::published::tick::Robot;
+use crate::models::record::Recorder;
 use crate::models::{Arm, Cause, RunResult, TimelinePoint, TracePoint};
 use crate::seed::{flock_seed, mix, unit};
 
@@ -42,7 +43,7 @@ pub fn start(p: &Params, arm: Arm, seed: u64) -> ((f64, f64, f64), u64) {
 
 /// Runs one replicate of `arm` in the published model of `config`, from replicate seed
 /// `seed`; with `record` it keeps the trace (one point per loop) and the timeline (one point
-/// per update of the internal variables).
+/// per update of the internal variables), bounded by a [`Recorder`].
 ///
 /// # Errors
 /// A configuration the published model cannot run.
@@ -52,8 +53,7 @@ pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResu
     let (pose, fseed) = start(&p, arm, seed);
     let mut robot = Robot::new(config, &p, &light, arm, pose, fseed)?;
     let (cx, cy) = (p.arena[0] / 2.0, p.arena[1] / 2.0);
-    let mut trace = Vec::new();
-    let mut timeline = Vec::new();
+    let mut rec = Recorder::new(record);
     let mut loops = 0u64;
     while loops < p.cap_loops {
         let t = loops as f64 * p.loop_seconds;
@@ -67,10 +67,10 @@ pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResu
             robot.tick();
         }
         loops += 1;
-        if record {
+        if rec.is_on() {
             let a = robot.active();
             let bits = u32::from(a[0]) | u32::from(a[1]) << 1;
-            trace.push(TracePoint {
+            rec.tick(TracePoint {
                 t,
                 x: robot.body.x + cx,
                 y: robot.body.y + cy,
@@ -78,7 +78,7 @@ pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResu
                 active: bits,
             });
             if loops == 1 || robot.updated_in_last_steps(p.cdm_steps) {
-                timeline.push(TimelinePoint {
+                rec.period(TimelinePoint {
                     t,
                     values: robot
                         .internals
@@ -95,6 +95,7 @@ pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResu
         }
     }
     let censored = robot.failed.is_none();
+    let (trace, timeline) = rec.finish();
     Ok(RunResult {
         seconds: loops as f64 * p.loop_seconds,
         ticks: loops,
