@@ -778,3 +778,52 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// The same guard for the published model, with any of its mechanisms switched off: an
+    /// accepted configuration runs both arms to a short cap, finite, inside the arena, and
+    /// plots.
+    #[test]
+    fn accepted_configs_run_the_published_model(
+        homeostasis in any::<bool>(),
+        edits in prop::collection::vec((0..FIELDS.len(), value()), 0..4),
+        off in prop::collection::vec(any::<bool>(), 14),
+        loops in 0u64..150,
+        seed in any::<u64>(),
+    ) {
+        use cogsis_sim::models::published::{self, mechanisms::SWITCHES};
+        let mut c = if homeostasis { Config::homeostasis() } else { Config::conflict() };
+        for &(field, v) in &edits {
+            (FIELDS[field].1)(&mut c, v);
+        }
+        for (s, &o) in SWITCHES.iter().zip(&off) {
+            if o {
+                s.turn_off(&mut c.published);
+            }
+        }
+        c.published.cap_loops = loops;
+        let steps = u64::from(c.timing.cdm_steps_per_tick.max(1));
+        c.timing.cap = c.timing.tick() * ((loops.min(20_000 / steps)) as f64 + 0.5);
+        if c.validate().is_ok() {
+            let (cap, tick) = published::cap_and_tick(&c);
+            for arm in Arm::ALL {
+                let r = published::run_arm(&c, arm, seed, true)
+                    .map_err(|e| TestCaseError::fail(format!("{arm:?}: {e} for {edits:?}")))?;
+                prop_assert!(r.ticks <= cap);
+                prop_assert!(r.seconds.is_finite() && (r.seconds - r.ticks as f64 * tick).abs() < 1e-6);
+                for p in &r.trace {
+                    prop_assert!((0.0..=c.arena.width).contains(&p.x));
+                    prop_assert!((0.0..=c.arena.height).contains(&p.y));
+                }
+                for p in &r.timeline {
+                    prop_assert!(p.values.iter().all(|v| v.is_finite()));
+                }
+                let runs = [("run".to_string(), &r)];
+                plot::trace("guard", &c, &runs).map_err(|e| TestCaseError::fail(e.to_string()))?;
+                plot::timeline("guard", &c, &runs).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            }
+        }
+    }
+}
