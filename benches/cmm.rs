@@ -1,6 +1,6 @@
 //! Criterion benches of the binary CMM (`cogsis-cmm`): train and recall for 2×3, 64×64,
 //! 1024×1024 and 4096×4096 with 16 active cue bits, for every threshold, beside naive
-//! per-bit baselines measured in the same run. Target (DESIGN.md §5): Willshaw recall at
+//! per-bit baselines measured in the same run. Target: Willshaw recall at
 //! 4096×4096 with 16 active inputs ≤ 1 µs.
 //!
 //! Run: `cargo bench -p cogsis-benches --bench cmm` (add `-- --warm-up-time 1

@@ -20,8 +20,8 @@ use rand_core::SeedableRng;
 #[derive(Debug, Default)]
 struct Memory([[bool; 3]; 2]);
 
-impl cogsis_cmm::ErrorType for Memory {
-    type Error = cogsis_cmm::ErrorKind;
+impl cogsis_cmm::image::ErrorType for Memory {
+    type Error = cogsis_cmm::image::ErrorKind;
 }
 
 impl InternalImage for Memory {

@@ -1,4 +1,5 @@
-//! Criterion benchmarks of the flocking CDM step (DESIGN.md §5).
+//! Criterion benchmarks of the flocking CDM step (targets: 15 agents ≤ 1 µs, 1,000 agents
+//! ≤ 100 µs, 10,000 agents ≤ 2 ms per step).
 //!
 //! `cargo bench -p cogsis-benches --bench flock`
 //!

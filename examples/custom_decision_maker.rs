@@ -14,7 +14,8 @@
 
 use core::time::Duration;
 
-use cogsis_cdm::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
+use cogsis_cdm::decision::ErrorType;
+use cogsis_cdm::{DecisionError, DecisionMaker, NeedSet, check_urgencies};
 use cogsis_control::{Behaviour, CogsisController, Goal, LastCommand, Obstacle, TickInput, paper};
 use cogsis_sensors::{HomeostaticVariable, Status, Zone, presets};
 

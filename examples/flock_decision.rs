@@ -1,7 +1,7 @@
 //! Drives the flocking CDM with a scripted urgency schedule and prints the decision timeline.
 //!
 //! Charge falls from full (C = 20) to nearly empty, then recovers on the charger; meanwhile
-//! the temperature rises from 30 to 70 degrees. Urgencies follow DESIGN.md §4.2: heat (need 0,
+//! the temperature rises from 30 to 70 degrees. Urgencies follow docs/reference-model.md §2: heat (need 0,
 //! to avoid) `max(T/45 − 1, 0)`, charge (need 1, to restore) `max(20/(2C) − 1, 0)`.
 //!
 //! `cargo run -p cogsis-examples --example flock_decision`

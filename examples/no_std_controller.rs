@@ -16,9 +16,10 @@
 mod firmware {
     use core::convert::Infallible;
 
+    use cogsis_control::actuator::ErrorType;
     use cogsis_control::{
-        Actuator, CogsisController, Command, ControlError, ErrorType, Motion, Obstacle, TickInput,
-        TickRecord, paper,
+        Actuator, CogsisController, Command, ControlError, Motion, Obstacle, TickInput, TickRecord,
+        paper,
     };
     use cogsis_sensors::{HomeostaticVariable, Status, Zone, presets};
     use rand_core::SeedableRng;

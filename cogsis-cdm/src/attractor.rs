@@ -19,8 +19,25 @@ pub const MAX_ATTRACTORS: usize = crate::decision::MAX_NEEDS + 1;
 
 /// The default attractor capacity of a fixed-size [`Flock`](crate::Flock): 3, the reference
 /// model's two needs plus the neutral attractor. A flock with more needs names its capacity,
-/// e.g. `Flock<f32, 15, 0, 6>` for five needs and the neutral attractor.
-pub const DEFAULT_ATTRACTORS: usize = 3;
+/// e.g. `Flock<f32, 15, 0, { attractors_for(5) }>` (= 6) for five needs and the neutral
+/// attractor.
+pub const DEFAULT_ATTRACTORS: usize = attractors_for(2);
+
+/// The attractor capacity a fixed-size [`Flock`](crate::Flock) needs for `needs` needs and
+/// the neutral attractor: `needs + 1` (saturating). A configuration without the neutral
+/// attractor needs one fewer.
+///
+/// ```
+/// use cogsis_cdm::{attractors_for, Flock, FlockConfig};
+///
+/// let three = FlockConfig::<f32>::with_needs(3)?;
+/// let flock = Flock::<f32, 15, 0, { attractors_for(3) }>::seeded(&three, 7)?;
+/// assert_eq!(flock.attractor_count(), 4);
+/// # Ok::<(), cogsis_cdm::ConfigError>(())
+/// ```
+pub const fn attractors_for(needs: usize) -> usize {
+    needs.saturating_add(1)
+}
 
 /// One attractor of the flock's world: a Gaussian bump.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,5 +1,7 @@
-//! The flock's configuration: every parameter of the reference model (DESIGN.md §4.1), with
-//! `Default` = the reference model and [`FlockConfig::validate`] naming the bad field.
+//! The flock's configuration: every parameter of the reference model (see
+//! [the reference model, §1](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#1-the-decision-maker-world-and-flock)),
+//! with `Default` = the reference model and [`FlockConfig::validate`] naming the bad field
+//! and the value it was given.
 
 use core::fmt;
 
@@ -24,13 +26,46 @@ pub enum ConfigErrorKind {
     Capacity,
 }
 
-/// A configuration value that cannot be used: which field, what kind of problem, and the
-/// requirement it breaks.
+/// A configuration value that cannot be used: which field, what kind of problem, the
+/// requirement it breaks and, where there is one, the value it was given
+/// ([`value`](Self::value), or [`count`](Self::count) against [`limit`](Self::limit)).
+///
+/// ```
+/// use cogsis_cdm::{Flock, FlockConfig};
+///
+/// let three = FlockConfig::<f32>::with_needs(3)?; // 3 needs + the neutral attractor
+/// let err = Flock::<f32, 15>::seeded(&three, 1).unwrap_err(); // room for 3 attractors only
+/// assert_eq!((err.count(), err.limit()), (Some(4), Some(3)));
+/// assert_eq!(
+///     err.to_string(),
+///     "flock config `needs` exceeds a capacity: must be at most the flock's attractor \
+///      capacity ATTRACTORS (needs + the neutral attractor; attractors_for(needs) computes it); \
+///      got 4, at most 3"
+/// );
+/// let mut bad = FlockConfig::<f32>::default();
+/// bad.lattice.h = 1.5;
+/// assert_eq!(bad.validate().unwrap_err().to_string(), "flock config `lattice.h` is out of range: must be in [0, 1); got 1.5");
+/// # Ok::<(), cogsis_cdm::ConfigError>(())
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ConfigError {
     field: &'static str,
     kind: ConfigErrorKind,
     requirement: &'static str,
+    given: Given,
+}
+
+/// What a [`ConfigError`] was given (private: read through its accessors).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Given {
+    Nothing,
+    /// A number, as its `f64` bits (so the error stays `Eq`).
+    Value(u64),
+    /// A count and the largest allowed.
+    Count {
+        count: usize,
+        limit: usize,
+    },
 }
 
 impl ConfigError {
@@ -44,6 +79,24 @@ impl ConfigError {
             field,
             kind,
             requirement,
+            given: Given::Nothing,
+        }
+    }
+
+    /// The same error, reporting the number `value` the field was given.
+    pub const fn with_value(self, value: f64) -> Self {
+        ConfigError {
+            given: Given::Value(value.to_bits()),
+            ..self
+        }
+    }
+
+    /// The same error, reporting a count (`count` needs, agents, attractors) against the
+    /// largest allowed, `limit`.
+    pub const fn with_count(self, count: usize, limit: usize) -> Self {
+        ConfigError {
+            given: Given::Count { count, limit },
+            ..self
         }
     }
 
@@ -62,6 +115,30 @@ impl ConfigError {
     pub const fn requirement(&self) -> &'static str {
         self.requirement
     }
+
+    /// The number the field was given, where the error concerns one number.
+    pub const fn value(&self) -> Option<f64> {
+        match self.given {
+            Given::Value(bits) => Some(f64::from_bits(bits)),
+            _ => None,
+        }
+    }
+
+    /// The count given (needs, agents, attractors), for a [`ConfigErrorKind::Capacity`] error.
+    pub const fn count(&self) -> Option<usize> {
+        match self.given {
+            Given::Count { count, .. } => Some(count),
+            _ => None,
+        }
+    }
+
+    /// The largest count allowed, for a [`ConfigErrorKind::Capacity`] error.
+    pub const fn limit(&self) -> Option<usize> {
+        match self.given {
+            Given::Count { limit, .. } => Some(limit),
+            _ => None,
+        }
+    }
 }
 
 impl fmt::Display for ConfigError {
@@ -75,7 +152,12 @@ impl fmt::Display for ConfigError {
             f,
             "flock config `{}` {what}: must be {}",
             self.field, self.requirement
-        )
+        )?;
+        match self.given {
+            Given::Nothing => Ok(()),
+            Given::Value(bits) => write!(f, "; got {}", f64::from_bits(bits)),
+            Given::Count { count, limit } => write!(f, "; got {count}, at most {limit}"),
+        }
     }
 }
 
@@ -160,6 +242,21 @@ pub struct StartConfig<T> {
     pub heading: T,
 }
 
+impl<T: Real> StartConfig<T> {
+    /// The start of [`FlockConfig::with_needs`] for `n ≠ 2` needs in a world of side
+    /// `world`: the square is centred on the world's centre (the neutral attractor), at
+    /// `world / 4` from every need's attractor, and every agent heads along the bisector
+    /// between the attractors of need `n − 1` and need 0 (angle `−90° − 180°/n`).
+    fn clear_of_layout(n: usize, world: f64) -> Self {
+        let heading = -core::f64::consts::FRAC_PI_2 - core::f64::consts::PI / n as f64;
+        StartConfig {
+            centre: Vec2::new(T::from_f64(world / 2.0), T::from_f64(world / 2.0)),
+            spread: T::from_f64(2.0),
+            heading: T::from_f64(heading),
+        }
+    }
+}
+
 impl<T: Real> Default for StartConfig<T> {
     fn default() -> Self {
         StartConfig {
@@ -190,7 +287,8 @@ impl<T: Real> Default for DecisionConfig<T> {
     }
 }
 
-/// Every parameter of the flocking CDM. `Default` is the reference model (DESIGN.md §4.1)
+/// Every parameter of the flocking CDM. `Default` is the reference model
+/// ([reference model §1](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#1-the-decision-maker-world-and-flock))
 /// with two needs: temperature (need 0) and charge (need 1).
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -287,17 +385,29 @@ impl<T: Real> FlockConfig<T> {
     }
 
     /// The reference model with `n` needs (`1..=MAX_NEEDS`) in the default layout: need k's
-    /// attractor (σ = 7) sits on the circle of radius `world_size / 4` around the world's
-    /// centre at angle `−90° + k · 360°/n`. For `n = 2` that is exactly the reference layout
-    /// ((30, 15) and (30, 45)); for `n = 1` a single attractor at (30, 15). With many needs
-    /// the attractors overlap (their spacing on the circle is `2π · 15 / n`).
+    /// attractor (σ = 7) sits on the circle of radius `world_size / 4` (15) around the
+    /// world's centre at angle `−90° + k · 360°/n`; the neutral attractor stays at the centre.
+    /// For `n = 2` that is exactly the reference model, start included (attractors at
+    /// (30, 15) and (30, 45), agents starting near (15, 30) heading east); for `n = 1` a
+    /// single attractor at (30, 15). With many needs the attractors overlap (their spacing
+    /// on the circle is `2π · 15 / n`).
+    ///
+    /// **The start for `n ≠ 2`.** The reference start square (15, 30) lies on the circle, so
+    /// with other counts it would sit on or near an attractor (with four needs, on need 3's)
+    /// and report that need active at zero urgency. For `n ≠ 2` the start square is
+    /// therefore centred on the world's centre (30, 30), 15 units from every need's attractor
+    /// (at least 12 for an agent of the ±2 square, beyond the decision radius 7), and the
+    /// agents head along the bisector between the attractors of need `n − 1` and need 0
+    /// (angle `−90° − 180°/n`), out through the widest gap. With every urgency 0, no need is
+    /// active in the first 50 steps for `n = 1..=8` (a test holds this for several seeds).
     pub fn with_needs(n: usize) -> Result<Self, ConfigError> {
         if n == 0 || n > MAX_NEEDS {
             return Err(ConfigError::new(
                 "needs",
                 ConfigErrorKind::Capacity,
                 "1..=MAX_NEEDS needs",
-            ));
+            )
+            .with_count(n, MAX_NEEDS));
         }
         let mut cfg = Self::reference();
         if n == 2 {
@@ -320,6 +430,7 @@ impl<T: Real> FlockConfig<T> {
                 T::ZERO,
             ));
         }
+        cfg.start = StartConfig::clear_of_layout(n, 60.0);
         Ok(cfg)
     }
 
@@ -330,21 +441,21 @@ impl<T: Real> FlockConfig<T> {
             if v.is_finite() {
                 Ok(v)
             } else {
-                Err(ConfigError::new(field, NotFinite, "finite"))
+                Err(ConfigError::new(field, NotFinite, "finite").with_value(v.to_f64()))
             }
         }
         fn positive<T: Real>(field: &'static str, v: T) -> Result<T, ConfigError> {
             if finite(field, v)? > T::ZERO {
                 Ok(v)
             } else {
-                Err(ConfigError::new(field, OutOfRange, "positive"))
+                Err(ConfigError::new(field, OutOfRange, "positive").with_value(v.to_f64()))
             }
         }
         fn non_negative<T: Real>(field: &'static str, v: T) -> Result<T, ConfigError> {
             if finite(field, v)? >= T::ZERO {
                 Ok(v)
             } else {
-                Err(ConfigError::new(field, OutOfRange, "non-negative"))
+                Err(ConfigError::new(field, OutOfRange, "non-negative").with_value(v.to_f64()))
             }
         }
         let w = positive("world_size", self.world_size)?;
@@ -373,11 +484,10 @@ impl<T: Real> FlockConfig<T> {
         positive("lattice.epsilon", l.epsilon)?;
         let a = positive("lattice.a", l.a)?;
         if finite("lattice.b", l.b)? < a {
-            return Err(ConfigError::new(
-                "lattice.b",
-                OutOfRange,
-                "at least lattice.a",
-            ));
+            return Err(
+                ConfigError::new("lattice.b", OutOfRange, "at least lattice.a")
+                    .with_value(l.b.to_f64()),
+            );
         }
         // φ uses a + b: it must be a number of the flock's type (keeps every lattice term
         // finite, which the exact neighbour sums rely on).
@@ -390,15 +500,16 @@ impl<T: Real> FlockConfig<T> {
         }
         let d = positive("lattice.d", l.d)?;
         if finite("lattice.r", l.r)? <= d {
-            return Err(ConfigError::new(
-                "lattice.r",
-                OutOfRange,
-                "greater than lattice.d",
-            ));
+            return Err(
+                ConfigError::new("lattice.r", OutOfRange, "greater than lattice.d")
+                    .with_value(l.r.to_f64()),
+            );
         }
         let h = finite("lattice.h", l.h)?;
         if !(h >= T::ZERO && h < T::ONE) {
-            return Err(ConfigError::new("lattice.h", OutOfRange, "in [0, 1)"));
+            return Err(
+                ConfigError::new("lattice.h", OutOfRange, "in [0, 1)").with_value(h.to_f64())
+            );
         }
         let r = positive("neighbour_radius", self.neighbour_radius)?;
         if r > w * T::from_f64(0.5) {
@@ -406,21 +517,21 @@ impl<T: Real> FlockConfig<T> {
                 "neighbour_radius",
                 OutOfRange,
                 "at most half the world size",
-            ));
+            )
+            .with_value(r.to_f64()));
         }
         finite("motive.distance", self.motive.distance)?;
         finite("motive.c1", self.motive.c1)?;
         if self.motive.update_every == 0 {
-            return Err(ConfigError::new(
-                "motive.update_every",
-                OutOfRange,
-                "at least 1",
-            ));
+            return Err(
+                ConfigError::new("motive.update_every", OutOfRange, "at least 1").with_value(0.0),
+            );
         }
         let m = &self.motion;
         let turn = positive("motion.max_turn", m.max_turn)?;
         if turn > T::from_f64(core::f64::consts::PI) {
-            return Err(ConfigError::new("motion.max_turn", OutOfRange, "in (0, π]"));
+            return Err(ConfigError::new("motion.max_turn", OutOfRange, "in (0, π]")
+                .with_value(turn.to_f64()));
         }
         non_negative("motion.step_gain", m.step_gain)?;
         let lo = non_negative("motion.min_step", m.min_step)?;
@@ -431,23 +542,25 @@ impl<T: Real> FlockConfig<T> {
                 "motion.max_step",
                 OutOfRange,
                 "at least motion.min_step and motion.min_step_isolated",
-            ));
+            )
+            .with_value(hi.to_f64()));
         }
         finite("start.centre", self.start.centre.x)?;
         finite("start.centre", self.start.centre.y)?;
         let s = non_negative("start.spread", self.start.spread)?;
         if s > w {
-            return Err(ConfigError::new(
-                "start.spread",
-                OutOfRange,
-                "at most the world size",
-            ));
+            return Err(
+                ConfigError::new("start.spread", OutOfRange, "at most the world size")
+                    .with_value(s.to_f64()),
+            );
         }
         finite("start.heading", self.start.heading)?;
         positive("decision.radius", self.decision.radius)?;
         let q = positive("decision.quorum", self.decision.quorum)?;
         if q > T::ONE {
-            return Err(ConfigError::new("decision.quorum", OutOfRange, "in (0, 1]"));
+            return Err(
+                ConfigError::new("decision.quorum", OutOfRange, "in (0, 1]").with_value(q.to_f64())
+            );
         }
         let max_m = positive("max_strength", self.max_strength)?;
         // `update`: every `UpdateOrder` is valid with every other field (the sequential

@@ -7,8 +7,11 @@
 //! projects can write their own against this module alone, with no heap.
 //!
 //! Errors follow the embedded-hal pattern: [`ErrorType`] names an implementor's error type and
-//! every error maps to a portable [`ErrorKind`]. [`DecisionError`] is a ready-made error type
-//! and [`check_urgencies`] the shared input validation, so an implementor need write neither.
+//! every error maps to a portable [`ErrorKind`] through the [`Error`] trait. The three live
+//! here, under `cogsis_cdm::decision` (not at the crate root), so they do not clash with the
+//! traits of the same names in `cogsis_cmm::image` and `cogsis_control::actuator`.
+//! [`DecisionError`] is a ready-made error type and [`check_urgencies`] the shared input
+//! validation, so an implementor need write neither.
 
 use core::fmt;
 use core::time::Duration;
@@ -243,6 +246,20 @@ impl DecisionError {
     pub const fn need(&self) -> Option<usize> {
         self.need
     }
+
+    /// The portable kind (the same as [`Error::kind`], without importing the trait).
+    pub const fn kind(&self) -> ErrorKind {
+        self.kind
+    }
+
+    /// For a [`ErrorKind::WrongNeedCount`] error: the number of needs the maker serves and
+    /// the number of urgencies it was given.
+    pub const fn counts(&self) -> Option<(usize, usize)> {
+        match self.kind {
+            ErrorKind::WrongNeedCount => Some((self.expected, self.got)),
+            _ => None,
+        }
+    }
 }
 
 impl Error for DecisionError {
@@ -271,7 +288,8 @@ impl core::error::Error for DecisionError {}
 /// finite and non-negative. `-0.0` counts as zero. The first offending need is reported.
 ///
 /// ```
-/// use cogsis_cdm::{check_urgencies, Error, ErrorKind};
+/// use cogsis_cdm::check_urgencies;
+/// use cogsis_cdm::decision::ErrorKind;
 /// assert!(check_urgencies(2, &[0.0, 1.5]).is_ok());
 /// assert_eq!(check_urgencies(2, &[0.0]).unwrap_err().kind(), ErrorKind::WrongNeedCount);
 /// assert_eq!(check_urgencies(2, &[0.0, f32::NAN]).unwrap_err().need(), Some(1));
@@ -303,7 +321,8 @@ pub fn check_urgencies(needs: usize, urgencies: &[f32]) -> Result<(), DecisionEr
 ///
 /// ```
 /// use core::time::Duration;
-/// use cogsis_cdm::{check_urgencies, DecisionError, DecisionMaker, ErrorType, NeedSet};
+/// use cogsis_cdm::decision::ErrorType;
+/// use cogsis_cdm::{check_urgencies, DecisionError, DecisionMaker, NeedSet};
 ///
 /// /// Activates a need above `on`, releases it below `off`.
 /// struct Hysteresis<const N: usize> {

@@ -452,14 +452,18 @@ impl<T: Real, const A: usize> Core<T, A> {
                 "agents",
                 ConfigErrorKind::Capacity,
                 "between 1 and u32::MAX agents",
-            ));
+            )
+            .with_count(agents, u32::MAX as usize));
         }
-        if cfg.needs.len() + usize::from(cfg.neutral.is_some()) > A {
+        let attractors = cfg.needs.len() + usize::from(cfg.neutral.is_some());
+        if attractors > A {
             return Err(ConfigError::new(
                 "needs",
                 ConfigErrorKind::Capacity,
-                "at most the flock's attractor capacity A (needs + neutral)",
-            ));
+                "at most the flock's attractor capacity ATTRACTORS (needs + the neutral \
+                 attractor; attractors_for(needs) computes it)",
+            )
+            .with_count(attractors, A));
         }
         let world = World::new(cfg.world_size).ok_or(ConfigError::new(
             "world_size",
@@ -863,9 +867,9 @@ impl<T: Real, const A: usize> Core<T, A> {
                         let near = valid & z_sq.le(r_sq);
                         let lat = V::<T>::mask_bits(near & z_sq.le(range_sq));
                         if !one_neighbourhood {
-                            let near = i32x8::new(V::<T>::mask_to_i32(near));
-                            own[0] += i32x8::new(*hx) & near;
-                            own[1] += i32x8::new(*hy) & near;
+                            let near = i32x8::from(V::<T>::mask_to_i32(near));
+                            own[0] += i32x8::from(*hx) & near;
+                            own[1] += i32x8::from(*hy) & near;
                             own[2] -= near;
                             let (Some(dx_out), Some(dy_out), Some(n_out)) = (
                                 odx[c..].first_chunk_mut::<LANES>(),
@@ -874,9 +878,9 @@ impl<T: Real, const A: usize> Core<T, A> {
                             ) else {
                                 break;
                             };
-                            *dx_out = (i32x8::new(*dx_out) + (dix & near)).to_array();
-                            *dy_out = (i32x8::new(*dy_out) + (diy & near)).to_array();
-                            *n_out = (i32x8::new(*n_out) - near).to_array();
+                            *dx_out = (i32x8::from(*dx_out) + (dix & near)).to_array();
+                            *dy_out = (i32x8::from(*dy_out) + (diy & near)).to_array();
+                            *n_out = (i32x8::from(*n_out) - near).to_array();
                         }
                         if batch.len + LANES > BATCH {
                             batch.flush(&self.lattice, self.fixed.force_scale, acc);
@@ -1247,8 +1251,9 @@ macro_rules! common_methods {
 /// `ATTRACTORS` is the attractor capacity, needs plus the neutral attractor
 /// ([`DEFAULT_ATTRACTORS`] = 3 by default: the reference model's two needs and the neutral
 /// one); a configuration with more attractors is rejected with a
-/// [`ConfigErrorKind::Capacity`] error on field `"needs"`. For five needs and the neutral
-/// attractor write `Flock<f32, 15, 0, 6>`.
+/// [`ConfigErrorKind::Capacity`] error on field `"needs"` that reports both numbers. For five
+/// needs and the neutral attractor write `Flock<f32, 15, 0, { attractors_for(5) }>`
+/// ([`attractors_for`](crate::attractors_for)).
 ///
 /// The reference configuration `Flock<f32, 15>` takes 1,168 bytes (`size_of`, checked by a
 /// unit test).
@@ -1289,6 +1294,13 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
         let mut f = Self::blank(cfg)?;
         f.core.place(cfg, rng, &mut f.agents);
         Ok(f)
+    }
+
+    /// A flock placed in the configured start square by a generator seeded with `seed`
+    /// (SplitMix64, built in): no RNG crate needed. The same seed gives the same flock on
+    /// every target and build.
+    pub fn seeded(cfg: &FlockConfig<T>, seed: u64) -> Result<Self, ConfigError> {
+        Self::new(cfg, &mut crate::seed::SplitMix64::new(seed))
     }
 
     /// A flock of the given agents (positions are wrapped into the world).
@@ -1380,6 +1392,12 @@ impl<T: Real> DynFlock<T> {
         f.core.place(cfg, rng, &mut a);
         f.agents = a;
         Ok(f)
+    }
+
+    /// A flock of `agents` agents placed by a generator seeded with `seed`, as
+    /// [`Flock::seeded`].
+    pub fn seeded(cfg: &FlockConfig<T>, agents: usize, seed: u64) -> Result<Self, ConfigError> {
+        Self::new(cfg, agents, &mut crate::seed::SplitMix64::new(seed))
     }
 
     /// A flock of the given agents (positions are wrapped into the world).
@@ -1539,7 +1557,7 @@ mod tests {
 
     #[test]
     fn reference_flock_fits_the_controller_budget() {
-        // The reference configuration: 15 agents, all pairs, 2 needs + neutral (DESIGN.md §5:
+        // The reference configuration: 15 agents, all pairs, 2 needs + neutral (the project's target:
         // the whole controller embedding it must stay within 2 KiB).
         let size = core::mem::size_of::<Flock<f32, 15>>();
         std::println!("size_of::<Flock<f32, 15>>() = {size} B");

@@ -157,7 +157,7 @@ impl Lanes<f32> for F32x8 {
     }
     #[inline(always)]
     fn from_array(a: [f32; LANES]) -> Self {
-        F32x8(wide::f32x8::new(a))
+        F32x8(wide::f32x8::from(a))
     }
     #[inline(always)]
     fn to_array(self) -> [f32; LANES] {
@@ -347,9 +347,9 @@ impl<T: Real> Lanes<T> for Arr<T> {
         // |x| < 1 truncates to 0; beyond, floor or ceiling toward zero.
         Arr(self.0.map(|x| {
             if x < T::ZERO {
-                -((-x).floor())
+                -((-x).floor_exact())
             } else {
-                x.floor()
+                x.floor_exact()
             }
         }))
     }

@@ -226,10 +226,10 @@ mod tests {
     fn bump_by_hand() {
         assert_eq!(bump(0.0, 0.5), 1.0);
         assert_eq!(bump(0.49, 0.5), 1.0);
-        assert!((bump(0.5, 0.5) - 1.0).abs() < 1e-15);
+        assert!((bump(0.5f64, 0.5) - 1.0).abs() < 1e-15);
         // Halfway through the band: ½(1 + cos(π/2)) = ½.
-        assert!((bump(0.75, 0.5) - 0.5).abs() < 1e-15);
-        assert!(bump(1.0, 0.5).abs() < 1e-15);
+        assert!((bump(0.75f64, 0.5) - 0.5).abs() < 1e-15);
+        assert!(bump(1.0f64, 0.5).abs() < 1e-15);
         assert_eq!(bump(1.01, 0.5), 0.0);
         // cos(π/4) at a quarter.
         let q = 0.5 * (1.0 + (core::f64::consts::FRAC_PI_4).cos());

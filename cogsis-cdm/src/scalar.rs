@@ -7,28 +7,51 @@
 //! A flock stepped on a `no_std` robot and the same flock stepped in a `std` simulator give
 //! bit-identical states for the same seed, and Cargo feature unification elsewhere in a
 //! dependency graph cannot change that.
+//!
+//! [`Real`] is built on [`num_traits::float::FloatCore`] (re-exported as
+//! [`cogsis_cdm::num_traits`](crate::num_traits)): generic code that already writes
+//! num-traits bounds can take the flock's scalar as it is, and gets `floor`, `round`, `abs`,
+//! `is_finite`, `min`, `max`, `epsilon()`, ... from there. `FloatCore` has no transcendental
+//! functions; [`Real`] adds the few the model needs (`sqrt`, `exp`, `cos`, `sin`) from
+//! `libm`, so they are the same functions with and without `std`. Everything `FloatCore`
+//! supplies is exact (IEEE), so which of its implementations a build ends up with (num-traits'
+//! `std` or `libm` one) cannot change a result either. A bound `T: Real + num_traits::Float`
+//! makes `x.sqrt()` ambiguous; write `Real::sqrt(x)` there.
 
 use core::fmt;
-use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+use num_traits::float::FloatCore;
 
 /// A real number type the flock can be computed in: `f32` or `f64`.
 ///
-/// The methods are the handful the model needs; all of them are `libm`, exact IEEE
-/// operations or fixed polynomials, so results do not depend on `std`.
+/// A [`FloatCore`] (num-traits, `no_std`, no transcendental functions: `floor`, `round`,
+/// `abs`, `is_finite`, `min`, `max`, ... come from there) with the handful of functions the
+/// model needs on top; all of them are `libm`, exact IEEE operations or fixed polynomials, so
+/// results do not depend on `std`.
+///
+/// ```
+/// use cogsis_cdm::Real;
+/// use cogsis_cdm::num_traits::float::FloatCore;
+///
+/// // Generic code with the num-traits bound it already has...
+/// fn clamp_unit<T: FloatCore>(x: T) -> T {
+///     x.max(T::zero()).min(T::one())
+/// }
+/// // ...takes the flock's scalar as it is.
+/// fn spread<T: Real>(a: T, b: T) -> T {
+///     clamp_unit((a - b).abs()) + Real::sqrt(T::ONE)
+/// }
+/// assert_eq!(spread(0.25f32, 1.0), 1.75);
+/// ```
 pub trait Real:
-    Copy
+    FloatCore
     + Default
-    + PartialOrd
     + fmt::Debug
     + fmt::Display
     + Send
     + Sync
     + 'static
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
     + AddAssign
     + SubAssign
     + MulAssign
@@ -58,14 +81,10 @@ pub trait Real:
     fn cos(self) -> Self;
     /// Sine (radians).
     fn sin(self) -> Self;
-    /// Largest integer not above `self`.
-    fn floor(self) -> Self;
-    /// Nearest integer, halves away from zero.
-    fn round(self) -> Self;
-    /// Absolute value.
-    fn abs(self) -> Self;
-    /// Neither NaN nor infinite.
-    fn is_finite(self) -> bool;
+    /// Largest integer not above `self`, exact and branch-free (the same value as
+    /// [`FloatCore::floor`] for every input): the step's own.
+    #[doc(hidden)]
+    fn floor_exact(self) -> Self;
     /// e^self as the step's hot loops evaluate it: straight-line code, deterministic (plain
     /// IEEE operations, no fused multiply-add) and identical with and without `std` and in
     /// the SIMD lanes. For `f32` a Cephes-style reduction and degree-6 polynomial, within
@@ -87,9 +106,10 @@ pub trait Real:
     #[inline]
     fn round_even(self) -> Self {
         let m = Self::ROUND_MAGIC;
-        let r = (self.abs() + m) - m;
+        let a = FloatCore::abs(self);
+        let r = (a + m) - m;
         let r = if self < Self::ZERO { Self::ZERO - r } else { r };
-        if self.abs() < m { r } else { self }
+        if a < m { r } else { self }
     }
     /// The step's lane type ([`LANES`](crate::lanes::LANES) values evaluated together);
     /// internal.
@@ -174,27 +194,12 @@ macro_rules! impl_real {
                 $sin(self)
             }
             #[inline]
-            fn floor(self) -> Self {
+            fn floor_exact(self) -> Self {
                 // Exact and branch-free (a loop over agents vectorises it); identical to
                 // `libm`'s floor for every input, signed zeros and NaN included.
                 let t = self.trunc_small();
                 let f = if t > self { t - 1.0 } else { t };
-                if self.abs() < $int_limit { f.copysign(self) } else { self }
-            }
-            #[inline]
-            fn round(self) -> Self {
-                // Halves away from zero, exact and branch-free; identical to `libm`'s round.
-                let t = self.trunc_small();
-                let r = if (self - t).abs() >= 0.5 { t + self.signum() } else { t };
-                if self.abs() < $int_limit { r.copysign(self) } else { self }
-            }
-            #[inline]
-            fn abs(self) -> Self {
-                <$t>::abs(self)
-            }
-            #[inline]
-            fn is_finite(self) -> bool {
-                <$t>::is_finite(self)
+                if <$t>::abs(self) < $int_limit { f.copysign(self) } else { self }
             }
             #[inline]
             fn bump_band(t: Self) -> Self {
@@ -215,7 +220,7 @@ macro_rules! impl_real {
     };
 }
 
-/// Truncation through an integer conversion (internal to `floor`/`round`).
+/// Truncation through an integer conversion (internal to `floor_exact`).
 trait TruncSmall {
     fn trunc_small(self) -> Self;
 }
@@ -374,7 +379,8 @@ fn bump_band_f32(t: f32) -> f32 {
     0.5 * (1.0 - (u + u * x * p))
 }
 
-/// A 2-D vector or point of the flock's world. Converts to and from `nalgebra::Vector2`.
+/// A 2-D vector or point of the flock's world. Converts from `[T; 2]`, and to and from
+/// `nalgebra::Vector2` with the `nalgebra` feature.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Vec2<T> {
@@ -487,12 +493,16 @@ impl<T: Real> SubAssign for Vec2<T> {
     }
 }
 
+#[cfg(feature = "nalgebra")]
+#[cfg_attr(docsrs, doc(cfg(feature = "nalgebra")))]
 impl<T: Real + nalgebra::Scalar> From<Vec2<T>> for nalgebra::Vector2<T> {
     fn from(v: Vec2<T>) -> Self {
         nalgebra::Vector2::new(v.x, v.y)
     }
 }
 
+#[cfg(feature = "nalgebra")]
+#[cfg_attr(docsrs, doc(cfg(feature = "nalgebra")))]
 impl<T: Real + nalgebra::Scalar> From<nalgebra::Vector2<T>> for Vec2<T> {
     fn from(v: nalgebra::Vector2<T>) -> Self {
         Vec2::new(v.x, v.y)
@@ -545,8 +555,17 @@ mod tests {
             -8_388_609.0,
             3.0e9,
         ] {
-            assert_eq!(Real::floor(x).to_bits(), libm::floorf(x).to_bits(), "{x}");
-            assert_eq!(Real::round(x).to_bits(), libm::roundf(x).to_bits(), "{x}");
+            assert_eq!(x.floor_exact().to_bits(), libm::floorf(x).to_bits(), "{x}");
+            assert_eq!(
+                FloatCore::floor(x).to_bits(),
+                libm::floorf(x).to_bits(),
+                "{x}"
+            );
+            assert_eq!(
+                FloatCore::round(x).to_bits(),
+                libm::roundf(x).to_bits(),
+                "{x}"
+            );
         }
         assert_eq!(4_194_304.5f32.round_even(), 4_194_304.0);
         assert_eq!(8_388_607.5f32.round_even(), 8_388_608.0);
@@ -561,8 +580,8 @@ mod tests {
         ] {
             assert_eq!(x.round_even(), r, "{x}");
         }
-        assert!(Real::floor(f32::NAN).is_nan() && f64::NAN.round_even().is_nan());
-        assert_eq!(Real::floor(-0.5f64), -1.0);
+        assert!(f32::NAN.floor_exact().is_nan() && f64::NAN.round_even().is_nan());
+        assert_eq!((-0.5f64).floor_exact(), -1.0);
     }
 
     #[test]
@@ -573,8 +592,12 @@ mod tests {
         assert_eq!(Vec2::new(1.0f32, 0.0).cross(Vec2::new(0.0, 1.0)), 1.0);
         assert_eq!(a.normalized(), Some(Vec2::new(0.6, 0.8)));
         assert_eq!(Vec2::<f32>::ZERO.normalized(), None);
-        let v: nalgebra::Vector2<f64> = a.into();
-        assert_eq!(Vec2::from(v), a);
+        #[cfg(feature = "nalgebra")]
+        {
+            let v: nalgebra::Vector2<f64> = a.into();
+            assert_eq!(Vec2::from(v), a);
+        }
+        assert_eq!(Vec2::from([3.0, 4.0]), a);
         assert_eq!(f32::from_f64(0.5).round(), 1.0);
         assert_eq!((-0.5f64).round(), -1.0);
         assert!(f32::EXP_MIN_NORMAL.exp() >= f32::MIN_POSITIVE);

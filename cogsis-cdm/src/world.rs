@@ -40,7 +40,7 @@ impl<T: Real> World<T> {
         if x >= T::ZERO && x < self.size {
             return x;
         }
-        let r = x - self.size * (x / self.size).floor();
+        let r = x - self.size * (x / self.size).floor_exact();
         // Rounding can land exactly on `size` (e.g. x = -1e-9); NaN fails both comparisons.
         if r >= T::ZERO && r < self.size {
             r

@@ -1,12 +1,13 @@
-//! Seeded end-to-end behaviour of the flocking CDM (DESIGN.md §4.1): quorum, switching,
-//! habituation, grid vs all-pairs, bad input.
+//! Seeded end-to-end behaviour of the flocking CDM (docs/reference-model.md §1): quorum,
+//! switching, habituation, grid vs all-pairs, bad input, the start of other need counts.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use core::time::Duration;
 
+use cogsis_cdm::decision::ErrorKind;
 use cogsis_cdm::{
-    Agent, ConfigErrorKind, DecisionMaker, DynFlock, Error, ErrorKind, Flock, FlockConfig,
-    NeighbourSearch, Real, Vec2,
+    Agent, ConfigErrorKind, DecisionMaker, DynFlock, Flock, FlockConfig, NeighbourSearch, Real,
+    Vec2, attractors_for,
 };
 use rand_core::SeedableRng;
 
@@ -191,6 +192,58 @@ fn bad_input_is_an_error_and_changes_nothing() {
             .field(),
         "agents"
     );
+}
+
+#[test]
+fn other_need_counts_start_clear_of_every_attractor() {
+    for n in 1..=8 {
+        let cfg = FlockConfig::<f32>::with_needs(n).unwrap();
+        let world = cogsis_cdm::World::new(cfg.world_size).unwrap();
+        for a in &cfg.needs {
+            // Every corner of the start square is beyond the decision radius.
+            let d = world.distance(cfg.start.centre, a.centre) - 2.0 * 2f32.sqrt();
+            assert!(d > cfg.decision.radius, "n = {n}: {d}");
+        }
+        for seed in 0..8 {
+            let zero = [0.0; 8];
+            let mut f = DynFlock::seeded(&cfg, 15, seed).unwrap();
+            for step in 1..=50 {
+                let active = f.step(&zero[..n], DT).unwrap();
+                assert!(
+                    active.is_empty(),
+                    "n = {n}, seed {seed}: {active:?} at step {step}"
+                );
+            }
+            // An urgent need is still decided promptly.
+            let mut u = [0.0; 8];
+            u[n - 1] = 3.0;
+            let mut f = DynFlock::seeded(&cfg, 15, seed).unwrap();
+            assert!(
+                steps_to_quorum(&mut f, &u[..n], n - 1, 1_000).is_some(),
+                "n = {n}, seed {seed}"
+            );
+        }
+    }
+    // Two needs keep the reference start.
+    let two = FlockConfig::<f32>::with_needs(2).unwrap();
+    assert_eq!(two.start, FlockConfig::<f32>::reference().start);
+}
+
+#[test]
+fn seeded_needs_no_rng_crate_and_is_reproducible() {
+    let cfg = FlockConfig::<f32>::with_needs(3).unwrap();
+    let mut a = Flock::<f32, 15, 0, { attractors_for(3) }>::seeded(&cfg, 11).unwrap();
+    let mut b = Flock::<f32, 15, 0, { attractors_for(3) }>::seeded(&cfg, 11).unwrap();
+    let c = Flock::<f32, 15, 0, { attractors_for(3) }>::seeded(&cfg, 12).unwrap();
+    assert_eq!(a.agents(), b.agents());
+    assert_ne!(a.agents(), c.agents());
+    for _ in 0..20 {
+        assert_eq!(a.step(&[0.0, 1.0, 0.0], DT), b.step(&[0.0, 1.0, 0.0], DT));
+    }
+    assert_eq!(a.agents(), b.agents());
+    let d = DynFlock::seeded(&cfg, 15, 11).unwrap();
+    let e = Flock::<f32, 15, 0, 4>::seeded(&cfg, 11).unwrap();
+    assert_eq!(d.agents(), e.agents());
 }
 
 #[test]

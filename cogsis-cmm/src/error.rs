@@ -6,8 +6,9 @@ use crate::image::{Error, ErrorKind};
 
 /// What went wrong in a call on a [`CmmBase`](crate::CmmBase) memory.
 ///
-/// Each variant carries the offending lengths or values; [`Error::kind`] maps it to the
-/// portable [`ErrorKind`] of the [`InternalImage`](crate::InternalImage) contract.
+/// Each variant carries the offending lengths or values; [`kind`](CmmError::kind) (and
+/// [`Error::kind`]) maps it to the portable [`ErrorKind`] of the
+/// [`InternalImage`](crate::InternalImage) contract.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum CmmError {
@@ -87,8 +88,9 @@ pub enum CmmError {
     },
 }
 
-impl Error for CmmError {
-    fn kind(&self) -> ErrorKind {
+impl CmmError {
+    /// The portable kind (the same as [`Error::kind`], without importing the trait).
+    pub const fn kind(&self) -> ErrorKind {
         match self {
             CmmError::InputLength { .. }
             | CmmError::OutputLength { .. }
@@ -100,6 +102,12 @@ impl Error for CmmError {
             CmmError::EmptyShape { .. } => ErrorKind::EmptyShape,
             CmmError::BadWords { .. } => ErrorKind::Other,
         }
+    }
+}
+
+impl Error for CmmError {
+    fn kind(&self) -> ErrorKind {
+        CmmError::kind(self)
     }
 }
 

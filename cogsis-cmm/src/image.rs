@@ -8,7 +8,9 @@
 //!
 //! Errors follow the embedded-hal pattern: each implementor picks its own error type through
 //! [`ErrorType`], and every error maps to a portable [`ErrorKind`] so generic code can react
-//! without knowing the implementor.
+//! without knowing the implementor. The three live here, under `cogsis_cmm::image` (not at the
+//! crate root), so they do not clash with the traits of the same names in
+//! `cogsis_cdm::decision` and `cogsis_control::actuator`.
 
 use core::fmt;
 

@@ -1,9 +1,9 @@
 //! Bad input returns typed errors and never panics.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+use cogsis_cmm::image::{Error, ErrorKind};
 use cogsis_cmm::{
-    Cmm, CmmError, CmmView, CmmViewMut, Error, ErrorKind, FixedCmm, InternalImage, Threshold,
-    words_for,
+    Cmm, CmmError, CmmView, CmmViewMut, FixedCmm, InternalImage, Threshold, words_for,
 };
 use proptest::prelude::*;
 

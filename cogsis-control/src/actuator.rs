@@ -7,37 +7,43 @@
 //! tick; on the paper's robot a tick moves 5 cm.
 //!
 //! Errors follow the embedded-hal pattern: each implementor names its error type through
-//! [`ErrorType`], and every error maps to a portable [`ErrorKind`]. Forwarding impls for
-//! `&mut A` let a controller borrow a driver.
+//! [`ErrorType`], and every error maps to a portable [`ErrorKind`]. They live here, under
+//! `cogsis_control::actuator` (as `embedded_hal::digital::ErrorType` does), not at the crate
+//! root. Forwarding impls for `&mut A` let a controller borrow a driver.
 //!
 //! ```
-//! use cogsis_control::{Actuator, ErrorType, Motion};
-//! use core::convert::Infallible;
+//! use cogsis_control::actuator::{self, ErrorType};
+//! use cogsis_control::{Actuator, Motion};
 //!
-//! /// A differential-drive robot that just tracks its pose (x, y in metres, heading in rad).
-//! struct Odometry { x: f32, y: f32, heading: f32 }
+//! /// A differential-drive robot's driver (here it only tracks its pose: x, y in metres,
+//! /// heading in rad). `libm` gives the trigonometry in a `no_std` build.
+//! struct Odometry { x: f32, y: f32, heading: f32, max_step: f32 }
 //!
 //! impl ErrorType for Odometry {
-//!     type Error = Infallible;
+//!     type Error = actuator::ErrorKind; // the portable kinds are an error type of their own
 //! }
 //!
 //! impl Actuator for Odometry {
-//!     fn execute(&mut self, m: Motion) -> Result<(), Infallible> {
+//!     fn execute(&mut self, m: Motion) -> Result<(), Self::Error> {
+//!         if !(m.forward.abs() <= self.max_step) {
+//!             return Err(actuator::ErrorKind::Unsupported);
+//!         }
 //!         self.heading += m.turn;
-//!         self.x += m.forward * self.heading.cos();
-//!         self.y += m.forward * self.heading.sin();
+//!         self.x += m.forward * libm::cosf(self.heading);
+//!         self.y += m.forward * libm::sinf(self.heading);
 //!         Ok(())
 //!     }
-//!     fn stop(&mut self) -> Result<(), Infallible> {
+//!     fn stop(&mut self) -> Result<(), Self::Error> {
 //!         Ok(())
 //!     }
 //! }
 //!
-//! let mut robot = Odometry { x: 0.0, y: 0.0, heading: 0.0 };
+//! let mut robot = Odometry { x: 0.0, y: 0.0, heading: 0.0, max_step: 0.1 };
 //! robot.execute(Motion::forward(0.05))?;
 //! robot.execute(Motion::new(core::f32::consts::FRAC_PI_2, 0.05))?;
 //! assert!((robot.x - 0.05).abs() < 1e-6 && (robot.y - 0.05).abs() < 1e-6);
-//! # Ok::<(), Infallible>(())
+//! assert_eq!(robot.execute(Motion::forward(1.0)), Err(actuator::ErrorKind::Unsupported));
+//! # Ok::<(), actuator::ErrorKind>(())
 //! ```
 
 use core::fmt;

@@ -2,7 +2,8 @@
 //!
 //! Each call to [`Chromotaxis::tick`] takes the current colour reading (measured where the
 //! robot is now, after the previous tick's motion) and returns exactly one [`Motion`]; nothing
-//! blocks. The behaviour is the published simulation's (DESIGN.md §4.5):
+//! blocks. The behaviour is the published simulation's
+//! ([reference model §5](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#5-robot-arena-and-time-base)):
 //!
 //! - **Seek** a channel: if the reading is at least the last one, go forward one step.
 //!   Otherwise probe: 35° to the left by one step, back, 35° to the right by one step; take the
@@ -65,7 +66,8 @@
 
 use core::f32::consts::{FRAC_PI_2, PI};
 
-use cogsis_sensors::{ErrorKind, SensorError};
+use cogsis_sensors::SensorError;
+use cogsis_sensors::error::ErrorKind;
 
 use crate::actuator::Motion;
 use crate::error::ConfigError;
@@ -150,16 +152,21 @@ impl ChromotaxisConfig {
     /// Checks the ranges documented on the fields.
     pub fn validate(&self) -> Result<(), ConfigError> {
         if !(self.step.is_finite() && self.step > 0.0) {
-            return Err(ConfigError::new(
+            return Err(ConfigError::value_of(
                 "chromotaxis step must be finite and positive",
+                self.step,
             ));
         }
         if !(self.probe_angle > 0.0 && self.probe_angle <= FRAC_PI_2) {
-            return Err(ConfigError::new("probe angle must be in (0, pi/2]"));
+            return Err(ConfigError::value_of(
+                "probe angle must be in (0, pi/2]",
+                self.probe_angle,
+            ));
         }
         if !(self.wall_distance.is_finite() && self.wall_distance >= 0.0) {
-            return Err(ConfigError::new(
+            return Err(ConfigError::value_of(
                 "wall distance must be finite and non-negative",
+                self.wall_distance,
             ));
         }
         Ok(())

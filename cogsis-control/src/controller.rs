@@ -13,7 +13,8 @@
 //!    colour; opposite associations cancel.
 //! 5. **Target, by priority.** The first colour to seek in channel order, else the first to
 //!    flee, else wander: for RGB, *seek red, seek green, seek blue, flee red, flee green,
-//!    flee blue*, the order of the published simulation (DESIGN.md §4.3).
+//!    flee blue*, the order of the published simulation
+//!    ([reference model §3](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#3-the-internal-image)).
 //! 6. **Dwell.** While an active need is *being met* the robot stops for
 //!    [`dwell_ticks`](ControllerConfig::dwell_ticks) ticks (default 10) instead of moving.
 //! 7. **Chromotaxis** toward the target ([`Chromotaxis`]), one motion per tick.
@@ -334,21 +335,31 @@ where
         config: ControllerConfig<NEEDS, COLOURS>,
     ) -> Result<Self, ConfigError> {
         if NEEDS > MAX_NEEDS {
-            return Err(ConfigError::new("more needs than cogsis_cdm::MAX_NEEDS"));
+            return Err(ConfigError::counts(
+                "NEEDS must be at most cogsis_cdm::MAX_NEEDS",
+                MAX_NEEDS,
+                NEEDS,
+            ));
         }
         if decision.needs() != NEEDS {
-            return Err(ConfigError::new(
-                "decision maker serves a different number of needs",
+            return Err(ConfigError::counts(
+                "the decision maker's number of needs must equal the controller's NEEDS",
+                NEEDS,
+                decision.needs(),
             ));
         }
         if image.motive_len() != NEEDS {
-            return Err(ConfigError::new(
-                "internal image has a different number of motive inputs",
+            return Err(ConfigError::counts(
+                "the internal image's motive inputs must equal the controller's NEEDS",
+                NEEDS,
+                image.motive_len(),
             ));
         }
         if image.context_len() != COLOURS {
-            return Err(ConfigError::new(
-                "internal image has a different number of context outputs",
+            return Err(ConfigError::counts(
+                "the internal image's context outputs must equal the controller's COLOURS",
+                COLOURS,
+                image.context_len(),
             ));
         }
         if config.decision_steps == 0 {

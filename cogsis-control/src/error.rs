@@ -1,32 +1,106 @@
-//! Errors of this crate: [`ConfigError`] for constructors, [`ControlError`] for a control tick.
+//! Errors of this crate: [`ConfigError`] for constructors, [`ControlError`] for a control tick,
+//! and [`SetupError`], the one error a robot's setup code can `?` every CogSis constructor
+//! into.
 
 use core::fmt;
 
 use cogsis_sensors::SensorError;
 
-/// An invalid configuration given to a constructor; [`what`](ConfigError::what) says which
-/// parameter and why.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// An invalid configuration given to a constructor of this crate;
+/// [`what`](ConfigError::what) says which parameter and what it must be, and, where the
+/// error is about a count or a number, [`expected`](ConfigError::expected),
+/// [`given`](ConfigError::given) and [`value`](ConfigError::value) say what was expected and
+/// what was given.
+///
+/// ```
+/// use cogsis_cdm::{Flock, FlockConfig};
+/// use cogsis_control::{paper, CogsisController, LastCommand};
+///
+/// // A three-need flock in a controller built for the paper's two needs.
+/// let three = FlockConfig::<f32>::with_needs(3)?;
+/// let flock = Flock::<f32, 15, 0, 4>::seeded(&three, 1)?;
+/// let memory = paper::memory(None)?;
+/// let err = CogsisController::new(flock, memory, LastCommand::default(), paper::conflict_cdm_config())
+///     .unwrap_err();
+/// assert_eq!((err.expected(), err.given()), (Some(2), Some(3)));
+/// assert_eq!(
+///     err.to_string(),
+///     "invalid configuration: the decision maker's number of needs must equal the \
+///      controller's NEEDS: expected 2, given 3"
+/// );
+/// # Ok::<(), cogsis_control::SetupError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ConfigError {
     what: &'static str,
+    expected: Option<usize>,
+    given: Option<usize>,
+    value: Option<f32>,
 }
 
 impl ConfigError {
     /// An error about the parameter described by `what`.
     pub const fn new(what: &'static str) -> Self {
-        ConfigError { what }
+        ConfigError {
+            what,
+            expected: None,
+            given: None,
+            value: None,
+        }
     }
 
-    /// Which parameter was wrong, and why.
+    /// An error about a count: `expected` was required, `given` was given.
+    pub const fn counts(what: &'static str, expected: usize, given: usize) -> Self {
+        ConfigError {
+            what,
+            expected: Some(expected),
+            given: Some(given),
+            value: None,
+        }
+    }
+
+    /// An error about a number: the parameter was given `value`.
+    pub const fn value_of(what: &'static str, value: f32) -> Self {
+        ConfigError {
+            what,
+            expected: None,
+            given: None,
+            value: Some(value),
+        }
+    }
+
+    /// Which parameter was wrong, and what it must be.
     pub const fn what(&self) -> &'static str {
         self.what
+    }
+
+    /// For an error about a count: the count required.
+    pub const fn expected(&self) -> Option<usize> {
+        self.expected
+    }
+
+    /// For an error about a count: the count given.
+    pub const fn given(&self) -> Option<usize> {
+        self.given
+    }
+
+    /// For an error about a number: the value given.
+    pub const fn value(&self) -> Option<f32> {
+        self.value
     }
 }
 
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid configuration: {}", self.what)
+        write!(f, "invalid configuration: {}", self.what)?;
+        if let (Some(e), Some(g)) = (self.expected, self.given) {
+            write!(f, ": expected {e}, given {g}")?;
+        }
+        if let Some(v) = self.value {
+            write!(f, ": given {v}")?;
+        }
+        Ok(())
     }
 }
 
@@ -35,6 +109,86 @@ impl core::error::Error for ConfigError {}
 impl From<SensorError> for ConfigError {
     fn from(e: SensorError) -> Self {
         ConfigError::new(e.what())
+    }
+}
+
+/// Any error a robot's setup can meet building the CogSis parts: the flock's
+/// ([`cogsis_cdm::ConfigError`]), the memory's ([`cogsis_cmm::CmmError`]), a sensor's
+/// ([`SensorError`]) or this crate's ([`ConfigError`]). Each converts with `From`, so setup
+/// code can `?` every constructor into it; [`source`](core::error::Error::source) gives the
+/// original.
+///
+/// ```
+/// use cogsis_cdm::{Flock, FlockConfig};
+/// use cogsis_cmm::FixedCmm;
+/// use cogsis_control::{paper, CogsisController, LastCommand, SetupError};
+/// use cogsis_sensors::HomeostaticVariable;
+///
+/// fn setup() -> Result<paper::CdmController<LastCommand>, SetupError> {
+///     let flock = Flock::<f32, 15>::seeded(&FlockConfig::default(), 1)?; // cogsis_cdm::ConfigError
+///     let memory = FixedCmm::<2>::new(2, 3)?; // cogsis_cmm::CmmError
+///     let _charge = HomeostaticVariable::new(cogsis_sensors::presets::CONFLICT_CHARGE)?; // SensorError
+///     let config = paper::conflict_cdm_config();
+///     Ok(CogsisController::new(flock, memory, LastCommand::default(), config)?) // ConfigError
+/// }
+/// assert!(setup().is_ok());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum SetupError {
+    /// The flock's configuration ([`cogsis_cdm::Flock::new`], `FlockConfig::validate`, ...).
+    Flock(cogsis_cdm::ConfigError),
+    /// The internal image's shape or contents ([`cogsis_cmm::FixedCmm::new`], `learn`, ...).
+    Memory(cogsis_cmm::CmmError),
+    /// A sensor's configuration ([`cogsis_sensors::HomeostaticVariable::new`], ...).
+    Sensor(SensorError),
+    /// A configuration of this crate (the controller, chromotaxis, threshold rules).
+    Control(ConfigError),
+}
+
+impl fmt::Display for SetupError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SetupError::Flock(e) => write!(f, "setup: {e}"),
+            SetupError::Memory(e) => write!(f, "setup: internal image: {e}"),
+            SetupError::Sensor(e) => write!(f, "setup: sensor: {e}"),
+            SetupError::Control(e) => write!(f, "setup: {e}"),
+        }
+    }
+}
+
+impl core::error::Error for SetupError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        Some(match self {
+            SetupError::Flock(e) => e,
+            SetupError::Memory(e) => e,
+            SetupError::Sensor(e) => e,
+            SetupError::Control(e) => e,
+        })
+    }
+}
+
+impl From<cogsis_cdm::ConfigError> for SetupError {
+    fn from(e: cogsis_cdm::ConfigError) -> Self {
+        SetupError::Flock(e)
+    }
+}
+
+impl From<cogsis_cmm::CmmError> for SetupError {
+    fn from(e: cogsis_cmm::CmmError) -> Self {
+        SetupError::Memory(e)
+    }
+}
+
+impl From<SensorError> for SetupError {
+    fn from(e: SensorError) -> Self {
+        SetupError::Sensor(e)
+    }
+}
+
+impl From<ConfigError> for SetupError {
+    fn from(e: ConfigError) -> Self {
+        SetupError::Control(e)
     }
 }
 

@@ -2,7 +2,7 @@
 //! control's rules, controller configurations and the trained memory contents.
 //!
 //! **Need order: `TEMPERATURE = 0`, `CHARGE = 1`**, the attractor order of the flocking CDM
-//! (DESIGN.md §4.1). Tick inputs, urgencies, cues and memory rows all follow it. (The paper
+//! ([reference model §1](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#1-the-decision-maker-world-and-flock)). Tick inputs, urgencies, cues and memory rows all follow it. (The paper
 //! prints its memory with charge first; [`HOMEOSTASIS_ASSOCIATIONS`] is the same matrix with
 //! the rows in this order.) Colours are `[red, green, blue]`.
 //!
@@ -84,9 +84,16 @@ pub fn memory(rows: Option<&[[bool; COLOURS]; NEEDS]>) -> Result<Memory, CmmErro
     Ok(m)
 }
 
-/// The reference flock (DESIGN.md §4.1; `FlockConfig::default()`), agents placed from `rng`.
+/// The reference flock (`FlockConfig::default()`, [reference model §1](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#1-the-decision-maker-world-and-flock)), agents placed from
+/// `rng`.
 pub fn flock<R: Rng + ?Sized>(rng: &mut R) -> Result<CdmFlock, cogsis_cdm::ConfigError> {
     Flock::new(&FlockConfig::default(), rng)
+}
+
+/// The reference flock placed by the flock's built-in generator seeded with `seed`
+/// ([`Flock::seeded`]): no RNG crate needed.
+pub fn seeded_flock(seed: u64) -> Result<CdmFlock, cogsis_cdm::ConfigError> {
+    Flock::seeded(&FlockConfig::default(), seed)
 }
 
 /// Index of the temperature need (the CDM's need 0).
@@ -98,7 +105,7 @@ pub const NEEDS: usize = 2;
 /// Number of colour channels (red, green, blue).
 pub const COLOURS: usize = 3;
 
-/// One CDM step (our time base, DESIGN.md §4.5).
+/// One CDM step (our time base, [reference model §5](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#5-robot-arena-and-time-base)).
 pub const DECISION_STEP: Duration = Duration::from_millis(225);
 /// One control tick: two CDM steps.
 pub const TICK: Duration = Duration::from_millis(450);

@@ -34,7 +34,8 @@
 
 use core::time::Duration;
 
-use cogsis_cdm::{DecisionError, DecisionMaker, ErrorType, MAX_NEEDS, NeedSet, check_urgencies};
+use cogsis_cdm::decision::ErrorType;
+use cogsis_cdm::{DecisionError, DecisionMaker, MAX_NEEDS, NeedSet, check_urgencies};
 
 use crate::error::ConfigError;
 
@@ -90,11 +91,15 @@ impl Rule {
         match *self {
             Rule::Below { level, hysteresis } | Rule::Above { level, hysteresis } => {
                 if !level.is_finite() {
-                    return Err(ConfigError::new("threshold level must be finite"));
+                    return Err(ConfigError::value_of(
+                        "threshold level must be finite",
+                        level,
+                    ));
                 }
                 if !(hysteresis.is_finite() && hysteresis >= 0.0) {
-                    return Err(ConfigError::new(
+                    return Err(ConfigError::value_of(
                         "threshold hysteresis must be finite and non-negative",
+                        hysteresis,
                     ));
                 }
                 Ok(())
@@ -130,7 +135,11 @@ impl<const N: usize> ThresholdControl<N> {
     /// finite and `≥ 0`, and `N ≤ MAX_NEEDS`.
     pub fn new(rules: [Rule; N]) -> Result<Self, ConfigError> {
         if N > MAX_NEEDS {
-            return Err(ConfigError::new("more needs than cogsis_cdm::MAX_NEEDS"));
+            return Err(ConfigError::counts(
+                "N must be at most cogsis_cdm::MAX_NEEDS",
+                MAX_NEEDS,
+                N,
+            ));
         }
         for r in &rules {
             r.validate()?;
@@ -197,7 +206,7 @@ impl<const N: usize> DecisionMaker for ThresholdControl<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cogsis_cdm::{Error, ErrorKind};
+    use cogsis_cdm::decision::ErrorKind;
 
     const DT: Duration = Duration::from_millis(225);
 

@@ -34,7 +34,7 @@ fn controller_overhead_is_small() {
     assert!(threshold <= 512);
 }
 
-/// DESIGN.md §5: a controller with a 15-agent fixed-capacity flock, 2 needs and 3 colours in
+/// The project's size target: a controller with a 15-agent fixed-capacity flock, 2 needs and 3 colours in
 /// at most 2 KiB. Measured: 1,432 B = flock 1,168 B + CMM 40 B + `LastCommand` 24 B + the
 /// controller's own state 200 B.
 #[test]

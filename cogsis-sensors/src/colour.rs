@@ -151,7 +151,8 @@ impl<const C: usize> CueThresholds<C> {
 }
 
 /// A region of the arena recognised by the light in one channel: the robot is in the zone
-/// while that channel's reading is strictly above the zone's level (DESIGN.md §4.5).
+/// while that channel's reading is strictly above the zone's level
+/// ([reference model §5](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#5-robot-arena-and-time-base)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Zone {

@@ -1,4 +1,5 @@
-//! Event ("spike") detection, the trigger for learning (DESIGN.md §4.3): the internal image
+//! Event ("spike") detection, the trigger for learning ([reference model §3](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#3-the-internal-image)): the
+//! internal image
 //! learns an association when an *internal* event (a need's sensor rises) coincides with an
 //! *external* event (a colour channel crosses its threshold).
 //!

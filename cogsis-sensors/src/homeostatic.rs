@@ -80,7 +80,7 @@ impl HomeostaticConfig {
     /// Checks the configuration: every number finite, `rise, fall ≥ 0`, `min ≤ start ≤ max`.
     ///
     /// ```
-    /// use cogsis_sensors::{presets, ErrorKind};
+    /// use cogsis_sensors::{error::ErrorKind, presets};
     /// let mut bad = presets::CONFLICT_TEMPERATURE;
     /// bad.min = 70.0; // above max
     /// assert_eq!(bad.validate().unwrap_err().kind(), ErrorKind::InvalidConfig);
@@ -262,7 +262,7 @@ impl HomeostaticVariable {
     }
 }
 
-/// The paper's internal sensors (its two parameter tables; DESIGN.md §4.4).
+/// The paper's internal sensors (its two parameter tables; [reference model §4](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#4-internal-sensors)).
 ///
 /// | | homeostasis: temperature | homeostasis: charge | conflict: temperature | conflict: charge |
 /// |---|---|---|---|---|

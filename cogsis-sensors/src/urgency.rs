@@ -1,4 +1,5 @@
-//! From a sensor value to a need's *urgency*, the input of a decision maker (DESIGN.md §4.2).
+//! From a sensor value to a need's *urgency*, the input of a decision maker
+//! ([reference model §2](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#2-from-sensor-values-to-urgency)).
 //!
 //! An urgency is a finite, non-negative number: `0` means the need is satisfied, larger means
 //! more pressing. For the flocking CDM it is the strength of the need's attractor.
@@ -48,7 +49,8 @@ pub trait Urgency {
     fn urgency(&self, value: f32) -> Result<f32, SensorError>;
 }
 
-/// The mappings of DESIGN.md §4.2 and room for a user's own (see the [module docs](self)).
+/// The mappings of the [reference model §2](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#2-from-sensor-values-to-urgency) and room for a user's own (see the
+/// [module docs](self)).
 #[derive(Debug, Clone, Copy)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum UrgencyMapping {

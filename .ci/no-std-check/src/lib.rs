@@ -10,7 +10,7 @@ pub use cogsis_cdm::NeedSet;
 pub fn cdm_step(flock: &mut cogsis_cdm::Flock<f32, 15>) -> u32 {
     flock.advance().bits()
 }
-pub use cogsis_cmm::ErrorKind as CmmErrorKind;
+pub use cogsis_cmm::image::ErrorKind as CmmErrorKind;
 pub use cogsis_control::{CogsisController, ThresholdControl};
 pub use cogsis_sensors::{HomeostaticVariable, UrgencyMapping};
 

@@ -5,7 +5,8 @@
 use core::time::Duration;
 
 use cogsis_cdm::{DecisionError, DecisionMaker, NeedSet, check_urgencies};
-use cogsis_cmm::{ErrorKind, InternalImage};
+use cogsis_cmm::InternalImage;
+use cogsis_cmm::image::ErrorKind;
 use cogsis_control::{Actuator, CogsisController, Command, Motion, TickInput, paper};
 use cogsis_sensors::{HomeostaticVariable, Zone, presets};
 
@@ -20,7 +21,7 @@ pub struct TinyMemory {
     pub rows: [[bool; 3]; 2],
 }
 
-impl cogsis_cmm::ErrorType for TinyMemory {
+impl cogsis_cmm::image::ErrorType for TinyMemory {
     type Error = ErrorKind;
 }
 
@@ -119,7 +120,7 @@ impl Scripted {
     }
 }
 
-impl cogsis_cdm::ErrorType for Scripted {
+impl cogsis_cdm::decision::ErrorType for Scripted {
     type Error = DecisionError;
 }
 
@@ -162,8 +163,8 @@ impl Recording {
     }
 }
 
-impl cogsis_control::ErrorType for Recording {
-    type Error = cogsis_control::ErrorKind;
+impl cogsis_control::actuator::ErrorType for Recording {
+    type Error = cogsis_control::actuator::ErrorKind;
 }
 
 impl Actuator for Recording {
