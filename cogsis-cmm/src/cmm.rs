@@ -75,6 +75,34 @@ pub struct CmmBase<S> {
 }
 
 /// A no-heap memory holding up to `W` words (see [`words_for`]); usable on a microcontroller.
+///
+/// `FixedCmm<W>` is [`CmmBase`] over an inline `[u64; W]`, so its methods are listed on
+/// [`CmmBase`]'s page (they exist once, for every storage). What it can do:
+///
+/// | to | call |
+/// |---|---|
+/// | make one (`inputs × ⌈outputs / 64⌉ ≤ W` words) | [`FixedCmm::new`](CmmBase::new), [`FixedCmm::from_memory`](CmmBase::from_memory) |
+/// | learn an association (one-shot, `M \|= outer(input, output)`) | [`InternalImage::learn`](crate::InternalImage::learn), [`train`](CmmBase::train) (any [`Pattern`](crate::Pattern)) |
+/// | recall with the Willshaw threshold | [`InternalImage::recall`](crate::InternalImage::recall) |
+/// | recall with a chosen [`Threshold`] (Willshaw, fixed θ, L-max) | [`recall_with`](CmmBase::recall_with) |
+/// | signed recall (+1 approach, −1 avoid; seek/flee per cue) | [`InternalImage::recall_signed`](crate::InternalImage::recall_signed), [`recall_seek_flee`](CmmBase::recall_seek_flee), [`recall_signed_into`](CmmBase::recall_signed_into) |
+/// | raw sums | [`sums`](CmmBase::sums), [`signed_sums`](CmmBase::signed_sums) |
+/// | read or change bits | [`get`](CmmBase::get), [`set`](CmmBase::set), [`row`](CmmBase::row), [`row_bits`](CmmBase::row_bits), [`clear`](CmmBase::clear), [`merge`](CmmBase::merge) |
+/// | inspect | [`shape`](CmmBase::shape), [`count_ones`](CmmBase::count_ones), [`density`](CmmBase::density), [`associations`](CmmBase::associations), `Display` (a 0/1 matrix) |
+/// | hand it to code not generic over `W` | [`as_view`](CmmBase::as_view), [`as_view_mut`](CmmBase::as_view_mut) |
+///
+/// ```
+/// use cogsis_cmm::{words_for, FixedCmm, InternalImage};
+///
+/// // 3 needs × 4 cues in the smallest inline storage that holds them.
+/// let mut ii = FixedCmm::<{ words_for(3, 4) }>::new(3, 4)?;
+/// ii.learn(&[false, true, false], &[false, false, true, false])?;
+/// let mut cue = [false; 4];
+/// ii.recall(&[false, true, false], &mut cue)?;
+/// assert_eq!(cue, [false, false, true, false]);
+/// assert_eq!((ii.shape(), ii.count_ones()), ((3, 4), 1));
+/// # Ok::<(), cogsis_cmm::CmmError>(())
+/// ```
 pub type FixedCmm<const W: usize> = CmmBase<[u64; W]>;
 /// A borrowed, read-only memory: recall without being generic over the storage.
 pub type CmmView<'a> = CmmBase<&'a [u64]>;

@@ -1,6 +1,6 @@
 //! The simulator's configuration: every parameter of the world, the robot, the needs and the
 //! time base, with the reference values of the authors' published simulation as defaults
-//! (DESIGN.md §4.4–4.5). The two setups of the paper are [`Config::homeostasis`] and
+//! ([reference model §4–5](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#4-internal-sensors)). The two setups of the paper are [`Config::homeostasis`] and
 //! [`Config::conflict`]; both can be written to and read from JSON files.
 //!
 //! ```
@@ -252,7 +252,7 @@ impl Need {
         }
     }
 
-    /// The CDM arm's urgency mapping (DESIGN.md §4.2): a restore need is a
+    /// The CDM arm's urgency mapping ([reference model §2](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#2-from-sensor-values-to-urgency)): a restore need is a
     /// [`UrgencyMapping::Deficit`], an avoid need an [`UrgencyMapping::Excess`], with the
     /// need's baseline.
     pub fn urgency_mapping(&self) -> UrgencyMapping {
@@ -302,7 +302,7 @@ pub struct Robot {
     pub start_half_height: f64,
 }
 
-/// The time base (DESIGN.md §4.5).
+/// The time base ([reference model §5](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#5-robot-arena-and-time-base)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Timing {
@@ -528,7 +528,7 @@ impl Config {
     }
 
     /// The homeostasis setup: red warming lamp at (0, 98), blue charging lamp at (224, 58);
-    /// warming where red > 20, charging where blue > 30; the first table of DESIGN.md §4.4;
+    /// warming where red > 20, charging where blue > 30; the first table of [reference model §4](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#4-internal-sensors);
     /// memory charge→blue, warmth→red.
     pub fn homeostasis() -> Self {
         let lamps = vec![
@@ -570,7 +570,7 @@ impl Config {
     }
 
     /// The conflict setup: one red lamp at (0, 98) that heats where red > 10 and charges
-    /// where red > 20; the second table of DESIGN.md §4.4; memory charge→red, heat→red.
+    /// where red > 20; the second table of [reference model §4](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#4-internal-sensors); memory charge→red, heat→red.
     pub fn conflict() -> Self {
         let lamps = vec![Lamp {
             position: [0.0, 98.0],
@@ -982,7 +982,7 @@ mod tests {
             (charge.polarity, charge.baseline),
             (Polarity::Restore, 20.0)
         );
-        // Polarity and baseline give the paper's mappings (DESIGN.md §4.2).
+        // Polarity and baseline give the paper's mappings ([reference model §2](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#2-from-sensor-values-to-urgency)).
         for (need, paper) in [
             (heat, UrgencyMapping::HEAT),
             (charge, UrgencyMapping::CHARGE),

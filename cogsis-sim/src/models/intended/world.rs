@@ -192,7 +192,7 @@ impl World {
 
 /// The internal (homeostatic) variables of the robot, one
 /// [`cogsis_sensors::HomeostaticVariable`] per need, stepped once per sensor period
-/// (DESIGN.md §4.4) with whether the robot is in the need's zone.
+/// ([reference model §4](https://github.com/cogsis-rs/cogsis/blob/main/docs/reference-model.md#4-internal-sensors)) with whether the robot is in the need's zone.
 #[derive(Debug, Clone)]
 pub struct Internals {
     variables: Vec<HomeostaticVariable>,
