@@ -476,7 +476,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             cfg.field_gain,
             cfg.needs.iter().copied().chain(cfg.neutral),
         );
-        let quorum = (cfg.decision.quorum.to_f64() * agents as f64).floor();
+        let quorum = libm::floor(cfg.decision.quorum.to_f64() * agents as f64);
         let quorum = if quorum < 1.0 { 1 } else { quorum as u32 };
         // The sequential update searches all pairs (positions change during its step).
         let use_grid = cfg.update == UpdateOrder::Synchronous

@@ -52,7 +52,7 @@ impl<T: Real> Grid<T> {
     /// `None` when fewer than 3 × 3 cells fit.
     pub(crate) fn plan(world: &World<T>, radius: T, capacity: usize) -> Option<Self> {
         // A hair wider than the radius so rounding can never put a neighbour two cells away.
-        let per_side = (world.size().to_f64() / radius.to_f64() * (1.0 - 1e-6)).floor();
+        let per_side = libm::floor(world.size().to_f64() / radius.to_f64() * (1.0 - 1e-6));
         let by_capacity = isqrt(capacity);
         let k = if per_side >= by_capacity as f64 {
             by_capacity
