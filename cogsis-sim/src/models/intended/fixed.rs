@@ -3,7 +3,8 @@
 
 use core::time::Duration;
 
-use cogsis_cdm::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
+use cogsis_cdm::decision::ErrorType;
+use cogsis_cdm::{DecisionError, DecisionMaker, NeedSet, check_urgencies};
 
 /// Always the same active needs, whatever the urgencies (which are still checked).
 #[derive(Debug, Clone)]
