@@ -1,4 +1,4 @@
-//! Times steps of a large run-time sized flock (DESIGN.md §5: "a 100,000-agent flock from its
+//! Times steps of a large run-time sized flock (the project's target: "a 100,000-agent flock from its
 //! default start: one step in milliseconds, not quadratic").
 //!
 //! The flock is the reference configuration with `N` agents (default 100,000) in a world of

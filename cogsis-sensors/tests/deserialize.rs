@@ -2,8 +2,9 @@
 //! corrupt document is an error, never a value that panics or turns NaN later.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
+use cogsis_sensors::error::ErrorKind;
 use cogsis_sensors::{
-    ChangeDetector, Crossing, ErrorKind, HomeostaticVariable, Status, ThresholdDetector, presets,
+    ChangeDetector, Crossing, HomeostaticVariable, Status, ThresholdDetector, presets,
 };
 
 /// A `HomeostaticVariable` document with `config` fields and `value`/`failed` replaced.

@@ -133,12 +133,11 @@ fn dt(config: &Config) -> Result<Duration, SimError> {
 fn control_error<D: DecisionMaker>(
     e: &cogsis_control::ControlError<
         D::Error,
-        <Image as cogsis_cmm::ErrorType>::Error,
+        <Image as cogsis_cmm::image::ErrorType>::Error,
         core::convert::Infallible,
     >,
 ) -> String {
-    use cogsis_cdm::Error as _;
-    use cogsis_cmm::Error as _;
+    use cogsis_cdm::decision::Error as _;
     match e {
         cogsis_control::ControlError::Input(s) => format!("bad tick input: {s}"),
         cogsis_control::ControlError::Decision(d) => format!("decision maker: {}", d.kind()),
