@@ -28,7 +28,14 @@ fn main() {
     cfg.world_size = world;
     cfg.validate().expect("a valid configuration");
     let t = Instant::now();
-    let mut flock = DynFlock::new(&cfg, n, &mut rand_pcg::Pcg32::seed_from_u64(1)).unwrap();
+    let mut flock = match DynFlock::new(&cfg, n, &mut rand_pcg::Pcg32::seed_from_u64(1)) {
+        Ok(f) => f,
+        Err(e) => {
+            // e.g. 100,000 agents in the reference world of side 60 (at most 2,304 placed).
+            eprintln!("big_flock: {e}");
+            std::process::exit(2);
+        }
+    };
     println!(
         "{n} agents, world side {world}, start half-side {:.1} around ({}, {}); built in {:.1?}",
         cfg.start_spread(n),

@@ -506,3 +506,29 @@ fn large_flocks_start_spread_out() {
     // In the reference world the same flock covers the whole torus (half-side 30).
     assert_eq!(FlockConfig::<f32>::default().start_spread(n), 30.0);
 }
+
+#[test]
+fn a_world_holds_a_documented_number_of_placed_agents() {
+    use cogsis_cdm::{ConfigErrorKind, placement_capacity};
+    let reference = FlockConfig::<f32>::default();
+    // Four per lattice cell: 4 · 60² / 2.5² = 2,304.
+    assert_eq!(placement_capacity(&reference), 2_304);
+    assert!(DynFlock::new(&reference, 2_304, &mut rng(1)).is_ok());
+    let e = DynFlock::new(&reference, 100_000, &mut rng(1)).unwrap_err();
+    assert_eq!(e.kind(), ConfigErrorKind::Capacity);
+    assert_eq!(
+        (e.field(), e.count(), e.limit()),
+        ("agents", Some(100_000), Some(2_304))
+    );
+    let text = e.to_string();
+    assert!(
+        text.contains("got 100000, at most 2304") && text.contains("world_size"),
+        "{text}"
+    );
+    // A world of side 400 holds 102,400: a 100,000-agent flock is placed there.
+    let big = FlockConfig::<f32> {
+        world_size: 400.0,
+        ..FlockConfig::default()
+    };
+    assert_eq!(placement_capacity(&big), 102_400);
+}
