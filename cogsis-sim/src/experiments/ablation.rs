@@ -11,7 +11,6 @@ use crate::experiments::comparison::compare;
 use crate::experiments::{Model, Options, Outcome};
 use crate::models::published::Mechanisms;
 use crate::models::published::mechanisms::SWITCHES;
-use crate::stats;
 
 /// One row of `ablation.csv`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -119,11 +118,10 @@ pub(crate) fn ablation(
         if name == "none" {
             cap_ticks = s.cap_ticks;
         }
-        let median = |t: &[u64]| stats::median(&t.iter().map(|&x| x as f64).collect::<Vec<_>>());
         rows.push(AblationRow {
             mechanism: name,
-            cdm_median_ticks: median(&s.arms.cdm.survival_ticks),
-            threshold_median_ticks: median(&s.arms.threshold.survival_ticks),
+            cdm_median_ticks: s.arms.cdm.median_ticks(),
+            threshold_median_ticks: s.arms.threshold.median_ticks(),
             p: s.mann_whitney_p,
             a: s.vargha_delaney_a,
             a_lo: s.a_ci95[0],

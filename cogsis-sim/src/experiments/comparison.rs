@@ -73,6 +73,12 @@ pub struct ArmSummary {
 }
 
 impl ArmSummary {
+    /// The median survival, control ticks (loops).
+    pub fn median_ticks(&self) -> f64 {
+        let t: Vec<f64> = self.survival_ticks.iter().map(|&t| t as f64).collect();
+        stats::median(&t)
+    }
+
     fn new(runs: &[&RunResult]) -> Self {
         ArmSummary {
             survival_minutes: runs.iter().map(|r| r.seconds / 60.0).collect(),

@@ -32,7 +32,6 @@ fn causes(rows: &[Row], arm: &str) -> String {
 fn arm_line(out: &mut String, model: &str, name: &str, arm: &ArmSummary, rows: &[Row]) {
     let m = &arm.survival_minutes;
     let q = stats::quartiles(m);
-    let ticks: Vec<f64> = arm.survival_ticks.iter().map(|&t| t as f64).collect();
     let _ = writeln!(
         out,
         "  {model:<10} {name:<10} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>8.0} {:>5}   {}",
@@ -41,7 +40,7 @@ fn arm_line(out: &mut String, model: &str, name: &str, arm: &ArmSummary, rows: &
         q[1],
         q[2],
         m.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        stats::median(&ticks),
+        arm.median_ticks(),
         arm.censored,
         causes(rows, name)
     );
