@@ -371,6 +371,33 @@ impl<T: Real> PairBatch<T> {
 pub const START_REFERENCE_AGENTS: usize = 15;
 
 impl<T: Real> FlockConfig<T> {
+    /// The most agents [`DynFlock::new`] places in this world: four per d² lattice cell
+    /// (`⌊4 · world_size² / d²⌋`; 2,304 in the reference world of side 60 with d = 2.5).
+    /// Beyond it no start can keep the flock sparse: every agent would neighbour hundreds of
+    /// others wherever it starts and a step would be quadratic in practice (100,000 agents in
+    /// the reference world: about 6,000 neighbours each, 10 s a step). A larger flock needs a
+    /// larger world (`world_size`); a flock given agent by agent (`DynFlock::from_agents`) is
+    /// not limited.
+    ///
+    /// ```
+    /// use cogsis_cdm::FlockConfig;
+    /// let mut c = FlockConfig::<f32>::reference();
+    /// assert_eq!(c.placement_capacity(), 2_304);
+    /// c.world_size = 400.0;
+    /// assert_eq!(c.placement_capacity(), 102_400);
+    /// ```
+    pub fn placement_capacity(&self) -> usize {
+        let side = self.world_size.to_f64();
+        let d = self.lattice.d.to_f64();
+        let cells = 4.0 * side * side / (d * d);
+        if cells.is_finite() && cells >= 0.0 {
+            // Saturating float-to-int conversion.
+            cells as usize
+        } else {
+            usize::MAX
+        }
+    }
+
     /// The half-side of the start square for a flock of `agents` agents: each coordinate of
     /// a new agent is uniform in `start.centre ± start_spread(agents)`.
     ///
@@ -1377,25 +1404,6 @@ pub struct DynFlock<T: Real> {
 }
 
 #[cfg(feature = "alloc")]
-/// The most agents [`DynFlock::new`] places in a world of side `world_size` with lattice
-/// distance `d`: four per d² cell of the world (`⌊4 · world_size² / d²⌋`; 2,304 in the
-/// reference world of side 60 with d = 2.5). Beyond it no start can keep the flock sparse:
-/// every agent would neighbour hundreds of others wherever it starts and a step would be
-/// quadratic in practice (100,000 agents in the reference world: about 6,000 neighbours each,
-/// 10 s a step). A larger flock needs a larger world (`world_size`); a flock given agent by
-/// agent ([`DynFlock::from_agents`]) is not limited.
-pub fn placement_capacity<T: Real>(cfg: &FlockConfig<T>) -> usize {
-    let side = cfg.world_size.to_f64();
-    let d = cfg.lattice.d.to_f64();
-    let cells = 4.0 * side * side / (d * d);
-    if cells.is_finite() && cells >= 0.0 {
-        // Saturating float-to-int conversion.
-        cells as usize
-    } else {
-        usize::MAX
-    }
-}
-
 impl<T: Real> DynFlock<T> {
     /// A flock of `agents` agents placed by `rng` in the start square, whose half-side grows
     /// with the number of agents beyond 15 ([`FlockConfig::start_spread`]), so that a large
@@ -1404,7 +1412,7 @@ impl<T: Real> DynFlock<T> {
     ///
     /// # Errors
     /// An invalid configuration, or more agents than the world holds at the lattice spacing
-    /// ([`placement_capacity`]; a [`ConfigErrorKind::Capacity`] error on `agents` that gives
+    /// ([`FlockConfig::placement_capacity`]; a [`ConfigErrorKind::Capacity`] error on `agents` that gives
     /// both numbers): a 100,000-agent flock needs a world of side about 400 (with d = 2.5)
     /// and then steps in tens of milliseconds.
     pub fn new<R: Rng + ?Sized>(
@@ -1412,7 +1420,7 @@ impl<T: Real> DynFlock<T> {
         agents: usize,
         rng: &mut R,
     ) -> Result<Self, ConfigError> {
-        let limit = placement_capacity(cfg);
+        let limit = cfg.placement_capacity();
         if agents > limit {
             return Err(ConfigError::new(
                 "agents",

@@ -72,7 +72,7 @@ pub use config::{
 // The error traits stay under their module, embedded-hal style:
 // `cogsis_cdm::decision::{Error, ErrorKind, ErrorType}`.
 pub use decision::{DecisionError, DecisionMaker, MAX_NEEDS, NeedSet, check_urgencies};
-pub use flock::{Agent, Flock, START_REFERENCE_AGENTS, UpdateOrder, placement_capacity};
+pub use flock::{Agent, Flock, START_REFERENCE_AGENTS, UpdateOrder};
 #[cfg(feature = "alloc")]
 pub use flock::{AgentView, AttractorState, DynFlock, FlockSnapshot};
 pub use habituation::Habituation;

@@ -509,10 +509,10 @@ fn large_flocks_start_spread_out() {
 
 #[test]
 fn a_world_holds_a_documented_number_of_placed_agents() {
-    use cogsis_cdm::{ConfigErrorKind, placement_capacity};
+    use cogsis_cdm::ConfigErrorKind;
     let reference = FlockConfig::<f32>::default();
     // Four per lattice cell: 4 · 60² / 2.5² = 2,304.
-    assert_eq!(placement_capacity(&reference), 2_304);
+    assert_eq!(reference.placement_capacity(), 2_304);
     assert!(DynFlock::new(&reference, 2_304, &mut rng(1)).is_ok());
     let e = DynFlock::new(&reference, 100_000, &mut rng(1)).unwrap_err();
     assert_eq!(e.kind(), ConfigErrorKind::Capacity);
@@ -530,5 +530,5 @@ fn a_world_holds_a_documented_number_of_placed_agents() {
         world_size: 400.0,
         ..FlockConfig::default()
     };
-    assert_eq!(placement_capacity(&big), 102_400);
+    assert_eq!(big.placement_capacity(), 102_400);
 }
