@@ -72,6 +72,7 @@ fn main() {
                 c
             }),
             models: Models::Intended,
+            replays: 0,
         };
         if let Outcome::Traversal(t) =
             cogsis_sim::experiments::run_experiment(Experiment::Traversal, &opts, &|| {}).unwrap()

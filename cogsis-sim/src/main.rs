@@ -31,7 +31,9 @@ enum Command {
     /// Run one of the paper's experiments and write its results.
     ///
     /// Writes summary.json, survival.csv (training.csv for training), boxplot.svg,
-    /// trace.svg and timeline.svg into the output folder, and prints a table.
+    /// trace.svg, timeline.svg and replay.html (a self-contained page that replays the
+    /// first --replay-replicates replicates of each arm) into the output folder, and prints
+    /// a table.
     Experiment {
         /// Which experiment: training (online learning in the homeostasis arena),
         /// homeostasis or conflict (CDM arm vs threshold arm), traversal (time to reach
@@ -65,6 +67,11 @@ enum Command {
         /// Setup of the ablation: homeostasis or conflict.
         #[arg(long, value_enum, value_name = "SETUP")]
         setup: Option<SetupArg>,
+        /// Replicates per arm that replay.html replays (the first K; at most 10, and at
+        /// most --replicates); 0 writes no replay.html. The ablation replays its row
+        /// `none` (the published model as is).
+        #[arg(long, value_name = "K", default_value_t = experiments::DEFAULT_REPLAYS)]
+        replay_replicates: usize,
     },
     /// Write a preset configuration (the paper's setup, every parameter) to a JSON file, to
     /// edit and pass back with `experiment --config`.
@@ -304,14 +311,23 @@ fn main() -> ExitCode {
             jobs,
             model,
             setup,
+            replay_replicates,
         } => {
             let (experiment, models) = match experiment_of(experiment, model, setup) {
                 Ok(x) => x,
                 Err(e) => return fail(e),
             };
-            match run(
-                &signals, experiment, models, replicates, seed, out, config, jobs,
-            ) {
+            let settings = Settings {
+                experiment,
+                models,
+                replicates,
+                seed,
+                out,
+                config,
+                jobs,
+                replays: replay_replicates,
+            };
+            match run(&signals, settings) {
                 Ok(()) => ExitCode::SUCCESS,
                 Err(e) => fail(e),
             }
@@ -319,9 +335,9 @@ fn main() -> ExitCode {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn run(
-    signals: &Signals,
+/// What `experiment` was asked to do.
+#[derive(Debug)]
+struct Settings {
     experiment: Experiment,
     models: Models,
     replicates: Option<usize>,
@@ -329,14 +345,34 @@ fn run(
     out: Option<PathBuf>,
     config: Option<PathBuf>,
     jobs: Option<usize>,
-) -> Result<(), SimError> {
+    replays: usize,
+}
+
+fn run(signals: &Signals, settings: Settings) -> Result<(), SimError> {
+    let Settings {
+        experiment,
+        models,
+        replicates,
+        seed,
+        out,
+        config,
+        jobs,
+        replays,
+    } = settings;
     let config = config.map(|p| Config::load(&p)).transpose()?;
+    let replicates = replicates.unwrap_or(experiment.default_replicates());
     let opts = Options {
-        replicates: replicates.unwrap_or(experiment.default_replicates()),
+        replicates,
         seed,
         jobs: jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
         config,
         models,
+        // More than there are is the ones there are; more than the most is refused.
+        replays: if replays > experiments::MAX_REPLAYS {
+            replays
+        } else {
+            replays.min(replicates)
+        },
     };
     let dir = out.unwrap_or_else(|| match experiment {
         Experiment::Ablation(setup) => {

@@ -8,7 +8,7 @@ use serde::Serialize;
 use crate::config::Config;
 use crate::error::SimError;
 use crate::experiments::comparison::compare;
-use crate::experiments::{Model, Options, Outcome};
+use crate::experiments::{Model, Options, Outcome, Replayed};
 use crate::models::published::Mechanisms;
 use crate::models::published::mechanisms::SWITCHES;
 
@@ -62,6 +62,9 @@ pub struct Ablation {
     pub summary: AblationSummary,
     /// `ablation.csv`.
     pub rows: Vec<AblationRow>,
+    /// The replayed runs of row `none` (the published model as is): the first
+    /// [`Options::replays`] replicates of each arm.
+    pub replays: Vec<Replayed>,
 }
 
 impl Ablation {
@@ -110,13 +113,21 @@ pub(crate) fn ablation(
 ) -> Result<Outcome, SimError> {
     let mut rows = Vec::new();
     let mut cap_ticks = 0;
+    let mut replays = Vec::new();
+    // Only row `none` is replayed.
+    let unreplayed = Options {
+        replays: 0,
+        ..opts.clone()
+    };
     for (name, mechanisms) in variants(config.published) {
         let mut c = config.clone();
         c.published = mechanisms;
-        let cmp = compare(Model::Published, "ablation", c, opts, progress)?;
+        let row_opts = if name == "none" { opts } else { &unreplayed };
+        let cmp = compare(Model::Published, "ablation", c, row_opts, progress)?;
         let s = &cmp.summary;
         if name == "none" {
             cap_ticks = s.cap_ticks;
+            replays = cmp.replays.clone();
         }
         rows.push(AblationRow {
             mechanism: name,
@@ -142,5 +153,6 @@ pub(crate) fn ablation(
         config,
         summary,
         rows,
+        replays,
     })))
 }

@@ -5,9 +5,9 @@ use serde::Serialize;
 
 use crate::config::{Config, Setup};
 use crate::error::SimError;
-use crate::experiments::{Model, Options, cause_name};
+use crate::experiments::{Model, Options, Replayed, cause_name, recording, split_recorded};
 use crate::models::intended::world::World;
-use crate::models::{Arm, RunResult, intended, published};
+use crate::models::{Arm, Recording, RunResult, intended, published};
 use crate::seed::replicate_seed;
 use crate::stats::{self, Bootstrap};
 
@@ -141,6 +141,8 @@ pub struct Comparison {
     pub rows: Vec<Row>,
     /// Recorded run of replicate 0, per arm (CDM, threshold).
     pub recorded: Vec<(Arm, RunResult)>,
+    /// The replayed runs: the first [`Options::replays`] replicates of each arm, CDM first.
+    pub replays: Vec<Replayed>,
     /// Which statistical method gave p.
     pub method: stats::Method,
 }
@@ -155,7 +157,7 @@ pub fn run_replicate(
     world: &World,
     arm: Arm,
     seed: u64,
-    record: bool,
+    record: impl Into<Recording>,
 ) -> Result<RunResult, SimError> {
     match model {
         Model::Intended => intended::run_arm(config, world, arm, seed, record),
@@ -184,7 +186,14 @@ pub fn compare(
         .par_iter()
         .map(|&(arm, i)| {
             let seed = replicate_seed(opts.seed, i);
-            let r = run_replicate(model, &config, &world, arm, seed, i == 0);
+            let r = run_replicate(
+                model,
+                &config,
+                &world,
+                arm,
+                seed,
+                recording(i, opts.replays),
+            );
             progress();
             r
         })
@@ -252,17 +261,29 @@ pub fn compare(
         a_ci95: ci,
         paper: PaperFigures::of(config.setup),
     };
-    let recorded = runs
-        .into_iter()
-        .filter(|(_, i, _)| *i == 0)
-        .map(|(arm, _, r)| (arm, r))
-        .collect();
+    let mut recorded = Vec::new();
+    let mut replays = Vec::new();
+    for (arm, i, r) in runs {
+        let (plotted, replayed) = split_recorded(i, opts.replays, r);
+        if let Some(r) = plotted {
+            recorded.push((arm, r));
+        }
+        if let Some(run) = replayed {
+            replays.push(Replayed {
+                arm: arm.name().into(),
+                replicate: i,
+                seed: replicate_seed(opts.seed, i),
+                run,
+            });
+        }
+    }
     Ok(Comparison {
         model,
         config,
         summary,
         rows,
         recorded,
+        replays,
         method: mw.method,
     })
 }

@@ -16,7 +16,7 @@ use serde::Serialize;
 
 use crate::config::{Config, Setup};
 use crate::error::{SimError, SimErrorKind};
-use crate::models::Cause;
+use crate::models::{Cause, Recording, RunResult};
 
 pub use ablation::Ablation;
 pub use comparison::{Comparison, Row};
@@ -129,6 +129,60 @@ pub struct Options {
     pub config: Option<Config>,
     /// Which models `homeostasis` and `conflict` run.
     pub models: Models,
+    /// Replicates per arm replayed on the replay page (the first ones; 0: no replay
+    /// page), at most [`MAX_REPLAYS`].
+    pub replays: usize,
+}
+
+/// The most replicates per arm an experiment replays (`--replay-replicates`).
+pub const MAX_REPLAYS: usize = 10;
+
+/// The default number of replicates per arm replayed (`--replay-replicates`).
+pub const DEFAULT_REPLAYS: usize = 2;
+
+/// One replayed run: the first [`Options::replays`] replicates of each arm.
+#[derive(Debug, Clone)]
+pub struct Replayed {
+    /// The arm (`cdm`, `threshold`; traversal: the need sought; training: `cdm`).
+    pub arm: String,
+    /// Replicate index.
+    pub replicate: usize,
+    /// Replicate seed.
+    pub seed: u64,
+    /// The run, its trace, timeline and replay recorded.
+    pub run: RunResult,
+}
+
+/// What replicate `i` records when the first `replays` are replayed and replicate 0 is
+/// plotted.
+pub fn recording(i: usize, replays: usize) -> Recording {
+    if i < replays {
+        Recording::Replay
+    } else if i == 0 {
+        Recording::Plots
+    } else {
+        Recording::Off
+    }
+}
+
+/// Replicate `i`'s run recorded as [`recording`] said, split into the plots' copy (for
+/// replicate 0, without the replay frames) and the replayed run (for `i < replays`).
+pub(crate) fn split_recorded(
+    i: usize,
+    replays: usize,
+    mut r: RunResult,
+) -> (Option<RunResult>, Option<RunResult>) {
+    match (i == 0, i < replays) {
+        (true, false) => (Some(r), None),
+        (true, true) => {
+            let replay = r.replay.take();
+            let plotted = r.clone();
+            r.replay = replay;
+            (Some(plotted), Some(r))
+        }
+        (false, true) => (None, Some(r)),
+        (false, false) => (None, None),
+    }
 }
 
 /// The outcome of an experiment.
@@ -178,6 +232,12 @@ fn check_options(opts: &Options) -> Result<(), SimError> {
         return Err(SimError::new(
             SimErrorKind::Invalid,
             "--replicates must be at most 1000000",
+        ));
+    }
+    if opts.replays > MAX_REPLAYS {
+        return Err(SimError::new(
+            SimErrorKind::Invalid,
+            format!("--replay-replicates must be at most {MAX_REPLAYS}"),
         ));
     }
     if opts.jobs == 0 || opts.jobs > 1024 {
@@ -292,6 +352,7 @@ mod tests {
             jobs: 1,
             config: Some(config.clone()),
             models: Models::Intended,
+            replays: 0,
         };
         let e = run_experiment(Experiment::Conflict, &opts(1_000_000), &|| {}).unwrap_err();
         assert_eq!(e.kind(), SimErrorKind::Config);

@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::config::Config;
 use crate::error::SimError;
-use crate::experiments::{Options, Outcome};
+use crate::experiments::{Options, Outcome, Replayed, split_recorded};
 use crate::models::RunResult;
 use crate::models::intended::cogsis::{self, CogsisBrain};
 use crate::models::intended::run::{RunSpec, run, start_pose};
@@ -53,6 +53,8 @@ pub struct Training {
     pub rows: Vec<TrainingRow>,
     /// Recorded run of replicate 0.
     pub recorded: RunResult,
+    /// The replayed runs: the first [`Options::replays`] replicates (arm `cdm`).
+    pub replays: Vec<Replayed>,
 }
 
 pub(crate) fn training(
@@ -67,13 +69,14 @@ pub(crate) fn training(
             let seed = replicate_seed(opts.seed, i);
             let dm = cogsis::cdm(flock_seed(seed))?;
             let spec = RunSpec {
-                record: i == 0,
+                record: i == 0 || i < opts.replays,
+                replay: i < opts.replays,
                 learning: true,
                 ignore_failures: true,
                 ..RunSpec::default()
             };
             let pose = start_pose(&config, seed);
-            let mut b = CogsisBrain::with_urgencies(&config, dm, true)?;
+            let mut b = CogsisBrain::with_flock(&config, dm, true)?;
             let r = run(&config, &world, &mut b, pose, spec)?;
             progress();
             Ok(r)
@@ -82,6 +85,7 @@ pub(crate) fn training(
     let mut rows = Vec::new();
     let mut learned = Vec::new();
     let mut recorded = None;
+    let mut replays = Vec::new();
     for (i, r) in results.into_iter().enumerate() {
         let r = r?;
         let ok = r.memory == config.memory;
@@ -92,8 +96,17 @@ pub(crate) fn training(
             learned: ok,
             learned_minutes: r.learned_at.map(|t| t / 60.0),
         });
-        if i == 0 {
-            recorded = Some(r);
+        let (plotted, replayed) = split_recorded(i, opts.replays, r);
+        if plotted.is_some() {
+            recorded = plotted;
+        }
+        if let Some(run) = replayed {
+            replays.push(Replayed {
+                arm: "cdm".into(),
+                replicate: i,
+                seed: replicate_seed(opts.seed, i),
+                run,
+            });
         }
     }
     let successes = rows.iter().filter(|r| r.learned).count();
@@ -109,6 +122,7 @@ pub(crate) fn training(
         summary,
         rows,
         recorded: recorded.unwrap_or_else(RunResult::empty),
+        replays,
     })))
 }
 

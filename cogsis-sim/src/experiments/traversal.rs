@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::config::{Channel, Config, Polarity, channel_name};
 use crate::error::{SimError, SimErrorKind};
-use crate::experiments::{Options, Outcome};
+use crate::experiments::{Options, Outcome, Replayed, split_recorded};
 use crate::models::RunResult;
 use crate::models::intended::cogsis::CogsisBrain;
 use crate::models::intended::fixed::FixedDm;
@@ -57,6 +57,9 @@ pub struct Traversal {
     pub summary: TraversalSummary,
     /// Recorded run of replicate 0 per target.
     pub recorded: Vec<(String, RunResult)>,
+    /// The replayed runs: the first [`Options::replays`] replicates per target (arm: `to
+    /// red (temperature)`).
+    pub replays: Vec<Replayed>,
 }
 
 /// Start pose for a traversal towards `target`: uniform in a 30 × 30 cm box centred 30 cm
@@ -124,10 +127,11 @@ pub(crate) fn traversal(
             let dm = FixedDm::new(config.needs.len(), set);
             let mut b = CogsisBrain::with_urgencies(&config, dm, false)?;
             let spec = RunSpec {
-                record: i == 0,
+                record: i == 0 || i < opts.replays,
                 goal_zone: Some(need),
                 learning: false,
                 ignore_failures: true,
+                replay: i < opts.replays,
             };
             let r = run(
                 &config,
@@ -142,17 +146,27 @@ pub(crate) fn traversal(
         .collect();
     let mut per: Vec<(Vec<f64>, usize)> = vec![(Vec::new(), 0); targets.len()];
     let mut recorded = Vec::new();
+    let mut replays = Vec::new();
     for (&(t, i), r) in jobs.iter().zip(results) {
         let r = r?;
         if let Some(p) = per.get_mut(t) {
             p.0.push(r.seconds);
             p.1 += usize::from(r.reached);
         }
-        if i == 0 {
-            let name = config
-                .needs
-                .get(targets[t].0)
-                .map_or(String::new(), |n| n.name.clone());
+        let name = config
+            .needs
+            .get(targets[t].0)
+            .map_or(String::new(), |n| n.name.clone());
+        let (plotted, replayed) = split_recorded(i, opts.replays, r);
+        if let Some(run) = replayed {
+            replays.push(Replayed {
+                arm: format!("to {} ({name})", channel_name(targets[t].1)),
+                replicate: i,
+                seed: replicate_seed(opts.seed, i),
+                run,
+            });
+        }
+        if let Some(r) = plotted {
             recorded.push((name, r));
         }
     }
@@ -181,5 +195,6 @@ pub(crate) fn traversal(
         config,
         summary,
         recorded,
+        replays,
     })))
 }

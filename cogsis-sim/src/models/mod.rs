@@ -5,8 +5,9 @@
 //! - [`published`]: the authors' published simulation, mechanism by mechanism, each behind a
 //!   switch of its own ([`published::Mechanisms`]).
 //!
-//! Both fill a [`RunResult`]; a recorded run's trace and timeline come from a
-//! [`record::Recorder`], which keeps them bounded whatever the cap.
+//! Both fill a [`RunResult`]; a recorded run's trace and timeline (and, replayed, its
+//! replay frames) come from a [`record::Recorder`], which keeps them bounded whatever the
+//! cap.
 
 pub mod intended;
 pub mod published;
@@ -99,6 +100,25 @@ pub struct TimelinePoint {
     pub active: u32,
 }
 
+/// What a run records beside its result.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Recording {
+    /// Nothing (the replicates that are neither plotted nor replayed).
+    #[default]
+    Off,
+    /// The trace and the timeline, for the plots ([`record::Recorder`]).
+    Plots,
+    /// Those and the replay frames, for the replay page ([`record::Replay`]).
+    Replay,
+}
+
+impl From<bool> for Recording {
+    /// `true`: [`Recording::Plots`]; `false`: [`Recording::Off`].
+    fn from(on: bool) -> Self {
+        if on { Recording::Plots } else { Recording::Off }
+    }
+}
+
 /// The outcome of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunResult {
@@ -125,6 +145,9 @@ pub struct RunResult {
     pub trace: Vec<TracePoint>,
     /// Per-period timeline (empty unless recorded), bounded the same way.
     pub timeline: Vec<TimelinePoint>,
+    /// The replay frames, one per trace point (`None` unless replayed:
+    /// [`Recording::Replay`]).
+    pub replay: Option<Box<record::Replay>>,
 }
 
 impl RunResult {
@@ -141,6 +164,7 @@ impl RunResult {
             memory: Vec::new(),
             trace: Vec::new(),
             timeline: Vec::new(),
+            replay: None,
         }
     }
 }

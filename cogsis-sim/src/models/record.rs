@@ -16,6 +16,14 @@
 //! of up to 70 simulated minutes (the 29-minute runs of the paper are kept whole); a
 //! recorded run takes at most about 0.6 MB, however long its cap.
 //!
+//! A replayed run ([`Recorder::replaying`], [`Recording::Replay`]) also keeps one
+//! [`Replay`] frame per kept trace point: the robot's heading and the light it sensed, and
+//! the flock's attractor strengths, occupancies and agents (position and heading),
+//! quantised to integers ([`frame`]). The frames are thinned with the trace points they
+//! belong to, so a replay holds at most 12,288 frames (55 integers each for the reference
+//! flock: at most 2.7 MB), however long the run; only the ticks that are kept are
+//! quantised, and a recorder that does not replay spends nothing on them.
+//!
 //! ```
 //! use cogsis_sim::models::record::Recorder;
 //! use cogsis_sim::models::{Behaviour, TimelinePoint, TracePoint};
@@ -33,7 +41,8 @@
 //! assert_eq!(trace[1].t - trace[0].t, 0.45); // the plotted window: every tick
 //! ```
 
-use crate::models::{TimelinePoint, TracePoint};
+use crate::models::intended::cogsis::Cdm;
+use crate::models::{Recording, TimelinePoint, TracePoint};
 
 /// Where the trace plot's excerpt starts at the latest, seconds (5.5 min).
 pub const EXCERPT_START: f64 = 330.0;
@@ -68,10 +77,15 @@ impl Default for RecordLimits {
     }
 }
 
-/// Points kept evenly spaced within a capacity: see the [module docs](self).
+/// Points kept evenly spaced within a capacity: see the [module docs](self). With a
+/// `width`, each kept point also keeps a row of `width` integers (a replay frame), thinned
+/// with it, so that row `i` always belongs to point `i`.
 #[derive(Debug, Clone)]
 struct Thinned<T> {
     points: Vec<T>,
+    /// `width` integers per kept point (empty when `width` is 0).
+    rows: Vec<i32>,
+    width: usize,
     /// Pushes each kept point stands for.
     stride: u64,
     /// Pushes so far.
@@ -97,18 +111,27 @@ impl Merge for TimelinePoint {
 }
 
 impl<T: Merge> Thinned<T> {
-    fn new(capacity: usize) -> Self {
+    fn new(capacity: usize, width: usize) -> Self {
         Thinned {
             points: Vec::new(),
+            rows: Vec::new(),
+            width,
             stride: 1,
             seen: 0,
             capacity: capacity.max(2),
         }
     }
 
-    fn push(&mut self, p: T) {
+    /// Pushes `p`; `fill` appends its row, and is called only if `p` is kept (and only
+    /// with a `width`). A row `fill` leaves short is padded with zeros, a long one cut.
+    fn push(&mut self, p: T, fill: impl FnOnce(&mut Vec<i32>)) {
         if self.seen.is_multiple_of(self.stride) {
             self.points.push(p);
+            if self.width > 0 {
+                let start = self.rows.len();
+                fill(&mut self.rows);
+                self.rows.resize(start + self.width, 0);
+            }
         } else if let Some(last) = self.points.last_mut() {
             last.merge(&p);
         }
@@ -123,6 +146,15 @@ impl<T: Merge> Thinned<T> {
                 }
             }
             self.points = kept;
+            if self.width > 0 {
+                let old = std::mem::take(&mut self.rows);
+                self.rows = old
+                    .chunks_exact(self.width)
+                    .step_by(2)
+                    .flatten()
+                    .copied()
+                    .collect();
+            }
             self.stride *= 2;
         }
     }
@@ -135,12 +167,19 @@ impl<T: Merge> Thinned<T> {
 /// for [`RunResult::trace`](crate::models::RunResult::trace) and
 /// [`RunResult::timeline`](crate::models::RunResult::timeline). A recorder made with
 /// `Recorder::new(false)` keeps nothing (for the replicates that are not plotted).
+///
+/// A recorder made with [`replaying`](Recorder::replaying) also keeps one replay frame per
+/// kept trace point ([`Replay`]): push with [`tick_with`](Recorder::tick_with), whose
+/// closure writes the frame only for the ticks that are kept, and end with
+/// [`finish_replay`](Recorder::finish_replay).
 #[derive(Debug, Clone)]
 pub struct Recorder {
     on: bool,
     window: Thinned<TracePoint>,
     rest: Thinned<TracePoint>,
     timeline: Thinned<TimelinePoint>,
+    /// The replay's flock layout, and whether frames are kept at all.
+    replay: Option<Option<FlockLayout>>,
 }
 
 impl Recorder {
@@ -151,11 +190,37 @@ impl Recorder {
 
     /// A recorder with its own limits.
     pub fn with_limits(on: bool, limits: RecordLimits) -> Self {
+        Recorder::build(on, limits, None)
+    }
+
+    /// A recorder (on, [`RecordLimits::DEFAULT`]) that also keeps a replay frame per kept
+    /// trace point, for a run whose decision maker is the flock laid out as `flock` (or
+    /// none).
+    pub fn replaying(flock: Option<FlockLayout>) -> Self {
+        Recorder::build(true, RecordLimits::DEFAULT, Some(flock))
+    }
+
+    /// The recorder `recording` asks for: nothing, the plots' records, or those and a
+    /// replay of a run decided by `flock` (called only then).
+    pub fn for_recording(
+        recording: Recording,
+        flock: impl FnOnce() -> Option<FlockLayout>,
+    ) -> Self {
+        match recording {
+            Recording::Off => Recorder::new(false),
+            Recording::Plots => Recorder::new(true),
+            Recording::Replay => Recorder::replaying(flock()),
+        }
+    }
+
+    fn build(on: bool, limits: RecordLimits, replay: Option<Option<FlockLayout>>) -> Self {
+        let width = replay.as_ref().map_or(0, |f| frame::width(f.as_ref()));
         Recorder {
             on,
-            window: Thinned::new(limits.window),
-            rest: Thinned::new(limits.rest),
-            timeline: Thinned::new(limits.timeline),
+            window: Thinned::new(limits.window, width),
+            rest: Thinned::new(limits.rest, width),
+            timeline: Thinned::new(limits.timeline, 0),
+            replay,
         }
     }
 
@@ -164,30 +229,271 @@ impl Recorder {
         self.on
     }
 
+    /// Whether this recorder keeps replay frames.
+    pub fn is_replaying(&self) -> bool {
+        self.replay.is_some()
+    }
+
     /// One control tick.
     pub fn tick(&mut self, p: TracePoint) {
+        self.tick_with(p, |_| {});
+    }
+
+    /// One control tick and its replay frame: `frame` appends the frame's integers
+    /// ([`frame::push`]) and is called only when the recorder keeps replay frames and
+    /// keeps this tick.
+    pub fn tick_with(&mut self, p: TracePoint, frame: impl FnOnce(&mut Vec<i32>)) {
         if !self.on {
             return;
         }
         if p.t <= WINDOW_END {
-            self.window.push(p);
+            self.window.push(p, frame);
         } else {
-            self.rest.push(p);
+            self.rest.push(p, frame);
         }
     }
 
     /// One sensor period.
     pub fn period(&mut self, p: TimelinePoint) {
         if self.on {
-            self.timeline.push(p);
+            self.timeline.push(p, |_| {});
         }
     }
 
     /// The trace and the timeline, in time order.
     pub fn finish(self) -> (Vec<TracePoint>, Vec<TimelinePoint>) {
+        let (trace, timeline, _) = self.finish_replay();
+        (trace, timeline)
+    }
+
+    /// The trace, the timeline and, for a replaying recorder, the replay (frame `i` is the
+    /// state at `trace[i]`).
+    pub fn finish_replay(self) -> (Vec<TracePoint>, Vec<TimelinePoint>, Option<Box<Replay>>) {
         let mut trace = self.window.points;
         trace.extend(self.rest.points);
-        (trace, self.timeline.points)
+        let replay = self.replay.map(|flock| {
+            let mut frames = self.window.rows;
+            frames.extend(self.rest.rows);
+            Box::new(Replay { flock, frames })
+        });
+        (trace, self.timeline.points, replay)
+    }
+}
+
+/// One attractor of a replayed flock, as it stays for the whole run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AttractorLayout {
+    /// Centre in the flock's world.
+    pub centre: [f64; 2],
+    /// Spread σ.
+    pub sigma: f64,
+    /// The need it belongs to, `None` for the neutral attractor.
+    pub need: Option<usize>,
+}
+
+/// What stays the same of a replayed flock for the whole run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlockLayout {
+    /// Side of its square periodic world.
+    pub world: f64,
+    /// Agents within this distance of a need's attractor count for it.
+    pub radius: f64,
+    /// Agents a need's attractor must hold to be active.
+    pub quorum: u32,
+    /// Number of agents.
+    pub agents: usize,
+    /// Its attractors, needs first (in need order), then the neutral one.
+    pub attractors: Vec<AttractorLayout>,
+}
+
+impl FlockLayout {
+    /// The layout of `flock`, a reference flock (its decision radius is the reference
+    /// model's, [`FlockConfig::reference`](cogsis_cdm::FlockConfig::reference)).
+    pub fn of(flock: &Cdm) -> Self {
+        let needs = flock.attractor_count().saturating_sub(1);
+        FlockLayout {
+            world: f64::from(flock.world().size()),
+            radius: f64::from(cogsis_cdm::FlockConfig::<f32>::reference().decision.radius),
+            quorum: flock.quorum(),
+            agents: flock.len(),
+            attractors: (0..flock.attractor_count())
+                .filter_map(|k| {
+                    let a = flock.attractor(k)?;
+                    Some(AttractorLayout {
+                        centre: [f64::from(a.centre.x), f64::from(a.centre.y)],
+                        sigma: f64::from(a.sigma),
+                        need: (k < needs).then_some(k),
+                    })
+                })
+                .collect(),
+        }
+    }
+}
+
+/// A run's replay: what the replay page shows beyond the trace, one frame per trace point
+/// (frame `i` is the state at [`RunResult::trace`](crate::models::RunResult::trace)`[i]`,
+/// thinned with it), quantised to integers as [`frame`] lays them out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Replay {
+    /// The flock deciding the run (or, in the published homeostasis threshold arm, running
+    /// in the background), `None` if there is none.
+    pub flock: Option<FlockLayout>,
+    /// The frames, [`frame::width`] integers each, one after the other.
+    pub frames: Vec<i32>,
+}
+
+impl Replay {
+    /// Integers per frame.
+    pub fn width(&self) -> usize {
+        frame::width(self.flock.as_ref())
+    }
+
+    /// Number of frames.
+    pub fn len(&self) -> usize {
+        self.frames.len() / self.width().max(1)
+    }
+
+    /// Whether there are no frames.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Frame `i`.
+    pub fn frame(&self, i: usize) -> Option<Frame<'_>> {
+        let w = self.width();
+        let row = self.frames.get(i * w..(i + 1) * w)?;
+        Some(Frame {
+            row,
+            attractors: self.flock.as_ref().map_or(0, |f| f.attractors.len()),
+        })
+    }
+}
+
+/// One replay frame, read back in the units of the run ([`frame`] has the scales).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame<'a> {
+    row: &'a [i32],
+    attractors: usize,
+}
+
+impl Frame<'_> {
+    /// The integers as recorded.
+    pub fn raw(&self) -> &[i32] {
+        self.row
+    }
+
+    /// The robot's heading, degrees counter-clockwise from +x, in [0, 360).
+    pub fn heading(&self) -> f64 {
+        f64::from(self.row[frame::HEADING]) / frame::HEADING_SCALE
+    }
+
+    /// The light the robot sensed, red, green, blue.
+    pub fn light(&self) -> [f64; 3] {
+        [0, 1, 2].map(|c| f64::from(self.row[frame::LIGHT + c]) / frame::LIGHT_SCALE)
+    }
+
+    /// Attractor `k`'s strength (the need's urgency) and its occupancy (agents within the
+    /// decision radius).
+    pub fn attractor(&self, k: usize) -> Option<(f64, u32)> {
+        if k >= self.attractors {
+            return None;
+        }
+        let i = frame::ATTRACTORS + 2 * k;
+        Some((
+            f64::from(self.row[i]) / frame::STRENGTH_SCALE,
+            u32::try_from(self.row[i + 1]).unwrap_or(0),
+        ))
+    }
+
+    /// Agent `j`'s position and heading (degrees counter-clockwise from +x, whole degrees).
+    pub fn agent(&self, j: usize) -> Option<([f64; 2], f64)> {
+        let i = frame::ATTRACTORS + 2 * self.attractors + 3 * j;
+        let a = self.row.get(i..i + 3)?;
+        Some((
+            [
+                f64::from(a[0]) / frame::AGENT_SCALE,
+                f64::from(a[1]) / frame::AGENT_SCALE,
+            ],
+            f64::from(a[2]),
+        ))
+    }
+}
+
+/// The layout of a replay frame: integers, quantised.
+///
+/// | index | what | unit |
+/// |---|---|---|
+/// | [`HEADING`] | the robot's heading, counter-clockwise from +x, in [0, 3600) | 0.1° |
+/// | [`LIGHT`] .. +3 | the light the robot sensed, red, green, blue | 0.1 |
+/// | [`ATTRACTORS`] + 2k, + 2k + 1 | attractor k's strength; its occupancy | 0.001; agents |
+/// | then 3 per agent | x, y in the flock's world; heading in [0, 360) | 0.01; 1° |
+///
+/// A value beyond `i32` saturates; NaN is 0.
+pub mod frame {
+    use super::{Cdm, FlockLayout};
+
+    /// Index of the robot's heading.
+    pub const HEADING: usize = 0;
+    /// Index of the sensed red light (green and blue follow).
+    pub const LIGHT: usize = 1;
+    /// Index of the first attractor's strength.
+    pub const ATTRACTORS: usize = 4;
+    /// Units per degree of the robot's heading.
+    pub const HEADING_SCALE: f64 = 10.0;
+    /// Units per unit of light.
+    pub const LIGHT_SCALE: f64 = 10.0;
+    /// Units per unit of attractor strength.
+    pub const STRENGTH_SCALE: f64 = 1000.0;
+    /// Units per unit of the flock's world.
+    pub const AGENT_SCALE: f64 = 100.0;
+
+    /// Integers per frame of a run decided by `flock`.
+    pub fn width(flock: Option<&FlockLayout>) -> usize {
+        ATTRACTORS + flock.map_or(0, |f| 2 * f.attractors.len() + 3 * f.agents)
+    }
+
+    /// `v · scale`, rounded, saturated into `i32` (NaN: 0).
+    pub fn quantise(v: f64, scale: f64) -> i32 {
+        let q = (v * scale).round();
+        if q.is_nan() {
+            0
+        } else {
+            // Saturating: `as` clamps a float into the integer's range.
+            q as i32
+        }
+    }
+
+    /// An angle in degrees, wrapped into [0, 360) and quantised at `scale` units per degree
+    /// (the rounding wraps too).
+    fn angle(deg: f64, scale: f64) -> i32 {
+        let full = quantise(360.0, scale);
+        quantise(deg.rem_euclid(360.0), scale).rem_euclid(full.max(1))
+    }
+
+    /// Appends one frame: the robot's heading (radians, counter-clockwise from +x), the
+    /// light it sensed, and the flock's state (nothing if `None`).
+    pub fn push(row: &mut Vec<i32>, heading: f64, light: [f64; 3], flock: Option<&Cdm>) {
+        row.push(angle(heading.to_degrees(), HEADING_SCALE));
+        row.extend(light.map(|v| quantise(v, LIGHT_SCALE)));
+        if let Some(f) = flock {
+            for k in 0..f.attractor_count() {
+                let s = f.attractor(k).map_or(0.0, |a| f64::from(a.strength));
+                row.push(quantise(s, STRENGTH_SCALE));
+                row.push(
+                    f.occupancy(k)
+                        .map_or(0, |o| i32::try_from(o).unwrap_or(i32::MAX)),
+                );
+            }
+            for a in f.agents() {
+                let (p, h) = (a.position(), a.heading());
+                row.push(quantise(f64::from(p.x), AGENT_SCALE));
+                row.push(quantise(f64::from(p.y), AGENT_SCALE));
+                row.push(angle(
+                    f64::from(h.y).atan2(f64::from(h.x)).to_degrees(),
+                    1.0,
+                ));
+            }
+        }
     }
 }
 
@@ -253,6 +559,69 @@ mod tests {
         assert_eq!(trace.len() as u64, ticks);
         assert!(!off.is_on());
         assert_eq!(off.finish().0.len(), 0);
+    }
+
+    #[test]
+    fn replay_frames_are_thinned_with_their_points_and_built_only_when_kept() {
+        let mut rec = Recorder::replaying(None);
+        assert!(rec.is_on() && rec.is_replaying());
+        let mut built = 0u64;
+        for k in 0..1_000_000u64 {
+            rec.tick_with(point(k, 0.45), |row| {
+                built += 1;
+                // A short row is padded, so the frames stay aligned.
+                row.push(i32::try_from(k).unwrap());
+            });
+        }
+        let (trace, _, replay) = rec.finish_replay();
+        let replay = replay.unwrap();
+        assert_eq!(replay.width(), frame::width(None));
+        assert_eq!(replay.len(), trace.len());
+        for (i, p) in trace.iter().enumerate() {
+            let f = replay.frame(i).unwrap();
+            assert_eq!(f64::from(f.raw()[0]), p.x, "frame {i}");
+            assert_eq!(f.raw()[1..], [0, 0, 0]);
+        }
+        // Only the kept ticks were quantised: far fewer than a million.
+        assert!(built < 40_000, "{built}");
+        // A recorder that does not replay keeps no frames and builds none.
+        let mut plain = Recorder::new(true);
+        plain.tick_with(point(0, 0.45), |_| panic!("built"));
+        assert!(plain.finish_replay().2.is_none());
+        let off = Recorder::for_recording(Recording::Off, || panic!("asked"));
+        assert!(!off.is_on());
+    }
+
+    #[test]
+    fn frames_quantise_and_wrap() {
+        let mut row = Vec::new();
+        frame::push(
+            &mut row,
+            -core::f64::consts::FRAC_PI_2,
+            [1.04, f64::NAN, 1e300],
+            None,
+        );
+        assert_eq!(row, [2700, 10, 0, i32::MAX]);
+        row.clear();
+        // 359.96° rounds to 3600 tenths, which wraps to 0.
+        frame::push(&mut row, 359.96f64.to_radians(), [0.0; 3], None);
+        assert_eq!(row[0], 0);
+        let flock = crate::models::intended::cogsis::cdm(1).unwrap();
+        row.clear();
+        frame::push(&mut row, 0.0, [0.0; 3], Some(&flock));
+        let layout = FlockLayout::of(&flock);
+        assert_eq!(row.len(), frame::width(Some(&layout)));
+        assert_eq!(layout.attractors[0].centre, [30.0, 15.0]);
+        let replay = Replay {
+            flock: Some(layout),
+            frames: row,
+        };
+        let f = replay.frame(0).unwrap();
+        let ([x, y], _) = f.agent(0).unwrap();
+        let a = flock.agents()[0].position();
+        assert!((x - f64::from(a.x)).abs() <= 0.005 && (y - f64::from(a.y)).abs() <= 0.005);
+        assert_eq!(f.attractor(2), Some((0.5, flock.occupancy(2).unwrap())));
+        assert!(replay.frame(1).is_none());
     }
 
     #[test]

@@ -8,6 +8,7 @@
 use cogsis_cdm::NeedSet;
 
 use crate::models::Behaviour;
+use crate::models::intended::cogsis::Cdm;
 use crate::models::intended::world::Motion;
 
 /// What the robot senses at the start of a control tick.
@@ -63,6 +64,12 @@ pub trait Brain {
 
     /// The internal image's contents, one row per need, columns red, green, blue.
     fn memory(&self) -> Vec<[bool; 3]>;
+
+    /// The reference flock deciding for this controller, if it has one, for the replay
+    /// ([`crate::models::record::Replay`]); `None` by default.
+    fn flock(&self) -> Option<&Cdm> {
+        None
+    }
 }
 
 /// Senses in open space (no wall within range, not a new period), for unit tests.

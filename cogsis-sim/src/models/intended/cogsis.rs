@@ -47,6 +47,12 @@ pub struct CogsisBrain<D> {
     ctl: Controller<D>,
     polarity: [Polarity; NEEDS],
     dt: Duration,
+    /// The decision maker as the reference flock, if it is one ([`Brain::flock`]).
+    flock: fn(&D) -> Option<&Cdm>,
+}
+
+fn no_flock<D>(_: &D) -> Option<&Cdm> {
+    None
 }
 
 fn bad(msg: impl Into<String>) -> SimError {
@@ -188,6 +194,7 @@ impl<D: DecisionMaker> CogsisBrain<D> {
             ctl,
             polarity: polarity(config),
             dt: dt(config)?,
+            flock: no_flock::<D>,
         })
     }
 
@@ -204,12 +211,26 @@ impl<D: DecisionMaker> CogsisBrain<D> {
             ctl,
             polarity: polarity(config),
             dt: dt(config)?,
+            flock: no_flock::<D>,
         })
     }
 
     /// The controller.
     pub fn controller(&self) -> &Controller<D> {
         &self.ctl
+    }
+}
+
+impl CogsisBrain<Cdm> {
+    /// [`with_urgencies`](CogsisBrain::with_urgencies) with the reference flock, which
+    /// [`Brain::flock`] then shows to the replay (the CDM arm).
+    ///
+    /// # Errors
+    /// A configuration the controller rejects.
+    pub fn with_flock(config: &Config, flock: Cdm, learning: bool) -> Result<Self, SimError> {
+        let mut b = CogsisBrain::with_urgencies(config, flock, learning)?;
+        b.flock = |d| Some(d);
+        Ok(b)
     }
 }
 
@@ -270,6 +291,10 @@ impl<D: DecisionMaker> Brain for CogsisBrain<D> {
             behaviour,
             active: rec.active,
         })
+    }
+
+    fn flock(&self) -> Option<&Cdm> {
+        (self.flock)(self.ctl.decision())
     }
 
     fn memory(&self) -> Vec<[bool; 3]> {

@@ -10,15 +10,16 @@ pub mod world;
 
 use crate::config::Config;
 use crate::error::SimError;
-use crate::models::{Arm, RunResult};
+use crate::models::{Arm, Recording, RunResult};
 use crate::seed::flock_seed;
 use run::{RunSpec, run, start_pose};
 use world::World;
 
 /// Runs one replicate of `arm` in the intended model, with `cogsis-control`'s controller:
 /// the CDM arm decides with the reference flock (its start seeded by [`flock_seed`]), the
-/// threshold arm with the paper's thresholds. With `record` the run keeps its trace and
-/// timeline for the plots.
+/// threshold arm with the paper's thresholds. With `record` ([`Recording::Plots`], or
+/// `true`) the run keeps its trace and timeline for the plots; with [`Recording::Replay`]
+/// also its replay frames.
 ///
 /// # Errors
 /// A controller error.
@@ -27,17 +28,19 @@ pub fn run_arm(
     world: &World,
     arm: Arm,
     seed: u64,
-    record: bool,
+    record: impl Into<Recording>,
 ) -> Result<RunResult, SimError> {
+    let record = record.into();
     let pose = start_pose(config, seed);
     let spec = RunSpec {
-        record,
+        record: record != Recording::Off,
+        replay: record == Recording::Replay,
         ..RunSpec::default()
     };
     let r = match arm {
         Arm::Cdm => {
             let dm = cogsis::cdm(flock_seed(seed))?;
-            let mut b = cogsis::CogsisBrain::with_urgencies(config, dm, false)?;
+            let mut b = cogsis::CogsisBrain::with_flock(config, dm, false)?;
             run(config, world, &mut b, pose, spec)?
         }
         Arm::Threshold => {

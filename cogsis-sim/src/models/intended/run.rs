@@ -7,8 +7,8 @@ use rand_pcg::Pcg64;
 use crate::config::Config;
 use crate::models::intended::brain::{Brain, BrainError, Senses};
 use crate::models::intended::world::{Internals, Pose, World};
-use crate::models::record::Recorder;
-use crate::models::{Cause, RunResult, TimelinePoint, TracePoint};
+use crate::models::record::{FlockLayout, Recorder, frame};
+use crate::models::{Cause, Recording, RunResult, TimelinePoint, TracePoint};
 use crate::seed::{mix, unit};
 
 /// What to run for.
@@ -16,6 +16,9 @@ use crate::seed::{mix, unit};
 pub struct RunSpec {
     /// Record the per-tick trace and per-period timeline (bounded: [`Recorder`]).
     pub record: bool,
+    /// With `record`, also record the replay frames ([`Recorder::replaying`]: the robot's
+    /// heading and sensed light, the flock's state if [`Brain::flock`] shows one).
+    pub replay: bool,
     /// Stop as soon as the robot is in this need's zone (traversal); failures are then
     /// ignored.
     pub goal_zone: Option<usize>,
@@ -61,10 +64,15 @@ pub fn run<B: Brain>(
     let mut internals = Internals::new(&config.needs)
         .map_err(|e| BrainError(format!("internal variables: {e}")))?;
     let mut in_zone = vec![false; config.needs.len()];
-    let mut rec = Recorder::new(spec.record);
+    let recording = match (spec.record, spec.replay) {
+        (false, _) => Recording::Off,
+        (true, false) => Recording::Plots,
+        (true, true) => Recording::Replay,
+    };
+    let mut rec = Recorder::for_recording(recording, || brain.flock().map(FlockLayout::of));
     let mut learned_at = None;
     let result = |ticks: u64, cause, reached: bool, learned_at, brain: &B, rec: Recorder| {
-        let (trace, timeline) = rec.finish();
+        let (trace, timeline, replay) = rec.finish_replay();
         let censored = ticks >= cap_ticks && cause == Cause::Survived && !reached;
         RunResult {
             seconds: if censored {
@@ -81,6 +89,7 @@ pub fn run<B: Brain>(
             memory: brain.memory(),
             trace,
             timeline,
+            replay,
         }
     };
     for k in 0..=cap_ticks {
@@ -124,12 +133,15 @@ pub fn run<B: Brain>(
             learned_at = Some(t);
         }
         if rec.is_on() {
-            rec.tick(TracePoint {
+            let point = TracePoint {
                 t,
                 x: pose.x,
                 y: pose.y,
                 behaviour: act.behaviour,
                 active: act.active.bits(),
+            };
+            rec.tick_with(point, |row| {
+                frame::push(row, pose.heading, rgb, brain.flock());
             });
             if new_period || k == 0 {
                 rec.period(TimelinePoint {

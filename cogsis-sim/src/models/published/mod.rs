@@ -20,7 +20,7 @@ pub use mechanisms::Mechanisms;
 
 use crate::config::Config;
 use crate::error::SimError;
-use crate::models::{Arm, RunResult};
+use crate::models::{Arm, Recording, RunResult};
 
 /// The cap (loops) and the seconds per loop of the published model under `config` (0 loops
 /// for a configuration it cannot run).
@@ -34,6 +34,11 @@ pub fn cap_and_tick(config: &Config) -> (u64, f64) {
 ///
 /// # Errors
 /// A configuration the published model cannot run.
-pub fn run_arm(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResult, SimError> {
+pub fn run_arm(
+    config: &Config,
+    arm: Arm,
+    seed: u64,
+    record: impl Into<Recording>,
+) -> Result<RunResult, SimError> {
     run::run(config, arm, seed, record)
 }

@@ -14,8 +14,8 @@ use crate::models::published::light::Light;
 use crate::models::published::mechanisms::StartPose;
 use crate::models::published::params::Params;
 use crate::models::published::tick::Robot;
-use crate::models::record::Recorder;
-use crate::models::{Arm, Cause, RunResult, TimelinePoint, TracePoint};
+use crate::models::record::{FlockLayout, Recorder, frame};
+use crate::models::{Arm, Cause, Recording, RunResult, TimelinePoint, TracePoint};
 use crate::seed::{flock_seed, mix, unit};
 
 /// Streams that unpair the arms' start poses and flocks.
@@ -42,18 +42,25 @@ pub fn start(p: &Params, arm: Arm, seed: u64) -> ((f64, f64, f64), u64) {
 }
 
 /// Runs one replicate of `arm` in the published model of `config`, from replicate seed
-/// `seed`; with `record` it keeps the trace (one point per loop) and the timeline (one point
-/// per update of the internal variables), bounded by a [`Recorder`].
+/// `seed`; with `record` ([`Recording::Plots`], or `true`) it keeps the trace (one point
+/// per loop) and the timeline (one point per update of the internal variables), bounded by
+/// a [`Recorder`]; with [`Recording::Replay`] also the replay frames (the robot's heading
+/// and last poll, the flock it carries).
 ///
 /// # Errors
 /// A configuration the published model cannot run.
-pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResult, SimError> {
+pub fn run(
+    config: &Config,
+    arm: Arm,
+    seed: u64,
+    record: impl Into<Recording>,
+) -> Result<RunResult, SimError> {
     let p = Params::new(config)?;
     let light = Light::new(config);
     let (pose, fseed) = start(&p, arm, seed);
     let mut robot = Robot::new(config, &p, &light, arm, pose, fseed)?;
     let (cx, cy) = (p.arena[0] / 2.0, p.arena[1] / 2.0);
-    let mut rec = Recorder::new(record);
+    let mut rec = Recorder::for_recording(record.into(), || robot.flock().map(FlockLayout::of));
     let mut loops = 0u64;
     while loops < p.cap_loops {
         let t = loops as f64 * p.loop_seconds;
@@ -70,12 +77,17 @@ pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResu
         if rec.is_on() {
             let a = robot.active();
             let bits = u32::from(a[0]) | u32::from(a[1]) << 1;
-            rec.tick(TracePoint {
+            let point = TracePoint {
                 t,
                 x: robot.body.x + cx,
                 y: robot.body.y + cy,
                 behaviour: robot.behaviour,
                 active: bits,
+            };
+            rec.tick_with(point, |row| {
+                // The logo heading (0 north, clockwise) counter-clockwise from +x.
+                let heading = (90.0 - robot.body.heading).to_radians();
+                frame::push(row, heading, robot.sensed(), robot.flock());
             });
             if loops == 1 || robot.updated_in_last_steps(p.cdm_steps) {
                 rec.period(TimelinePoint {
@@ -95,7 +107,7 @@ pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResu
         }
     }
     let censored = robot.failed.is_none();
-    let (trace, timeline) = rec.finish();
+    let (trace, timeline, replay) = rec.finish_replay();
     Ok(RunResult {
         seconds: loops as f64 * p.loop_seconds,
         ticks: loops,
@@ -107,5 +119,6 @@ pub fn run(config: &Config, arm: Arm, seed: u64, record: bool) -> Result<RunResu
         memory: config.memory.clone(),
         trace,
         timeline,
+        replay,
     })
 }

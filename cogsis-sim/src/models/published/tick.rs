@@ -185,6 +185,17 @@ impl<'a> Robot<'a> {
         Ok(r)
     }
 
+    /// The flock it carries: the CDM arm's decision maker, or the homeostasis threshold
+    /// arm's background CDM (`None` where nothing reads one).
+    pub fn flock(&self) -> Option<&Cdm> {
+        self.flock.as_ref()
+    }
+
+    /// The light of its last poll, red, green, blue.
+    pub fn sensed(&self) -> [f64; 3] {
+        self.rgb
+    }
+
     /// The needs the arm's decision maker has active (temperature need bit 0, charge bit 1).
     pub fn active(&self) -> [bool; 2] {
         match self.arm {
