@@ -85,6 +85,7 @@ fn conflict_run_writes_every_file_and_the_table() {
         files_in(&out_dir),
         [
             "boxplot.svg",
+            "replay.html",
             "summary.json",
             "survival.csv",
             "timeline.svg",
@@ -142,6 +143,83 @@ fn conflict_run_writes_every_file_and_the_table() {
         assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
         assert!(text.contains("<text"), "{svg} has labels");
     }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Issue 13: replay.html is one self-contained page replaying the first K replicates of each
+/// arm; `--replay-replicates 0` writes none; more than 10 is refused.
+#[test]
+fn the_replay_page_is_self_contained_and_its_count_follows_the_flag() {
+    let dir = scratch("replay");
+    let out_dir = dir.join("r");
+    let go = |k: &str| {
+        run(&[
+            "experiment",
+            "conflict",
+            "-n",
+            "3",
+            "--model",
+            "published",
+            "--replay-replicates",
+            k,
+            "-o",
+            out_dir.to_str().unwrap(),
+        ])
+    };
+    let out = go("3");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let html = std::fs::read_to_string(out_dir.join("replay.html")).unwrap();
+    assert!(html.starts_with("<!doctype html>"));
+    for external in [
+        "<link",
+        "src=",
+        "http://",
+        "https://",
+        "@import",
+        "url(",
+        "@font-face",
+    ] {
+        assert!(!html.contains(external), "{external} in replay.html");
+    }
+    let data = cogsis_sim::output::replay::embedded(&html).unwrap();
+    let runs = data["runs"].as_array().unwrap();
+    let arms: Vec<(&str, u64)> = runs
+        .iter()
+        .map(|r| (r["arm"].as_str().unwrap(), r["replicate"].as_u64().unwrap()))
+        .collect();
+    assert_eq!(
+        arms,
+        [
+            ("cdm", 0),
+            ("cdm", 1),
+            ("cdm", 2),
+            ("threshold", 0),
+            ("threshold", 1),
+            ("threshold", 2)
+        ]
+    );
+    assert_eq!(data["model"], "published");
+    // The embedded runs are the ones survival.csv reports.
+    let csv = std::fs::read_to_string(out_dir.join("survival.csv")).unwrap();
+    for (line, r) in csv.lines().skip(1).zip(runs) {
+        let ticks: u64 = line.split(',').nth(3).unwrap().parse().unwrap();
+        assert_eq!(r["ticks"].as_u64().unwrap(), ticks, "{line}");
+    }
+    // 0: no page; more than there are: the ones there are; more than 10: refused.
+    assert!(go("0").status.success());
+    assert!(!out_dir.join("replay.html").exists());
+    assert!(go("7").status.success());
+    let html = std::fs::read_to_string(out_dir.join("replay.html")).unwrap();
+    let data = cogsis_sim::output::replay::embedded(&html).unwrap();
+    assert_eq!(data["runs"].as_array().unwrap().len(), 6);
+    let before = files_in(&out_dir);
+    assert_bad(&go("11"), "--replay-replicates must be at most 10");
+    assert_eq!(files_in(&out_dir), before);
+    assert_bad(&go("x"), "--replay-replicates");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -8,11 +8,12 @@ use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 use cogsis_sim::config::Config;
+use cogsis_sim::experiments::{Model, Replayed};
 use cogsis_sim::models::intended::run_arm;
 use cogsis_sim::models::intended::world::World;
 use cogsis_sim::models::record::RecordLimits;
-use cogsis_sim::models::{Arm, RunResult};
-use cogsis_sim::output::plot;
+use cogsis_sim::models::{Arm, Recording, RunResult};
+use cogsis_sim::output::{plot, replay};
 use proptest::prelude::*;
 
 fn bin() -> Command {
@@ -225,6 +226,7 @@ fn a_failed_publish_leaves_the_previous_set_and_no_litter() {
     );
     let set = [
         "boxplot.svg",
+        "replay.html",
         "summary.json",
         "survival.csv",
         "timeline.svg",
@@ -631,7 +633,7 @@ fn configs_at_the_bounds_run_bounded_and_finite() {
         c.validate().unwrap_or_else(|e| panic!("corner {k}: {e}"));
         let world = World::new(&c);
         for arm in Arm::ALL {
-            let r = run_arm(&c, &world, arm, 11, true)
+            let r = run_arm(&c, &world, arm, 11, Recording::Replay)
                 .unwrap_or_else(|e| panic!("corner {k}, {arm:?}: {e}"));
             check_run(&c, &r).unwrap_or_else(|e| panic!("corner {k}, {arm:?}: {e}"));
         }
@@ -733,6 +735,32 @@ fn check_run(c: &Config, r: &RunResult) -> Result<(), TestCaseError> {
     let minutes = [r.seconds / 60.0];
     plot::boxplot("guard", "", &[("a", &minutes)], c.timing.cap / 60.0)
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
+    check_replay(c, Model::Intended, r)
+}
+
+/// A replayed run's page renders, bounded, with one frame per trace point (issue 13).
+fn check_replay(c: &Config, model: Model, r: &RunResult) -> Result<(), TestCaseError> {
+    if let Some(replay) = &r.replay {
+        prop_assert_eq!(replay.len(), r.trace.len());
+        let runs = [Replayed {
+            arm: "cdm".into(),
+            replicate: 0,
+            seed: 1,
+            run: r.clone(),
+        }];
+        let html = replay::page(&replay::page_data("guard", "", model, c, &runs))
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert!(
+            html.len() < 5_000_000,
+            "replay.html of {} bytes",
+            html.len()
+        );
+        let data = replay::embedded(&html).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(
+            data["runs"][0]["frames"].as_u64(),
+            Some(r.trace.len() as u64)
+        );
+    }
     Ok(())
 }
 
@@ -770,7 +798,7 @@ proptest! {
             Ok(()) => {
                 let world = World::new(&c);
                 for arm in Arm::ALL {
-                    let r = run_arm(&c, &world, arm, seed, true);
+                    let r = run_arm(&c, &world, arm, seed, Recording::Replay);
                     let r = r.map_err(|e| TestCaseError::fail(format!("{arm:?}: {e} for {edits:?}")))?;
                     check_run(&c, &r)?;
                 }
@@ -809,7 +837,7 @@ proptest! {
         if c.validate().is_ok() {
             let (cap, tick) = published::cap_and_tick(&c);
             for arm in Arm::ALL {
-                let r = published::run_arm(&c, arm, seed, true)
+                let r = published::run_arm(&c, arm, seed, Recording::Replay)
                     .map_err(|e| TestCaseError::fail(format!("{arm:?}: {e} for {edits:?}")))?;
                 prop_assert!(r.ticks <= cap);
                 prop_assert!(r.seconds.is_finite() && (r.seconds - r.ticks as f64 * tick).abs() < 1e-6);
@@ -823,6 +851,7 @@ proptest! {
                 let runs = [("run".to_string(), &r)];
                 plot::trace("guard", &c, &runs).map_err(|e| TestCaseError::fail(e.to_string()))?;
                 plot::timeline("guard", &c, &runs).map_err(|e| TestCaseError::fail(e.to_string()))?;
+                check_replay(&c, Model::Published, &r)?;
             }
         }
     }

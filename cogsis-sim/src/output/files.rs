@@ -53,6 +53,7 @@ pub const RESULT_FILES: &[&str] = &[
     "timeline.svg",
     "ablation.csv",
     "ablation.svg",
+    "replay.html",
 ];
 
 /// The sub-folders a result set may hold: one per model (`published/`, `intended/`), as a

@@ -1,17 +1,18 @@
-//! What a run leaves behind: an [`Outcome`] rendered into its files (JSON, CSV, SVG plots),
-//! the tables printed on stdout ([`table`]), and the all-or-nothing publishing of a result
-//! set ([`files`]).
+//! What a run leaves behind: an [`Outcome`] rendered into its files (JSON, CSV, SVG plots,
+//! the replay page [`replay`]), the tables printed on stdout ([`table`]), and the
+//! all-or-nothing publishing of a result set ([`files`]).
 
 use serde::Serialize;
 
 pub mod files;
 pub mod plot;
+pub mod replay;
 pub mod table;
 
 pub use files::{check_writable, publish, write_all, write_file};
 
 use crate::error::{SimError, SimErrorKind};
-use crate::experiments::{Ablation, Comparison, Model, Outcome};
+use crate::experiments::{Ablation, Comparison, Model, Outcome, Replayed};
 use crate::models::published::light::Light;
 use crate::models::{Arm, RunResult};
 
@@ -87,7 +88,7 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
             (label.to_string(), r)
         })
         .collect();
-    Ok(vec![
+    Ok([
         json(&named(prefix, "summary.json"), &c.summary)?,
         csv(&named(prefix, "survival.csv"), &c.rows)?,
         svg(
@@ -129,18 +130,84 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
                 &runs,
             )?,
         ),
-    ])
+    ]
+    .into_iter()
+    .chain(replay_file(
+        prefix,
+        &format!("{}, {} model: replay", s.experiment, s.model),
+        &format!(
+            "{} replicates per arm, seed {}; {}; p = {}, A = {:.2}",
+            s.replicates,
+            s.seed,
+            replayed_text(&c.replays, "of each arm"),
+            table::p_text(s.mann_whitney_p),
+            s.vargha_delaney_a,
+        ),
+        c.model,
+        &c.config,
+        &c.replays,
+    )?)
+    .collect())
 }
 
 fn ablation_files(a: &Ablation) -> Result<Vec<File>, SimError> {
-    Ok(vec![
+    let mut files = vec![
         json("summary.json", &a.summary)?,
         csv("ablation.csv", &a.rows)?,
         svg(
             "ablation.svg",
             plot::forest(&a.title(), &a.subtitle(), &a.rows)?,
         ),
-    ])
+    ];
+    files.extend(replay_file(
+        "",
+        &format!(
+            "ablation, {} setup: replay of row none (the published model as is)",
+            a.summary.setup
+        ),
+        &format!(
+            "{} replicates per arm and row, seed {}",
+            a.summary.replicates, a.summary.seed
+        ),
+        Model::Published,
+        &a.config,
+        &a.replays,
+    )?);
+    Ok(files)
+}
+
+/// `replay.html` under `prefix` for `runs` (none if there are none to replay).
+fn replay_file(
+    prefix: &str,
+    title: &str,
+    subtitle: &str,
+    model: Model,
+    config: &crate::config::Config,
+    runs: &[Replayed],
+) -> Result<Option<File>, SimError> {
+    if runs.is_empty() {
+        return Ok(None);
+    }
+    let data = replay::page_data(title, subtitle, model, config, runs);
+    Ok(Some(File {
+        name: named(prefix, replay::FILE),
+        bytes: replay::page(&data)?.into_bytes(),
+    }))
+}
+
+/// "replicates 0–1 of each arm", "replicate 0", …
+fn replayed_text(runs: &[Replayed], per: &str) -> String {
+    let last = runs.iter().map(|r| r.replicate).max().unwrap_or(0);
+    let which = if last == 0 {
+        "replayed: replicate 0".to_string()
+    } else {
+        format!("replayed: replicates 0–{last}")
+    };
+    if per.is_empty() {
+        which
+    } else {
+        format!("{which} {per}")
+    }
 }
 
 /// Renders every output file of `outcome`.
@@ -165,7 +232,7 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
         Outcome::Ablation(a) => ablation_files(a),
         Outcome::Training(t) => {
             let runs = vec![("training, replicate 0".to_string(), &t.recorded)];
-            Ok(vec![
+            Ok([
                 json("summary.json", &t.summary)?,
                 csv("training.csv", &t.rows)?,
                 svg(
@@ -176,7 +243,21 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                     "timeline.svg",
                     plot::timeline("training: internal sensors and decisions", &t.config, &runs)?,
                 ),
-            ])
+            ]
+            .into_iter()
+            .chain(replay_file(
+                "",
+                "training: replay (online learning on)",
+                &format!(
+                    "{} replicates; {}",
+                    t.summary.replicates,
+                    replayed_text(&t.replays, "")
+                ),
+                Model::Intended,
+                &t.config,
+                &t.replays,
+            )?)
+            .collect())
         }
         Outcome::Traversal(t) => {
             let arms: Vec<(String, &[f64])> = t
@@ -205,7 +286,7 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                 "seconds to reach the lamp's zone from the other lamp; paper: upper quartile 45 s, budget 54 s; seed {}",
                 t.summary.seed
             );
-            Ok(vec![
+            Ok([
                 json("summary.json", &t.summary)?,
                 svg(
                     "boxplot.svg",
@@ -220,7 +301,22 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                     "trace.svg",
                     plot::trace("traversal: robot path", &t.config, &runs)?,
                 ),
-            ])
+            ]
+            .into_iter()
+            .chain(replay_file(
+                "",
+                "traversal: replay",
+                &format!(
+                    "{} replicates per lamp, seed {}; {}",
+                    t.summary.replicates,
+                    t.summary.seed,
+                    replayed_text(&t.replays, "per lamp")
+                ),
+                Model::Intended,
+                &t.config,
+                &t.replays,
+            )?)
+            .collect())
         }
     }
 }

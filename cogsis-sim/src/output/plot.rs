@@ -55,7 +55,7 @@ fn bound(v: f64) -> f64 {
     if v.is_finite() && v > 0.0 { v } else { 1.0 }
 }
 
-fn channel_colour(c: Channel) -> RGBColor {
+pub(crate) fn channel_colour(c: Channel) -> RGBColor {
     match c {
         Channel::Red => DARK_RED,
         Channel::Green => RGBColor(30, 150, 50),
@@ -340,7 +340,7 @@ pub fn excerpt(trace: &[TracePoint]) -> (f64, f64) {
     (start, (start + EXCERPT_LENGTH).min(end))
 }
 
-fn behaviour_colour(b: Behaviour) -> RGBColor {
+pub(crate) fn behaviour_colour(b: Behaviour) -> RGBColor {
     match b {
         Behaviour::Seek(c) => channel_colour(c),
         Behaviour::Flee(c) => match c {
@@ -568,6 +568,20 @@ pub fn trace_in(
     Ok(svg)
 }
 
+/// Each need's colour in the timeline (and the replay page): its zone's channel, except that
+/// temperature is red and charge blue (in the conflict setup both live under red).
+pub(crate) fn need_colours(config: &Config) -> Vec<RGBColor> {
+    config
+        .needs
+        .iter()
+        .map(|n| match n.name.as_str() {
+            "temperature" => DARK_RED,
+            "charge" => DARK_BLUE,
+            _ => channel_colour(n.zone_channel),
+        })
+        .collect()
+}
+
 /// Internal variables (top) and active needs (bottom) over time, one pair of panels per run.
 ///
 /// # Errors
@@ -581,23 +595,7 @@ pub fn timeline(
     let block = 300;
     let height = 40 + 24 + block * runs.len().max(1) as u32;
     let mut svg = String::new();
-    let colours: Vec<RGBColor> = config
-        .needs
-        .iter()
-        .map(|n| channel_colour(n.zone_channel))
-        .collect();
-    // In the conflict setup both needs live under red: draw temperature red, charge blue.
-    let colours: Vec<RGBColor> = colours
-        .iter()
-        .enumerate()
-        .map(
-            |(i, &c)| match config.needs.get(i).map(|n| n.name.as_str()) {
-                Some("temperature") => DARK_RED,
-                Some("charge") => DARK_BLUE,
-                _ => c,
-            },
-        )
-        .collect();
+    let colours = need_colours(config);
     {
         let root = SVGBackend::with_string(&mut svg, (760, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err("timeline"))?;
