@@ -423,9 +423,9 @@ impl Frame<'_> {
 ///
 /// | index | what | unit |
 /// |---|---|---|
-/// | [`HEADING`] | the robot's heading, counter-clockwise from +x, in [0, 3600) | 0.1° |
-/// | [`LIGHT`] .. +3 | the light the robot sensed, red, green, blue | 0.1 |
-/// | [`ATTRACTORS`] + 2k, + 2k + 1 | attractor k's strength; its occupancy | 0.001; agents |
+/// | [`HEADING`](frame::HEADING) | the robot's heading, counter-clockwise from +x, in [0, 3600) | 0.1° |
+/// | [`LIGHT`](frame::LIGHT) .. +3 | the light the robot sensed, red, green, blue | 0.1 |
+/// | [`ATTRACTORS`](frame::ATTRACTORS) + 2k, + 2k + 1 | attractor k's strength; its occupancy | 0.001; agents |
 /// | then 3 per agent | x, y in the flock's world; heading in [0, 360) | 0.01; 1° |
 ///
 /// A value beyond `i32` saturates; NaN is 0.

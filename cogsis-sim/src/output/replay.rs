@@ -887,12 +887,15 @@ mod tests {
         p.published.failure = crate::models::published::mechanisms::Failure::AtUpdate;
         let long = published::run_arm(&p, Arm::Cdm, 1, Recording::Replay).unwrap();
         assert_eq!(long.ticks, 20_000);
-        assert!(long.trace.len() < 8_000, "{}", long.trace.len());
+        let frames = long.trace.len();
+        assert!(frames < 8_000, "{frames}");
         let empty = page(&page_data("t", "s", Model::Published, &p, &[]))
             .unwrap()
             .len();
         let bytes = check_embedded(Model::Published, &p, &[replayed(Arm::Cdm, long)]) - empty;
-        println!("150-minute published replicate: {bytes} bytes");
+        println!(
+            "150-minute published replicate ({frames} frames): {bytes} bytes; empty page {empty} bytes"
+        );
         assert!(bytes <= 1_500_000, "{bytes} bytes");
     }
 }
