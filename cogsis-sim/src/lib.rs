@@ -8,8 +8,10 @@
 //! [`models::intended::cogsis`]: crate::models::intended::cogsis
 //! [`models::published::Mechanisms`]: crate::models::published::mechanisms::Mechanisms
 //! [`models::record`]: crate::models::record
+//! [`models::record::Replay`]: crate::models::record::Replay
 //! [`output::files`]: crate::output::files
 //! [`output::render`]: crate::output::render
+//! [`output::replay`]: crate::output::replay
 //! [`output::write_all`]: crate::output::files::write_all
 //! [`stats`]: crate::stats
 // End of README link targets.
