@@ -249,6 +249,10 @@ const TINY_FORCE: f64 = 5.421_010_862_427_522e-20;
 /// reference flock fits in one).
 const TILE: usize = 32;
 
+/// Agents up to which the all-pairs search scans by diagonals (`Core::pair_diagonal`; every
+/// flock below [`AUTO_GRID_MIN_AGENTS`] = 32).
+const DIAGONAL_MAX: usize = TILE;
+
 /// Pairs per force batch of the all-pairs search (the reference flock's ≈ 56 pairs within
 /// the lattice range fit in one).
 const BATCH: usize = 64;
@@ -648,7 +652,11 @@ impl<T: Real, const A: usize> Core<T, A> {
                 // the agents, `LANES` at a time.
                 // (The callers hand in zeroed accumulators.)
                 let acc = &mut acc[..n];
-                self.pair_tiles(pos, dir, acc);
+                if n <= DIAGONAL_MAX {
+                    self.pair_diagonal(pos, dir, acc);
+                } else {
+                    self.pair_tiles(pos, dir, acc);
+                }
                 for (chunk, accs) in agents.chunks_mut(LANES).zip(acc.chunks(LANES)) {
                     let mut block = [Acc::default(); LANES];
                     for (b, a) in block.iter_mut().zip(accs) {
@@ -774,6 +782,196 @@ impl<T: Real, const A: usize> Core<T, A> {
         }
     }
 
+    /// Whether the flock at `pos` is compact (its bounding box at most half the world on
+    /// each axis, so no difference needs the minimum image) and whether it is one
+    /// neighbourhood (the box's diagonal within the neighbourhood radius, so everybody is
+    /// everybody's neighbour).
+    fn shape(&self, pos: &[Vec2<T>]) -> (bool, bool) {
+        // Computed in `T`: rounding is monotone, so every rounded difference is within half
+        // the world too, and `image1` would return every difference unchanged.
+        let first = pos.first().copied().unwrap_or(Vec2::ZERO);
+        let (lo, hi) = pos.iter().fold((first, first), |(lo, hi), p| {
+            (
+                Vec2::new(min(lo.x, p.x), min(lo.y, p.y)),
+                Vec2::new(max(hi.x, p.x), max(hi.y, p.y)),
+            )
+        });
+        let h = self.world.size() * T::from_f64(0.5);
+        let (wx, wy) = (hi.x - lo.x, hi.y - lo.y);
+        let compact = wx <= h && wy <= h;
+        // And when even the box's diagonal is within the neighbourhood radius (squared as
+        // the pairs' distances are, so by monotone rounding every pair's is at most it),
+        // everybody is everybody's neighbour: the heading sums are the total minus one's
+        // own, the counts N − 1, exactly as pair by pair.
+        (compact, compact && wx * wx + wy * wy <= self.r_sq)
+    }
+
+    /// The all-pairs search of a small flock (at most [`DIAGONAL_MAX`] agents), each
+    /// unordered pair once, by diagonals: for `k = 1..=N/2`, lane `l` holds the pair
+    /// `(l, (l + k) mod N)` (for even N the last diagonal only its first N/2 lanes), so the
+    /// N(N − 1)/2 pairs fill ⌈N/8⌉ chunks of [`LANES`] per diagonal (14 chunks for the
+    /// reference flock's 105 pairs) and every chunk evaluates its forces in place. Agent l's
+    /// own force term adds to its accumulator lane by lane; the partner's (the negated term)
+    /// is stored in a doubled row and read back shifted by k, so it lands in the partner's
+    /// lane. Force terms (each below 2³¹) are summed as their high and low 16 bits in `i32`
+    /// lanes (at most 31 of each per agent: no overflow) and joined in `i64`. The heading
+    /// sums and counts start from everybody's (the total minus one's own, N − 1) and take
+    /// off the pairs beyond the neighbourhood radius, which in a flock are few. All sums are
+    /// exact integers, the same as [`pair_tiles`](Self::pair_tiles)'s: the term for `(b, a)`
+    /// is exactly the negated term for `(a, b)`.
+    fn pair_diagonal(&self, pos: &[Vec2<T>], dir: &[[i32; 2]], acc: &mut [Acc]) {
+        type V<T> = <T as Real>::Lanes;
+        use wide::i32x8;
+        /// The doubled rows: `DIAGONAL_MAX` agents, a copy, a chunk of slack.
+        const ROW: usize = 2 * DIAGONAL_MAX + LANES;
+        let n = pos.len().min(dir.len()).min(acc.len()).min(DIAGONAL_MAX);
+        if n < 2 {
+            return;
+        }
+        let s = <V<T> as Lanes<T>>::splat;
+        let image = |d: V<T>| self.world.image_lanes(d);
+        let (compact, _) = self.shape(&pos[..n]);
+        let pad = n.div_ceil(LANES) * LANES;
+        // Agent m mod N at slot m, so a chunk shifted by k reads its partners contiguously.
+        let mut xs = [T::ZERO; ROW];
+        let mut ys = [T::ZERO; ROW];
+        for m in 0..(pad + n / 2).min(ROW) {
+            let p = pos[m % n];
+            xs[m] = p.x;
+            ys[m] = p.y;
+        }
+        // Per agent lane, the force sums' high and low halves.
+        let mut hi_x = [0i32; DIAGONAL_MAX];
+        let mut lo_x = [0i32; DIAGONAL_MAX];
+        let mut hi_y = [0i32; DIAGONAL_MAX];
+        let mut lo_y = [0i32; DIAGONAL_MAX];
+        // The partners' terms of one diagonal: slot l, and again at slot N + l.
+        let mut p_fx = [0i32; ROW];
+        let mut p_fy = [0i32; ROW];
+        // Every agent's heading sum and count before the pairs beyond the radius come off.
+        let total = dir[..n].iter().fold([0i64; 2], |t, d| {
+            [t[0] + i64::from(d[0]), t[1] + i64::from(d[1])]
+        });
+        for (a, d) in acc[..n].iter_mut().zip(dir) {
+            a.dir = [total[0] - i64::from(d[0]), total[1] - i64::from(d[1])];
+            a.count = n as u32 - 1;
+        }
+        let r_sq = s(self.r_sq);
+        let range_sq = s(self.lattice.range_sq());
+        let scale = s(self.fixed.force_scale);
+        let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
+        let low = i32x8::splat(0xffff);
+        let add = |a: &mut [i32], c: usize, v: i32x8| {
+            if let Some(a) = a[c..].first_chunk_mut::<LANES>() {
+                *a = (i32x8::from(*a) + v).to_array();
+            }
+        };
+        let sub = |a: &mut [i32], c: usize, v: i32x8| {
+            if let Some(a) = a[c..].first_chunk_mut::<LANES>() {
+                *a = (i32x8::from(*a) - v).to_array();
+            }
+        };
+        let load = |a: &[i32], c: usize| {
+            a[c..]
+                .first_chunk::<LANES>()
+                .map_or(i32x8::splat(0), |v| i32x8::from(*v))
+        };
+        let store = |a: &mut [i32], c: usize, v: i32x8| {
+            if let Some(a) = a[c..].first_chunk_mut::<LANES>() {
+                *a = v.to_array();
+            }
+        };
+        for k in 1..=n / 2 {
+            // For even N the diagonal k = N/2 meets each pair twice: only its first half.
+            let valid_to = if 2 * k == n { k } else { n };
+            let limit = s(T::from_f64(valid_to as f64));
+            for c in (0..pad).step_by(LANES) {
+                if c >= valid_to {
+                    store(&mut p_fx, c, i32x8::splat(0));
+                    store(&mut p_fy, c, i32x8::splat(0));
+                    continue;
+                }
+                let (Some(xa), Some(ya), Some(xb), Some(yb)) = (
+                    xs[c..].first_chunk::<LANES>(),
+                    ys[c..].first_chunk::<LANES>(),
+                    xs[c + k..].first_chunk::<LANES>(),
+                    ys[c + k..].first_chunk::<LANES>(),
+                ) else {
+                    break;
+                };
+                let dx = V::<T>::from_array(*xb) - V::<T>::from_array(*xa);
+                let dy = V::<T>::from_array(*yb) - V::<T>::from_array(*ya);
+                let (zx, zy) = if compact {
+                    (dx, dy)
+                } else {
+                    (image(dx), image(dy))
+                };
+                let z_sq = zx * zx + zy * zy;
+                let valid = (lane_index + s(T::from_f64(c as f64))).lt(limit);
+                let near = z_sq.le(r_sq);
+                let far = V::<T>::mask_bits(valid & !near);
+                if far != 0 {
+                    // Pairs beyond the radius (rare in a flock): off both agents' sums.
+                    let mut bits = far;
+                    while bits != 0 {
+                        let l = bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        let (a, b) = (c + l, (c + l + k) % n);
+                        let (da, db) = (dir[a], dir[b]);
+                        if let Some(x) = acc.get_mut(a) {
+                            x.dir[0] -= i64::from(db[0]);
+                            x.dir[1] -= i64::from(db[1]);
+                            x.count -= 1;
+                        }
+                        if let Some(x) = acc.get_mut(b) {
+                            x.dir[0] -= i64::from(da[0]);
+                            x.dir[1] -= i64::from(da[1]);
+                            x.count -= 1;
+                        }
+                    }
+                }
+                let lat = valid & near & z_sq.le(range_sq);
+                if V::<T>::any(lat) {
+                    let lat = i32x8::from(V::<T>::mask_to_i32(lat));
+                    let (fx, fy) = self.lattice.pair_term_lanes(zx, zy);
+                    let tx = i32x8::from((fx * scale).trunc_i32()) & lat;
+                    let ty = i32x8::from((fy * scale).trunc_i32()) & lat;
+                    add(&mut hi_x, c, tx >> 16);
+                    add(&mut lo_x, c, tx & low);
+                    add(&mut hi_y, c, ty >> 16);
+                    add(&mut lo_y, c, ty & low);
+                    store(&mut p_fx, c, tx);
+                    store(&mut p_fy, c, ty);
+                } else {
+                    store(&mut p_fx, c, i32x8::splat(0));
+                    store(&mut p_fy, c, i32x8::splat(0));
+                }
+            }
+            // The second copy, chunk by chunk from the top (a chunk's copy never overwrites
+            // a chunk not yet copied), then every agent's terms as a partner, shifted by k.
+            for p in [&mut p_fx, &mut p_fy] {
+                for c in (0..pad).step_by(LANES).rev() {
+                    let v = load(&p[..], c);
+                    store(&mut p[..], n + c, v);
+                }
+            }
+            for c in (0..pad).step_by(LANES) {
+                let at = c + n - k;
+                let (tx, ty) = (load(&p_fx, at), load(&p_fy, at));
+                sub(&mut hi_x, c, tx >> 16);
+                sub(&mut lo_x, c, tx & low);
+                sub(&mut hi_y, c, ty >> 16);
+                sub(&mut lo_y, c, ty & low);
+            }
+        }
+        for (l, a) in acc[..n].iter_mut().enumerate() {
+            a.fg = [
+                i64::from(hi_x[l]) * 65_536 + i64::from(lo_x[l]),
+                i64::from(hi_y[l]) * 65_536 + i64::from(lo_y[l]),
+            ];
+        }
+    }
+
     /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
     /// (the term for j is exactly the negated term for i, and truncation toward zero is
     /// odd), and each agent's heading sum is added to the other, so the exact sums are those
@@ -790,26 +988,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let n = pos.len().min(dir.len());
         let s = <V<T> as Lanes<T>>::splat;
         let image = |d: V<T>| self.world.image_lanes(d);
-        // A compact flock (bounding box at most half the world on each axis, computed in `T`:
-        // rounding is monotone, so every rounded difference is within half the world too)
-        // needs no minimum image at all: `image1` would return every difference unchanged.
-        let (compact, one_neighbourhood) = {
-            let first = pos.first().copied().unwrap_or(Vec2::ZERO);
-            let (lo, hi) = pos.iter().fold((first, first), |(lo, hi), p| {
-                (
-                    Vec2::new(min(lo.x, p.x), min(lo.y, p.y)),
-                    Vec2::new(max(hi.x, p.x), max(hi.y, p.y)),
-                )
-            });
-            let h = self.world.size() * T::from_f64(0.5);
-            let (wx, wy) = (hi.x - lo.x, hi.y - lo.y);
-            let compact = wx <= h && wy <= h;
-            // And when even the box's diagonal is within the neighbourhood radius (squared as
-            // the pairs' distances are, so by monotone rounding every pair's is at most it),
-            // everybody is everybody's neighbour: the heading sums are the total minus one's
-            // own, the counts N − 1, exactly as pair by pair.
-            (compact, compact && wx * wx + wy * wy <= self.r_sq)
-        };
+        let (compact, one_neighbourhood) = self.shape(pos);
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
         let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
