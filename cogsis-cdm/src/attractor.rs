@@ -7,8 +7,8 @@
 //! multiplier, sampled as chosen by [`ContextSampling`].
 
 #[cfg(test)]
-use crate::lanes::LANES;
-use crate::lanes::{LaneExt, Lanes};
+use crate::lanes::{LANES, Lanes};
+use crate::lanes::{LaneExt, Pack};
 use crate::scalar::{Real, Vec2};
 use crate::world::World;
 
@@ -190,14 +190,14 @@ impl<T: Real, const A: usize> Field<T, A> {
     /// agents within one unit of the half-world seam of an attractor take the five-point
     /// formula (the cheap one assumes no wrap between `x − 1` and `x + 1`).
     #[inline(always)]
-    pub(crate) fn context_lanes(
+    pub(crate) fn context_lanes<P: Pack<T>>(
         &self,
         world: &World<T>,
         sampling: ContextSampling,
-        qx: T::Lanes,
-        qy: T::Lanes,
-    ) -> (T::Lanes, T::Lanes, T::Lanes) {
-        let s = <T::Lanes as Lanes<T>>::splat;
+        qx: P,
+        qy: P,
+    ) -> (P, P, P) {
+        let s = P::splat;
         let (px, py) = if sampling == ContextSampling::Lattice {
             (qx.round_even(), qy.round_even())
         } else {
@@ -206,9 +206,9 @@ impl<T: Real, const A: usize> Field<T, A> {
         let zero = s(T::ZERO);
         let one = s(T::ONE);
         let size = s(world.size());
-        let image = |d: T::Lanes| world.image_lanes(d);
+        let image = |d: P| world.image_lanes(d);
         let min_normal = s(T::EXP_MIN_NORMAL);
-        let gauss = |x: T::Lanes| T::Lanes::select(x.lt(min_normal), zero, x.exp_fast());
+        let gauss = |x: P| P::select(x.lt(min_normal), zero, x.exp_fast());
         let limit = s(T::from_f64(40.0));
         let edge = s(world.size() * T::from_f64(0.5) - T::ONE);
         // The lanes' bounding box: an attractor whose offsets all lie within `edge` of it
@@ -268,39 +268,39 @@ impl<T: Real, const A: usize> Field<T, A> {
             let e0 = pk * gauss(zero - (dx * dx + dy * dy) * w);
             let ec = e0 * s(self.exp_neg_w[k]);
             f = f + e0;
-            let e = |dx: T::Lanes, dy: T::Lanes| pk * gauss(zero - (dx * dx + dy * dy) * w);
+            let e = |dx: P, dy: P| pk * gauss(zero - (dx * dx + dy * dy) * w);
             // The factor A − 1/A = e^{−2wd} − e^{2wd}: its polynomial where |2 w d| ≤ 1 (every
             // lane of the reference model), the exponential elsewhere. One sample of an agent
             // within a unit of the half-world seam wraps: for d > edge the sample at d + 1 is
             // the image d + 1 − size (and for d < −edge the one at d − 1 is d − 1 + size); it
             // alone is evaluated directly.
-            let seam_fix = |d: T::Lanes, ad: T::Lanes, other: T::Lanes, is_x: bool| {
+            let seam_fix = |d: P, ad: P, other: P, is_x: bool| {
                 let small = ad.abs().le(one);
                 let (hi, lo) = (d.gt(edge), d.lt(zero - edge));
                 let near = hi | lo;
                 let poly = ad.neg_two_sinh();
-                if !T::Lanes::any(near | !small) {
+                if !P::any(near | !small) {
                     return ec * poly;
                 }
                 let ed = (zero - ad).exp_fast();
-                let plain = ec * T::Lanes::select(small, poly, ed - one / ed);
-                if !T::Lanes::any(near) {
+                let plain = ec * P::select(small, poly, ed - one / ed);
+                if !P::any(near) {
                     return plain;
                 }
-                let v = T::Lanes::select(hi, d + one - size, d - one + size);
+                let v = P::select(hi, d + one - size, d - one + size);
                 let wrapped = if is_x { e(v, other) } else { e(other, v) };
-                let seam = T::Lanes::select(hi, wrapped - ec / ed, ec * ed - wrapped);
-                T::Lanes::select(near, seam, plain)
+                let seam = P::select(hi, wrapped - ec / ed, ec * ed - wrapped);
+                P::select(near, seam, plain)
             };
             let sx = seam_fix(dx, ax, dy, true);
             let sy = seam_fix(dy, ay, dx, false);
-            gx = T::Lanes::select(cheap, gx + sx, gx);
-            gy = T::Lanes::select(cheap, gy + sy, gy);
-            if T::Lanes::any(!cheap) {
+            gx = P::select(cheap, gx + sx, gx);
+            gy = P::select(cheap, gy + sy, gy);
+            if P::any(!cheap) {
                 let sx = e(image(dx + one), dy) - e(image(dx - one), dy);
                 let sy = e(dx, image(dy + one)) - e(dx, image(dy - one));
-                gx = T::Lanes::select(cheap, gx, gx + sx);
-                gy = T::Lanes::select(cheap, gy, gy + sy);
+                gx = P::select(cheap, gx, gx + sx);
+                gy = P::select(cheap, gy, gy + sy);
             }
         }
         (f, gx, gy)

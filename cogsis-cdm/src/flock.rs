@@ -54,7 +54,7 @@ use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, Field};
 use crate::config::{ConfigError, ConfigErrorKind, FlockConfig, LatticeConfig, MotionConfig};
 use crate::decision::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
 use crate::habituation::Habituation;
-use crate::lanes::{LANES, LaneExt, Lanes};
+use crate::lanes::{LANES, LaneExt, Lanes, One, Pack};
 use crate::lattice::LatticeForce;
 use crate::motive::Motive;
 use crate::neighbours::{AUTO_GRID_MIN_AGENTS, Grid, NeighbourSearch};
@@ -307,7 +307,7 @@ impl<T: Real> PairBatch<T> {
     /// its negation to agent j's.
     #[inline(always)]
     fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T, acc: &mut [Acc]) {
-        let scale = <T::Lanes as Lanes<T>>::splat(force_scale);
+        let scale = <T::Lanes as Pack<T>>::splat(force_scale);
         let mut k = 0;
         while k < self.len {
             let (Some(zx), Some(zy)) = (
@@ -415,6 +415,72 @@ impl<T: Real> FlockConfig<T> {
             half_world
         };
         if s > s0 { T::from_f64(s) } else { spread }
+    }
+}
+
+/// Agents' state in a pack of lanes, one agent per lane (internal to the update).
+#[derive(Clone, Copy)]
+struct AgentPack<P> {
+    qx: P,
+    qy: P,
+    hx: P,
+    hy: P,
+    avx: P,
+    avy: P,
+    gx: P,
+    gy: P,
+    divisor: P,
+}
+
+impl<P> AgentPack<P> {
+    /// Lane `l` from `agent(l)`.
+    #[inline(always)]
+    fn gather<'a, T: Real>(agent: impl Fn(usize) -> &'a Agent<T>) -> Self
+    where
+        P: Pack<T>,
+    {
+        let f = |g: fn(&Agent<T>) -> T| P::from_fn(|l| g(agent(l)));
+        AgentPack {
+            qx: f(|a| a.position.x),
+            qy: f(|a| a.position.y),
+            hx: f(|a| a.heading.x),
+            hy: f(|a| a.heading.y),
+            avx: f(|a| a.average_heading.x),
+            avy: f(|a| a.average_heading.y),
+            gx: f(|a| a.goal_offset.x),
+            gy: f(|a| a.goal_offset.y),
+            divisor: f(|a| a.divisor),
+        }
+    }
+}
+
+/// Agents' neighbour sums in a pack of lanes, back from the fixed point.
+struct SumPack<P: Copy, M> {
+    fgx: P,
+    fgy: P,
+    sx: P,
+    sy: P,
+    /// No neighbours.
+    isolated: M,
+}
+
+impl<P: Copy, M> SumPack<P, M> {
+    /// Lane `l` from `acc(l)`.
+    #[inline(always)]
+    fn gather<'a, T: Real>(acc: impl Fn(usize) -> &'a Acc, fixed: &FixedPoint<T>) -> Self
+    where
+        P: Pack<T, Mask = M>,
+    {
+        let (fu, hu) = (fixed.force_unit, HEADING_UNIT);
+        let zero = P::splat(T::ZERO);
+        let isolated = P::from_fn(|l| if acc(l).count == 0 { T::ONE } else { T::ZERO });
+        SumPack {
+            fgx: P::from_fn(|l| unfix::<T>(acc(l).fg[0], fu)),
+            fgy: P::from_fn(|l| unfix::<T>(acc(l).fg[1], fu)),
+            sx: P::from_fn(|l| unfix::<T>(acc(l).dir[0], hu)),
+            sy: P::from_fn(|l| unfix::<T>(acc(l).dir[1], hu)),
+            isolated: isolated.gt(zero),
+        }
     }
 }
 
@@ -744,16 +810,16 @@ impl<T: Real, const A: usize> Core<T, A> {
         let mut occupancy = [0u32; A];
         let mut pairs = 0u64;
         for i in 0..n {
-            let mut block = [Acc::default(); LANES];
+            let mut sums = Acc::default();
             let qi = pos[i];
             for (j, (&qj, &dj)) in pos[..n].iter().zip(&dir[..n]).enumerate() {
                 if j != i {
-                    self.accumulate(qi, qj, dj, &mut block[0]);
+                    self.accumulate(qi, qj, dj, &mut sums);
                 }
             }
-            pairs += u64::from(block[0].count);
-            self.update_lanes(agents, &[i; LANES], &block, 1, recompute, &mut occupancy);
-            if let Some(a) = agents.get(i) {
+            pairs += u64::from(sums.count);
+            if let Some(a) = agents.get_mut(i) {
+                self.update_one(a, &sums, recompute, &mut occupancy);
                 pos[i] = a.position;
                 dir[i] = fixed_heading(a);
             }
@@ -828,7 +894,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         if n < 2 {
             return;
         }
-        let s = <V<T> as Lanes<T>>::splat;
+        let s = <V<T> as Pack<T>>::splat;
         let image = |d: V<T>| self.world.image_lanes(d);
         let (compact, _) = self.shape(&pos[..n]);
         let pad = n.div_ceil(LANES) * LANES;
@@ -986,7 +1052,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         type V<T> = <T as Real>::Lanes;
         use wide::i32x8;
         let n = pos.len().min(dir.len());
-        let s = <V<T> as Lanes<T>>::splat;
+        let s = <V<T> as Pack<T>>::splat;
         let image = |d: V<T>| self.world.image_lanes(d);
         let (compact, one_neighbourhood) = self.shape(pos);
         let r_sq = s(self.r_sq);
@@ -1101,8 +1167,8 @@ impl<T: Real, const A: usize> Core<T, A> {
 
     /// Updates up to [`LANES`] agents, `agents[idx[l]]` for `l < count`, from their
     /// neighbour sums `acc[l]` (positions are still the snapshot's), and counts them at the
-    /// attractors afterwards. Straight-line lane code: every case of the model is computed
-    /// and selected per lane; padding lanes are computed and dropped.
+    /// attractors afterwards: [`advance`](Self::advance) in [`LANES`] lanes. Padding lanes
+    /// repeat the first agent (keeps the lanes' bounding box tight) and are dropped.
     #[inline(always)]
     fn update_lanes(
         &self,
@@ -1113,8 +1179,6 @@ impl<T: Real, const A: usize> Core<T, A> {
         recompute: bool,
         occupancy: &mut [u32; A],
     ) {
-        type M<T> = <<T as Real>::Lanes as Lanes<T>>::Mask;
-        // Padding lanes repeat the first agent (keeps the lanes' bounding box tight).
         let pad = idx
             .first()
             .and_then(|&i| agents.get(i))
@@ -1127,40 +1191,89 @@ impl<T: Real, const A: usize> Core<T, A> {
                 pad
             }
         });
-        let s = <T::Lanes as Lanes<T>>::splat;
-        let lanes =
-            |f: fn(&Agent<T>) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&a[l])));
-        let qx = lanes(|g| g.position.x);
-        let qy = lanes(|g| g.position.y);
-        let hx = lanes(|g| g.heading.x);
-        let hy = lanes(|g| g.heading.y);
-        let isolated_b: [bool; LANES] = core::array::from_fn(|l| acc[l].count == 0);
-        let one_if = |b: &[bool; LANES]| {
-            T::Lanes::from_array(core::array::from_fn(
-                |l| if b[l] { T::ONE } else { T::ZERO },
-            ))
+        let old = AgentPack::<T::Lanes>::gather(|l| &a[l]);
+        let sums = SumPack::gather(|l| &acc[l], &self.fixed);
+        let new = self.advance(&old, &sums, recompute);
+        // Occupancy after the move (lanes past `count` are padding).
+        let real = if count >= LANES {
+            u32::MAX
+        } else {
+            (1u32 << count) - 1
         };
+        self.count_occupancy(new.qx, new.qy, real, occupancy);
+        let (px, py) = (new.qx.to_array(), new.qy.to_array());
+        let (nx, ny) = (new.hx.to_array(), new.hy.to_array());
+        let (avx, avy) = (new.avx.to_array(), new.avy.to_array());
+        let (gx, gy) = (new.gx.to_array(), new.gy.to_array());
+        let divisor = new.divisor.to_array();
+        for (l, &i) in idx.iter().enumerate().take(count) {
+            if let Some(ag) = agents.get_mut(i) {
+                *ag = Agent {
+                    position: Vec2::new(px[l], py[l]),
+                    heading: Vec2::new(nx[l], ny[l]),
+                    average_heading: Vec2::new(avx[l], avy[l]),
+                    goal_offset: Vec2::new(gx[l], gy[l]),
+                    divisor: divisor[l],
+                };
+            }
+        }
+    }
+
+    /// Updates agent `i` alone from its neighbour sums, in place, and counts it at the
+    /// attractors: [`advance`](Self::advance) in one lane ([`One`]), bit for bit one lane of
+    /// [`update_lanes`](Self::update_lanes).
+    #[inline(always)]
+    fn update_one(
+        &self,
+        agent: &mut Agent<T>,
+        acc: &Acc,
+        recompute: bool,
+        occupancy: &mut [u32; A],
+    ) {
+        let old = AgentPack::<One<T>>::gather(|_| &*agent);
+        let sums = SumPack::gather(|_| acc, &self.fixed);
+        let new = self.advance(&old, &sums, recompute);
+        self.count_occupancy(new.qx, new.qy, 1, occupancy);
+        *agent = Agent {
+            position: Vec2::new(new.qx.0, new.qy.0),
+            heading: Vec2::new(new.hx.0, new.hy.0),
+            average_heading: Vec2::new(new.avx.0, new.avy.0),
+            goal_offset: Vec2::new(new.gx.0, new.gy.0),
+            divisor: new.divisor.0,
+        };
+    }
+
+    /// The agent update, for a pack of agents at once (eight lanes in the synchronous step,
+    /// one in the sequential): from each agent's state and neighbour sums (positions are
+    /// the snapshot's), its state after the step. Straight-line code: every case of the model
+    /// is computed and selected per lane, so a lane of any width gives the same bits.
+    #[inline(always)]
+    fn advance<P: Pack<T>>(
+        &self,
+        a: &AgentPack<P>,
+        sums: &SumPack<P, P::Mask>,
+        recompute: bool,
+    ) -> AgentPack<P> {
+        let s = P::splat;
+        let (qx, qy, hx, hy) = (a.qx, a.qy, a.hx, a.hy);
         let zero = s(T::ZERO);
         let one = s(T::ONE);
-        let isolated: M<T> = one_if(&isolated_b).gt(zero);
+        let isolated = sums.isolated;
         let social = !isolated;
-        let fu = self.fixed.force_unit;
-        let hu = HEADING_UNIT;
         // 1. Average heading: the normalised heading sum.
-        let sx = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].dir[0], hu)));
-        let sy = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].dir[1], hu)));
+        let (sx, sy) = (sums.sx, sums.sy);
         let sn = (sx * sx + sy * sy).sqrt();
         let mean_ok = social & sn.gt(zero) & sn.finite();
         let inv_sn = one / sn;
-        let avx = T::Lanes::select(mean_ok, sx * inv_sn, lanes(|g| g.average_heading.x));
-        let avy = T::Lanes::select(mean_ok, sy * inv_sn, lanes(|g| g.average_heading.y));
+        let avx = P::select(mean_ok, sx * inv_sn, a.avx);
+        let avy = P::select(mean_ok, sy * inv_sn, a.avy);
         // 2. Virtual goal, re-projected on update steps.
-        let (gx, gy) = (lanes(|g| g.goal_offset.x), lanes(|g| g.goal_offset.y));
+        let (gx, gy) = (a.gx, a.gy);
         let (gx, gy) = if recompute {
             let d = s(self.motive.distance);
             (
-                T::Lanes::select(social, avx * d, gx),
-                T::Lanes::select(social, avy * d, gy),
+                P::select(social, avx * d, gx),
+                P::select(social, avy * d, gy),
             )
         } else {
             (gx, gy)
@@ -1168,15 +1281,15 @@ impl<T: Real, const A: usize> Core<T, A> {
         // 3. Habituation and the context force.
         let (value, slx, sly) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
         let ctx = s(self.ctx_mult);
-        let divisor = lanes(|g| g.divisor);
+        let divisor = a.divisor;
         let (divisor, mult) = match &self.habituation {
             Some(h) => {
                 let up = divisor + s(h.rise);
-                let up = T::Lanes::select(up.gt(s(h.max)), s(h.max), up);
+                let up = P::select(up.gt(s(h.max)), s(h.max), up);
                 let down = divisor - s(h.decay);
-                let down = T::Lanes::select(down.lt(zero), zero, down);
-                let d = T::Lanes::select(value.ge(s(h.threshold)), up, down);
-                (d, T::Lanes::select(d.ge(s(h.engage)), ctx / d, ctx))
+                let down = P::select(down.lt(zero), zero, down);
+                let d = P::select(value.ge(s(h.threshold)), up, down);
+                (d, P::select(d.ge(s(h.engage)), ctx / d, ctx))
             }
             None => (divisor, ctx),
         };
@@ -1184,20 +1297,18 @@ impl<T: Real, const A: usize> Core<T, A> {
         let ux = slx * mult;
         let uy = sly * mult;
         let pull = s(-self.motive.c1);
-        let fgx = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].fg[0], fu)));
-        let fgy = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].fg[1], fu)));
-        let ux = T::Lanes::select(social, ux + fgx + gx * pull, ux);
-        let uy = T::Lanes::select(social, uy + fgy + gy * pull, uy);
+        let ux = P::select(social, ux + sums.fgx + gx * pull, ux);
+        let uy = P::select(social, uy + sums.fgy + gy * pull, uy);
         // 5. Turn toward u by at most max_turn, step along the new heading. u is scaled by
         // its largest component first, so neither tiny nor huge forces lose the unit length
         // of the heading to underflow or overflow of |u|². A largest component below 2⁻⁶⁴
         // (a subnormal force, whose reciprocal would overflow to ∞) is first scaled up by
         // 2⁶⁴, exactly: the same direction, and the same bits wherever 1/big was finite. A
         // non-finite u (an overflowing force) does not move the agent, as u = 0.
-        let big = T::Lanes::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
+        let big = P::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
         let moving = big.gt(zero) & ux.finite() & uy.finite();
         let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
-        let up = T::Lanes::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
+        let up = P::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
         let inv_big = one / (big * up);
         let (vx, vy) = ((ux * up) * inv_big, (uy * up) * inv_big);
         let vn = (vx * vx + vy * vy).sqrt();
@@ -1205,7 +1316,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let inv_vn = one / vn;
         let cos = s(self.cos_turn);
         let within = (hx * vx + hy * vy).ge(vn * cos);
-        let sin = T::Lanes::select(
+        let sin = P::select(
             (hx * vy - hy * vx).ge(zero),
             s(self.sin_turn),
             s(-self.sin_turn),
@@ -1214,39 +1325,54 @@ impl<T: Real, const A: usize> Core<T, A> {
         let rn = (rx * rx + ry * ry).sqrt();
         let inv_rn = one / rn;
         let rot_ok = rn.gt(zero) & rn.finite();
-        let tx = T::Lanes::select(rot_ok, rx * inv_rn, hx);
-        let ty = T::Lanes::select(rot_ok, ry * inv_rn, hy);
-        let nx = T::Lanes::select(within, vx * inv_vn, tx);
-        let ny = T::Lanes::select(within, vy * inv_vn, ty);
-        let nx = T::Lanes::select(moving, nx, hx);
-        let ny = T::Lanes::select(moving, ny, hy);
-        let un = T::Lanes::select(moving, un, zero);
+        let tx = P::select(rot_ok, rx * inv_rn, hx);
+        let ty = P::select(rot_ok, ry * inv_rn, hy);
+        let nx = P::select(within, vx * inv_vn, tx);
+        let ny = P::select(within, vy * inv_vn, ty);
+        let nx = P::select(moving, nx, hx);
+        let ny = P::select(moving, ny, hy);
+        let un = P::select(moving, un, zero);
         let m = &self.motion;
-        let lo = T::Lanes::select(isolated, s(m.min_step_isolated), s(m.min_step));
+        let lo = P::select(isolated, s(m.min_step_isolated), s(m.min_step));
         let len = s(m.step_gain) * un;
         // NaN (0 · ∞: no gain, an overflowing |u|) becomes the shortest step.
-        let len = T::Lanes::select(len.ge(lo), len, lo);
-        let len = T::Lanes::select(len.gt(s(m.max_step)), s(m.max_step), len);
+        let len = P::select(len.ge(lo), len, lo);
+        let len = P::select(len.gt(s(m.max_step)), s(m.max_step), len);
         let (stx, sty) = (nx * len, ny * len);
         // Wrap onto the torus (as `World::wrap1`).
         let size = s(self.world.size());
-        let wrap = |x: T::Lanes| {
+        let wrap = |x: P| {
             let kept = x.ge(zero) & x.lt(size);
-            if T::Lanes::mask_bits(kept) == (1 << LANES) - 1 {
+            if P::mask_bits(kept) == u32::MAX >> (32 - P::WIDTH) {
                 // Nobody crossed the seam (the common case): nothing to wrap.
                 return x;
             }
             let r = x - size * (x / size).floor();
-            let r = T::Lanes::select(r.ge(zero) & r.lt(size), r, zero);
-            T::Lanes::select(kept, x, r)
+            let r = P::select(r.ge(zero) & r.lt(size), r, zero);
+            P::select(kept, x, r)
         };
         let (px, py) = (wrap(qx + stx), wrap(qy + sty));
-        // Occupancy after the move (lanes past `count` are padding).
-        let real = if count >= LANES {
-            u32::MAX
-        } else {
-            (1u32 << count) - 1
-        };
+        // The goal offset is reduced by the step; a reduction that would overflow (a step
+        // and an offset near the type's largest value) leaves the offset as it was.
+        let (gx2, gy2) = (gx - stx, gy - sty);
+        AgentPack {
+            qx: px,
+            qy: py,
+            hx: nx,
+            hy: ny,
+            avx,
+            avy,
+            gx: P::select(gx2.finite(), gx2, gx),
+            gy: P::select(gy2.finite(), gy2, gy),
+            divisor,
+        }
+    }
+
+    /// Counts the agents at `(px, py)` (the lanes whose bit is set in `real`) within the
+    /// decision radius of each attractor.
+    #[inline(always)]
+    fn count_occupancy<P: Pack<T>>(&self, px: P, py: P, real: u32, occupancy: &mut [u32; A]) {
+        let s = P::splat;
         let radius_sq = s(self.decision_r_sq);
         // As in the context: a bounding box within half a world of the centre needs no image.
         let ((x_lo, x_hi), (y_lo, y_hi)) = (px.bounds(), py.bounds());
@@ -1260,30 +1386,8 @@ impl<T: Real, const A: usize> Core<T, A> {
                 } else {
                     (self.world.image_lanes(dx), self.world.image_lanes(dy))
                 };
-                let inside = T::Lanes::mask_bits((dx * dx + dy * dy).le(radius_sq));
+                let inside = P::mask_bits((dx * dx + dy * dy).le(radius_sq));
                 *occ += (inside & real).count_ones();
-            }
-        }
-        let (px, py) = (px.to_array(), py.to_array());
-        let (nx, ny) = (nx.to_array(), ny.to_array());
-        let (avx, avy) = (avx.to_array(), avy.to_array());
-        // The goal offset is reduced by the step; a reduction that would overflow (a step
-        // and an offset near the type's largest value) leaves the offset as it was.
-        let (gx2, gy2) = (gx - stx, gy - sty);
-        let (gx, gy) = (
-            T::Lanes::select(gx2.finite(), gx2, gx).to_array(),
-            T::Lanes::select(gy2.finite(), gy2, gy).to_array(),
-        );
-        let divisor = divisor.to_array();
-        for (l, &i) in idx.iter().enumerate().take(count) {
-            if let Some(ag) = agents.get_mut(i) {
-                *ag = Agent {
-                    position: Vec2::new(px[l], py[l]),
-                    heading: Vec2::new(nx[l], ny[l]),
-                    average_heading: Vec2::new(avx[l], avy[l]),
-                    goal_offset: Vec2::new(gx[l], gy[l]),
-                    divisor: divisor[l],
-                };
             }
         }
     }

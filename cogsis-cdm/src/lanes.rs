@@ -19,10 +19,13 @@ use crate::scalar::Real;
 /// Values per lane group.
 pub const LANES: usize = 8;
 
-/// A group of [`LANES`] values of `T` (internal to the step; public only because
-/// [`Real`] names it).
+/// A pack of [`WIDTH`](Pack::WIDTH) values of `T` evaluated together: the operations the
+/// step's agent update, context and pair force need, generic over the width so that the
+/// same code runs [`LANES`] agents at a time ([`Lanes`]) or one ([`One`], the sequential
+/// update), bit for bit alike (internal to the step; public only because [`Real`] names
+/// [`Lanes`]).
 #[doc(hidden)]
-pub trait Lanes<T>:
+pub trait Pack<T>:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
 {
     /// A per-lane condition.
@@ -30,12 +33,14 @@ pub trait Lanes<T>:
         + BitAnd<Output = Self::Mask>
         + BitOr<Output = Self::Mask>
         + Not<Output = Self::Mask>;
+    /// Values in the pack (at most 32).
+    const WIDTH: usize;
     /// Every lane `v`.
     fn splat(v: T) -> Self;
-    /// From an array.
-    fn from_array(a: [T; LANES]) -> Self;
-    /// To an array.
-    fn to_array(self) -> [T; LANES];
+    /// Lane `l` is `f(l)`.
+    fn from_fn(f: impl FnMut(usize) -> T) -> Self;
+    /// Lane `l` (`l < WIDTH`).
+    fn lane(self, l: usize) -> T;
     /// Square root (correctly rounded).
     fn sqrt(self) -> Self;
     /// Absolute value.
@@ -59,13 +64,6 @@ pub trait Lanes<T>:
     fn select(m: Self::Mask, t: Self, f: Self) -> Self;
     /// Whether any lane of `m` holds.
     fn any(m: Self::Mask) -> bool;
-    /// `m` as booleans.
-    fn mask_to_array(m: Self::Mask) -> [bool; LANES];
-    /// Truncation toward zero to `i32`, NaN to 0, for values within the `i32` range (as
-    /// `as i32`; beyond the range the result is unspecified).
-    fn trunc_i32(self) -> [i32; LANES];
-    /// `m` as `i32` lanes: −1 (all bits) where it holds, else 0.
-    fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
     /// `m` as bits, lane l in bit l.
     fn mask_bits(m: Self::Mask) -> u32;
     /// [`Real::exp_fast`] lane by lane (same operations).
@@ -76,8 +74,25 @@ pub trait Lanes<T>:
     fn neg_two_sinh(self) -> Self;
 }
 
-/// Lane helpers built from the [`Lanes`] operations.
-pub(crate) trait LaneExt<T: Real>: Lanes<T> {
+/// A group of [`LANES`] values of `T`: a [`Pack`] that also converts to and from arrays and
+/// to `i32` lanes (the pair scans' fixed point).
+#[doc(hidden)]
+pub trait Lanes<T>: Pack<T> {
+    /// From an array.
+    fn from_array(a: [T; LANES]) -> Self;
+    /// To an array.
+    fn to_array(self) -> [T; LANES];
+    /// `m` as booleans.
+    fn mask_to_array(m: Self::Mask) -> [bool; LANES];
+    /// Truncation toward zero to `i32`, NaN to 0, for values within the `i32` range (as
+    /// `as i32`; beyond the range the result is unspecified).
+    fn trunc_i32(self) -> [i32; LANES];
+    /// `m` as `i32` lanes: −1 (all bits) where it holds, else 0.
+    fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
+}
+
+/// Lane helpers built from the [`Pack`] operations.
+pub(crate) trait LaneExt<T: Real>: Pack<T> {
     /// Largest integer not above (exact, as [`Real::floor`] for finite values).
     #[inline(always)]
     fn floor(self) -> Self {
@@ -98,8 +113,9 @@ pub(crate) trait LaneExt<T: Real>: Lanes<T> {
     /// The smallest and the largest lane (NaN-free lanes).
     #[inline(always)]
     fn bounds(self) -> (T, T) {
-        let v = self.to_array();
-        v.iter().fold((v[0], v[0]), |(lo, hi), &x| {
+        let first = self.lane(0);
+        (1..Self::WIDTH).fold((first, first), |(lo, hi), l| {
+            let x = self.lane(l);
             (if x < lo { x } else { lo }, if x > hi { x } else { hi })
         })
     }
@@ -111,7 +127,7 @@ pub(crate) trait LaneExt<T: Real>: Lanes<T> {
     }
 }
 
-impl<T: Real, V: Lanes<T>> LaneExt<T> for V {}
+impl<T: Real, V: Pack<T>> LaneExt<T> for V {}
 
 /// `f32` lanes: [`wide::f32x8`].
 #[doc(hidden)]
@@ -149,19 +165,20 @@ impl Not for M32x8 {
     }
 }
 
-impl Lanes<f32> for F32x8 {
+impl Pack<f32> for F32x8 {
     type Mask = M32x8;
+    const WIDTH: usize = LANES;
     #[inline(always)]
     fn splat(v: f32) -> Self {
         F32x8(wide::f32x8::splat(v))
     }
     #[inline(always)]
-    fn from_array(a: [f32; LANES]) -> Self {
-        F32x8(wide::f32x8::from(a))
+    fn from_fn(f: impl FnMut(usize) -> f32) -> Self {
+        F32x8(wide::f32x8::from(core::array::from_fn::<f32, LANES, _>(f)))
     }
     #[inline(always)]
-    fn to_array(self) -> [f32; LANES] {
-        self.0.to_array()
+    fn lane(self, l: usize) -> f32 {
+        self.0.to_array()[l]
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -208,24 +225,8 @@ impl Lanes<f32> for F32x8 {
         m.0.any()
     }
     #[inline(always)]
-    fn mask_to_array(m: M32x8) -> [bool; LANES] {
-        let bits = m.0.to_bitmask();
-        core::array::from_fn(|l| bits & (1 << l) != 0)
-    }
-    #[inline(always)]
-    fn trunc_i32(self) -> [i32; LANES] {
-        // NaN to 0, as `as i32`; callers keep values within the i32 range, so the plain
-        // conversion needs none of `trunc_int`'s saturation fix-ups.
-        let numbers = self.0 & self.0.simd_eq(self.0);
-        numbers.fast_trunc_int().to_array()
-    }
-    #[inline(always)]
     fn mask_bits(m: M32x8) -> u32 {
         m.0.to_bitmask()
-    }
-    #[inline(always)]
-    fn mask_to_i32(m: M32x8) -> [i32; LANES] {
-        wide::bytemuck::cast::<wide::f32x8, wide::i32x8>(m.0).to_array()
     }
     #[inline(always)]
     fn exp_fast(self) -> Self {
@@ -266,6 +267,33 @@ impl Lanes<f32> for F32x8 {
             + (s(k::C[2]) + s(k::C[3]) * x) * x2
             + (s(k::C[4]) + s(k::C[5]) * x) * (x2 * x2);
         s(0.5) * (s(1.0) - (u + u * x * p))
+    }
+}
+
+impl Lanes<f32> for F32x8 {
+    #[inline(always)]
+    fn from_array(a: [f32; LANES]) -> Self {
+        F32x8(wide::f32x8::from(a))
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f32; LANES] {
+        self.0.to_array()
+    }
+    #[inline(always)]
+    fn mask_to_array(m: M32x8) -> [bool; LANES] {
+        let bits = m.0.to_bitmask();
+        core::array::from_fn(|l| bits & (1 << l) != 0)
+    }
+    #[inline(always)]
+    fn trunc_i32(self) -> [i32; LANES] {
+        // NaN to 0, as `as i32`; callers keep values within the i32 range, so the plain
+        // conversion needs none of `trunc_int`'s saturation fix-ups.
+        let numbers = self.0 & self.0.simd_eq(self.0);
+        numbers.fast_trunc_int().to_array()
+    }
+    #[inline(always)]
+    fn mask_to_i32(m: M32x8) -> [i32; LANES] {
+        wide::bytemuck::cast::<wide::f32x8, wide::i32x8>(m.0).to_array()
     }
 }
 
@@ -320,19 +348,46 @@ impl Not for ArrMask {
     }
 }
 
-impl<T: Real> Lanes<T> for Arr<T> {
+/// Scalar versions of the pack operations, shared by [`Arr`] and [`One`] (the same
+/// operations as the SIMD lanes, lane by lane).
+mod scalar_ops {
+    use crate::scalar::Real;
+
+    #[inline(always)]
+    pub(super) fn trunc<T: Real>(x: T) -> T {
+        // |x| < 1 truncates to 0; beyond, floor or ceiling toward zero.
+        if x < T::ZERO {
+            -((-x).floor_exact())
+        } else {
+            x.floor_exact()
+        }
+    }
+
+    #[inline(always)]
+    pub(super) fn max_fast<T: Real>(a: T, b: T) -> T {
+        if a > b { a } else { b }
+    }
+
+    #[inline(always)]
+    pub(super) fn min_fast<T: Real>(a: T, b: T) -> T {
+        if a < b { a } else { b }
+    }
+}
+
+impl<T: Real> Pack<T> for Arr<T> {
     type Mask = ArrMask;
+    const WIDTH: usize = LANES;
     #[inline(always)]
     fn splat(v: T) -> Self {
         Arr([v; LANES])
     }
     #[inline(always)]
-    fn from_array(a: [T; LANES]) -> Self {
-        Arr(a)
+    fn from_fn(f: impl FnMut(usize) -> T) -> Self {
+        Arr(core::array::from_fn(f))
     }
     #[inline(always)]
-    fn to_array(self) -> [T; LANES] {
-        self.0
+    fn lane(self, l: usize) -> T {
+        self.0[l]
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
@@ -344,33 +399,18 @@ impl<T: Real> Lanes<T> for Arr<T> {
     }
     #[inline(always)]
     fn trunc(self) -> Self {
-        // |x| < 1 truncates to 0; beyond, floor or ceiling toward zero.
-        Arr(self.0.map(|x| {
-            if x < T::ZERO {
-                -((-x).floor_exact())
-            } else {
-                x.floor_exact()
-            }
-        }))
+        Arr(self.0.map(scalar_ops::trunc))
     }
     #[inline(always)]
     fn max_fast(self, o: Self) -> Self {
         Arr(core::array::from_fn(|l| {
-            if self.0[l] > o.0[l] {
-                self.0[l]
-            } else {
-                o.0[l]
-            }
+            scalar_ops::max_fast(self.0[l], o.0[l])
         }))
     }
     #[inline(always)]
     fn min_fast(self, o: Self) -> Self {
         Arr(core::array::from_fn(|l| {
-            if self.0[l] < o.0[l] {
-                self.0[l]
-            } else {
-                o.0[l]
-            }
+            scalar_ops::min_fast(self.0[l], o.0[l])
         }))
     }
     #[inline(always)]
@@ -400,22 +440,10 @@ impl<T: Real> Lanes<T> for Arr<T> {
         m.0.iter().any(|&b| b)
     }
     #[inline(always)]
-    fn mask_to_array(m: ArrMask) -> [bool; LANES] {
-        m.0
-    }
-    #[inline(always)]
-    fn trunc_i32(self) -> [i32; LANES] {
-        self.0.map(|x| x.to_f64() as i32)
-    }
-    #[inline(always)]
     fn mask_bits(m: ArrMask) -> u32 {
         m.0.iter()
             .enumerate()
             .fold(0, |b, (l, &v)| b | (u32::from(v) << l))
-    }
-    #[inline(always)]
-    fn mask_to_i32(m: ArrMask) -> [i32; LANES] {
-        m.0.map(|b| -i32::from(b))
     }
     #[inline(always)]
     fn exp_fast(self) -> Self {
@@ -428,6 +456,128 @@ impl<T: Real> Lanes<T> for Arr<T> {
     #[inline(always)]
     fn neg_two_sinh(self) -> Self {
         Arr(self.0.map(T::neg_two_sinh))
+    }
+}
+
+impl<T: Real> Lanes<T> for Arr<T> {
+    #[inline(always)]
+    fn from_array(a: [T; LANES]) -> Self {
+        Arr(a)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [T; LANES] {
+        self.0
+    }
+    #[inline(always)]
+    fn mask_to_array(m: ArrMask) -> [bool; LANES] {
+        m.0
+    }
+    #[inline(always)]
+    fn trunc_i32(self) -> [i32; LANES] {
+        self.0.map(|x| x.to_f64() as i32)
+    }
+    #[inline(always)]
+    fn mask_to_i32(m: ArrMask) -> [i32; LANES] {
+        m.0.map(|b| -i32::from(b))
+    }
+}
+
+/// One value as a pack of width 1: the scalar operations, bit for bit one lane of
+/// [`Lanes`] (the sequential update runs the lane update through it).
+#[doc(hidden)]
+#[derive(Clone, Copy, Debug)]
+pub struct One<T>(pub(crate) T);
+
+macro_rules! one_binop {
+    ($tr:ident, $f:ident) => {
+        impl<T: Real> $tr for One<T> {
+            type Output = Self;
+            #[inline(always)]
+            fn $f(self, o: Self) -> Self {
+                One(self.0.$f(o.0))
+            }
+        }
+    };
+}
+one_binop!(Add, add);
+one_binop!(Sub, sub);
+one_binop!(Mul, mul);
+one_binop!(Div, div);
+
+impl<T: Real> Pack<T> for One<T> {
+    type Mask = bool;
+    const WIDTH: usize = 1;
+    #[inline(always)]
+    fn splat(v: T) -> Self {
+        One(v)
+    }
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> T) -> Self {
+        One(f(0))
+    }
+    #[inline(always)]
+    fn lane(self, _: usize) -> T {
+        self.0
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        One(self.0.sqrt())
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        One(self.0.abs())
+    }
+    #[inline(always)]
+    fn trunc(self) -> Self {
+        One(scalar_ops::trunc(self.0))
+    }
+    #[inline(always)]
+    fn max_fast(self, o: Self) -> Self {
+        One(scalar_ops::max_fast(self.0, o.0))
+    }
+    #[inline(always)]
+    fn min_fast(self, o: Self) -> Self {
+        One(scalar_ops::min_fast(self.0, o.0))
+    }
+    #[inline(always)]
+    fn lt(self, o: Self) -> bool {
+        self.0 < o.0
+    }
+    #[inline(always)]
+    fn le(self, o: Self) -> bool {
+        self.0 <= o.0
+    }
+    #[inline(always)]
+    fn gt(self, o: Self) -> bool {
+        self.0 > o.0
+    }
+    #[inline(always)]
+    fn ge(self, o: Self) -> bool {
+        self.0 >= o.0
+    }
+    #[inline(always)]
+    fn select(m: bool, t: Self, f: Self) -> Self {
+        if m { t } else { f }
+    }
+    #[inline(always)]
+    fn any(m: bool) -> bool {
+        m
+    }
+    #[inline(always)]
+    fn mask_bits(m: bool) -> u32 {
+        u32::from(m)
+    }
+    #[inline(always)]
+    fn exp_fast(self) -> Self {
+        One(self.0.exp_fast())
+    }
+    #[inline(always)]
+    fn bump_band(self) -> Self {
+        One(T::bump_band(self.0))
+    }
+    #[inline(always)]
+    fn neg_two_sinh(self) -> Self {
+        One(T::neg_two_sinh(self.0))
     }
 }
 

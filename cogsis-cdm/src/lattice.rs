@@ -8,7 +8,7 @@
 //! - `φ(z) = ½[(a + b) σ₁(z + c) + (a − b)]`, `σ₁(z) = z/√(1 + z²)`, `c = |a − b|/√(4ab)`;
 //! - `φ_α(z) = ρ_h(z / r_α) φ(z − d_α)`, `r_α = ‖r‖_σ`, `d_α = ‖d‖_σ`.
 
-use crate::lanes::Lanes;
+use crate::lanes::Pack;
 use crate::scalar::{Real, Vec2};
 
 /// σ-norm of a vector whose squared length is `z_sq`.
@@ -175,8 +175,8 @@ impl<T: Real> LatticeForce<T> {
     /// [`pair_term`](Self::pair_term) for [`LANES`](crate::lanes::LANES) offsets at once:
     /// the same operations in the same order, so each lane is bit-identical to it.
     #[inline(always)]
-    pub(crate) fn pair_term_lanes(&self, zx: T::Lanes, zy: T::Lanes) -> (T::Lanes, T::Lanes) {
-        let v = <T::Lanes as Lanes<T>>::splat;
+    pub(crate) fn pair_term_lanes<P: Pack<T>>(&self, zx: P, zy: P) -> (P, P) {
+        let v = P::splat;
         let one = v(T::ONE);
         let zero = v(T::ZERO);
         let z_sq = zx * zx + zy * zy;
@@ -186,11 +186,7 @@ impl<T: Real> LatticeForce<T> {
         let t = (zr - v(self.h)) * v(self.inv_band);
         let t = t.max_fast(zero).min_fast(one);
         let band = t.bump_band();
-        let rho = T::Lanes::select(
-            zr.lt(v(self.h)),
-            one,
-            T::Lanes::select(zr.le(one), band, zero),
-        );
+        let rho = P::select(zr.lt(v(self.h)), one, P::select(zr.le(one), band, zero));
         let x = zs - v(self.d_alpha) + v(self.c);
         let q = (one + x * x).sqrt();
         let num = if self.half_amb == T::ZERO {

@@ -4,7 +4,7 @@
 //! The published simulation wrapped only one sign of a coordinate difference; here both signs
 //! wrap, so the difference between two points is always the shortest one on the torus.
 
-use crate::lanes::Lanes;
+use crate::lanes::Pack;
 use crate::scalar::{Real, Vec2};
 
 /// A square periodic world `[0, size) × [0, size)`.
@@ -70,11 +70,11 @@ impl<T: Real> World<T> {
 
     /// [`image1`](Self::image1) for a group of lanes, bit for bit.
     #[inline(always)]
-    pub(crate) fn image_lanes(&self, d: T::Lanes) -> T::Lanes {
-        let s = <T::Lanes as Lanes<T>>::splat;
+    pub(crate) fn image_lanes<P: Pack<T>>(&self, d: P) -> P {
+        let s = P::splat;
         let (half, size) = (s(self.half), s(self.size));
-        let wrapped_up = T::Lanes::select(d.lt(s(T::ZERO) - half), d + size, d);
-        T::Lanes::select(d.gt(half), d - size, wrapped_up)
+        let wrapped_up = P::select(d.lt(s(T::ZERO) - half), d + size, d);
+        P::select(d.gt(half), d - size, wrapped_up)
     }
 
     /// The shortest vector from `from` to `to` on the torus (both points inside the world).
