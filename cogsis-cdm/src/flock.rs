@@ -371,6 +371,70 @@ impl<T: Real> PairBatch<T> {
     }
 }
 
+/// The pairs of the diagonal scan within the lattice range, packed for the lane evaluation
+/// of their forces, and the force sums of the (at most [`DIAGONAL_MAX`]) agents.
+struct DiagBatch<T> {
+    zx: [T; BATCH],
+    zy: [T; BATCH],
+    i: [u8; BATCH],
+    j: [u8; BATCH],
+    len: usize,
+    fx: [i64; DIAGONAL_MAX],
+    fy: [i64; DIAGONAL_MAX],
+}
+
+impl<T: Real> DiagBatch<T> {
+    fn new() -> Self {
+        DiagBatch {
+            zx: [T::ZERO; BATCH],
+            zy: [T::ZERO; BATCH],
+            i: [0; BATCH],
+            j: [0; BATCH],
+            len: 0,
+            fx: [0; DIAGONAL_MAX],
+            fy: [0; DIAGONAL_MAX],
+        }
+    }
+
+    /// Appends the pair `(i, j)` (agents below [`DIAGONAL_MAX`]) with offset `(zx, zy)`; the
+    /// caller flushes before the batch is full.
+    #[inline(always)]
+    fn push(&mut self, zx: T, zy: T, i: usize, j: usize) {
+        let at = self.len % BATCH;
+        self.zx[at] = zx;
+        self.zy[at] = zy;
+        self.i[at] = i as u8;
+        self.j[at] = j as u8;
+        self.len = at + 1;
+    }
+
+    /// Evaluates the batch's forces [`LANES`] at a time and adds each to agent i's sum and
+    /// its negation to agent j's.
+    #[inline(always)]
+    fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
+        let scale = <T::Lanes as Pack<T>>::splat(force_scale);
+        for k in (0..self.len).step_by(LANES) {
+            let zx = T::Lanes::from_fn(|l| self.zx[(k + l) % BATCH]);
+            let zy = T::Lanes::from_fn(|l| self.zy[(k + l) % BATCH]);
+            let (fx, fy) = lattice.pair_term_lanes(zx, zy);
+            let tx = (fx * scale).trunc_i32();
+            let ty = (fy * scale).trunc_i32();
+            for l in 0..LANES.min(self.len - k) {
+                let (i, j) = (
+                    usize::from(self.i[k + l]) % DIAGONAL_MAX,
+                    usize::from(self.j[k + l]) % DIAGONAL_MAX,
+                );
+                let (x, y) = (i64::from(tx[l]), i64::from(ty[l]));
+                self.fx[i] += x;
+                self.fy[i] += y;
+                self.fx[j] -= x;
+                self.fy[j] -= y;
+            }
+        }
+        self.len = 0;
+    }
+}
+
 /// Agents that start in the configured square as they are (the reference flock).
 pub const START_REFERENCE_AGENTS: usize = 15;
 
@@ -415,6 +479,33 @@ impl<T: Real> FlockConfig<T> {
             half_world
         };
         if s > s0 { T::from_f64(s) } else { spread }
+    }
+}
+
+/// An agent's context sample: the field at its sampling point (for habituation) and the
+/// field's unscaled slope there, kept from step to step and taken afresh only when the
+/// agent's sampling point or the strengths change. With [`ContextSampling::Lattice`] (the
+/// default) the point is the agent's position rounded to the integer lattice, which a slow
+/// agent keeps for several steps: in the running reference flock 84 % of the agents sample
+/// where they sampled the step before. Reusing a sample changes nothing: it depends on the
+/// point and the strengths alone, and the lanes give every agent's sample the same bits
+/// whatever its lane-mates (see `Field::context_lanes`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Sample<T> {
+    /// Where it was taken (NaN: not yet).
+    point: Vec2<T>,
+    value: T,
+    slope: Vec2<T>,
+}
+
+impl<T: Real> Sample<T> {
+    /// No sample yet.
+    fn none() -> Self {
+        Sample {
+            point: Vec2::new(T::nan(), T::nan()),
+            value: T::ZERO,
+            slope: Vec2::ZERO,
+        }
     }
 }
 
@@ -510,6 +601,8 @@ pub(crate) struct Core<T, const A: usize> {
     occupancy: [u32; A],
     active: NeedSet,
     pairs: u64,
+    /// The strengths changed since the agents' context samples were taken.
+    resample: bool,
 }
 
 impl<T: Real, const A: usize> Core<T, A> {
@@ -583,6 +676,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             occupancy: [0; A],
             active: NeedSet::new(),
             pairs: 0,
+            resample: true,
         };
         for k in 0..core.needs {
             let m = core.clamp_strength(core.field.strength(k).unwrap_or(T::ZERO));
@@ -640,7 +734,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         check_urgencies(self.needs, urgencies)?;
         for (k, &u) in urgencies.iter().enumerate() {
             let m = self.clamp_strength(T::from_f32(u));
-            self.field.set_strength(k, m);
+            self.put_strength(k, m);
         }
         Ok(())
     }
@@ -659,16 +753,96 @@ impl<T: Real, const A: usize> Core<T, A> {
             return Err(DecisionError::negative(need));
         }
         let m = self.clamp_strength(m);
-        self.field.set_strength(need, m);
+        self.put_strength(need, m);
         Ok(())
+    }
+
+    /// Sets need `k`'s strength; a change makes the agents take fresh context samples.
+    fn put_strength(&mut self, k: usize, m: T) {
+        if self.field.strength(k) != Some(m) {
+            self.field.set_strength(k, m);
+            self.resample = true;
+        }
+    }
+
+    /// Takes the context sample of every agent whose sampling point moved (or of every
+    /// agent if the strengths changed), [`LANES`] at a time. Whatever the update order, an
+    /// agent samples at its own position before its update, which nobody else changes.
+    fn sample_context(&mut self, agents: &[Agent<T>], samples: &mut [Sample<T>]) {
+        let all = core::mem::take(&mut self.resample);
+        let n = agents.len().min(samples.len());
+        let mut idx = [0usize; LANES];
+        let mut k = 0;
+        for b in (0..n).step_by(LANES) {
+            let at = |l: usize| agents.get(b + l).map_or(Vec2::ZERO, |a| a.position);
+            let (px, py) = self.sampling_point(
+                T::Lanes::from_fn(|l| at(l).x),
+                T::Lanes::from_fn(|l| at(l).y),
+            );
+            let (px, py) = (px.to_array(), py.to_array());
+            for l in 0..LANES.min(n - b) {
+                let i = b + l;
+                let p = Vec2::new(px[l], py[l]);
+                if all || samples[i].point != p {
+                    samples[i].point = p;
+                    idx[k] = i;
+                    k += 1;
+                    if k == LANES {
+                        self.sample_block(agents, samples, &idx, k);
+                        k = 0;
+                    }
+                }
+            }
+        }
+        if k > 0 {
+            self.sample_block(agents, samples, &idx, k);
+        }
+    }
+
+    /// Where the context samples the field for agents at `(qx, qy)`.
+    #[inline(always)]
+    fn sampling_point<P: Pack<T>>(&self, qx: P, qy: P) -> (P, P) {
+        if self.sampling == ContextSampling::Lattice {
+            (qx.round_even(), qy.round_even())
+        } else {
+            (qx, qy)
+        }
+    }
+
+    /// The context samples of agents `idx[..count]` in one pack of lanes (padding lanes
+    /// repeat the first agent, which keeps the lanes' bounding box tight).
+    #[inline(always)]
+    fn sample_block(
+        &self,
+        agents: &[Agent<T>],
+        samples: &mut [Sample<T>],
+        idx: &[usize; LANES],
+        count: usize,
+    ) {
+        let at = |l: usize| {
+            let i = if l < count { idx[l] } else { idx[0] };
+            agents.get(i).map_or(Vec2::ZERO, |a| a.position)
+        };
+        let qx = T::Lanes::from_fn(|l| at(l).x);
+        let qy = T::Lanes::from_fn(|l| at(l).y);
+        let (value, gx, gy) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
+        let (value, gx, gy) = (value.to_array(), gx.to_array(), gy.to_array());
+        for (l, &i) in idx.iter().enumerate().take(count) {
+            if let Some(s) = samples.get_mut(i) {
+                s.value = value[l];
+                s.slope = Vec2::new(gx[l], gy[l]);
+            }
+        }
     }
 
     /// One synchronous step over the given storage (all slices at least `agents.len()` long;
     /// `cells` at least the grid's cell count; `acc`, for the all-pairs search, at least
     /// `agents.len()` and zeroed).
+    #[allow(clippy::too_many_arguments)]
     fn step(
         &mut self,
         agents: &mut [Agent<T>],
+        samples: &mut [Sample<T>],
         pos: &mut [Vec2<T>],
         dir: &mut [[i32; 2]],
         items: &mut [u32],
@@ -676,6 +850,8 @@ impl<T: Real, const A: usize> Core<T, A> {
         acc: Option<&mut [Acc]>,
     ) {
         let n = agents.len();
+        self.sample_context(agents, samples);
+        let samples = &mut samples[..n];
         let pos = &mut pos[..n];
         let dir = &mut dir[..n];
         let items = &mut items[..n];
@@ -723,7 +899,11 @@ impl<T: Real, const A: usize> Core<T, A> {
                 } else {
                     self.pair_tiles(pos, dir, acc);
                 }
-                for (chunk, accs) in agents.chunks_mut(LANES).zip(acc.chunks(LANES)) {
+                for ((chunk, smp), accs) in agents
+                    .chunks_mut(LANES)
+                    .zip(samples.chunks_mut(LANES))
+                    .zip(acc.chunks(LANES))
+                {
                     let mut block = [Acc::default(); LANES];
                     for (b, a) in block.iter_mut().zip(accs) {
                         *b = *a;
@@ -731,7 +911,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                     }
                     let idx: [usize; LANES] = core::array::from_fn(|l| l);
                     let count = chunk.len();
-                    self.update_lanes(chunk, &idx, &block, count, recompute, &mut occupancy);
+                    self.update_lanes(chunk, smp, &idx, &block, count, recompute, &mut occupancy);
                 }
             }
             (grid, _) => {
@@ -762,7 +942,15 @@ impl<T: Real, const A: usize> Core<T, A> {
                         None => b + l,
                     });
                     let count = (n - b).min(LANES);
-                    self.update_lanes(agents, &idx, &block, count, recompute, &mut occupancy);
+                    self.update_lanes(
+                        agents,
+                        samples,
+                        &idx,
+                        &block,
+                        count,
+                        recompute,
+                        &mut occupancy,
+                    );
                 }
             }
         }
@@ -791,10 +979,16 @@ impl<T: Real, const A: usize> Core<T, A> {
     fn step_sequential(
         &mut self,
         agents: &mut [Agent<T>],
+        samples: &mut [Sample<T>],
         pos: &mut [Vec2<T>],
         dir: &mut [[i32; 2]],
     ) {
-        let n = agents.len().min(pos.len()).min(dir.len());
+        self.sample_context(agents, samples);
+        let n = agents
+            .len()
+            .min(pos.len())
+            .min(dir.len())
+            .min(samples.len());
         let hs = self.fixed.heading_scale;
         let fixed_heading = |a: &Agent<T>| {
             let h = a.heading + a.average_heading;
@@ -809,22 +1003,120 @@ impl<T: Real, const A: usize> Core<T, A> {
             .is_multiple_of(u64::from(self.motive.update_every));
         let mut occupancy = [0u32; A];
         let mut pairs = 0u64;
-        for i in 0..n {
-            let mut sums = Acc::default();
-            let qi = pos[i];
-            for (j, (&qj, &dj)) in pos[..n].iter().zip(&dir[..n]).enumerate() {
-                if j != i {
-                    self.accumulate(qi, qj, dj, &mut sums);
+        if n <= DIAGONAL_MAX {
+            // A small flock: the snapshot as lanes on the stack, refreshed agent by agent.
+            const W: usize = DIAGONAL_MAX + LANES;
+            let (mut xs, mut ys) = ([T::ZERO; W], [T::ZERO; W]);
+            let (mut hxs, mut hys) = ([0i32; W], [0i32; W]);
+            for (k, (p, d)) in pos[..n].iter().zip(&dir[..n]).enumerate() {
+                (xs[k], ys[k], hxs[k], hys[k]) = (p.x, p.y, d[0], d[1]);
+            }
+            for i in 0..n {
+                let chunk = |j: usize| {
+                    (
+                        xs[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                        ys[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                        hxs[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                        hys[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                    )
+                };
+                let sums = self.row_sums(i, Vec2::new(xs[i], ys[i]), n, chunk);
+                pairs += u64::from(sums.count);
+                if let (Some(a), Some(smp)) = (agents.get_mut(i), samples.get_mut(i)) {
+                    self.update_one(a, smp, &sums, recompute, &mut occupancy);
+                    let d = fixed_heading(a);
+                    (xs[i], ys[i], hxs[i], hys[i]) = (a.position.x, a.position.y, d[0], d[1]);
                 }
             }
-            pairs += u64::from(sums.count);
-            if let Some(a) = agents.get_mut(i) {
-                self.update_one(a, &sums, recompute, &mut occupancy);
-                pos[i] = a.position;
-                dir[i] = fixed_heading(a);
+        } else {
+            for i in 0..n {
+                let chunk = |j: usize| {
+                    let get = |l: usize| pos.get(j + l).zip(dir.get(j + l));
+                    (
+                        core::array::from_fn(|l| get(l).map_or(T::ZERO, |(p, _)| p.x)),
+                        core::array::from_fn(|l| get(l).map_or(T::ZERO, |(p, _)| p.y)),
+                        core::array::from_fn(|l| get(l).map_or(0, |(_, d)| d[0])),
+                        core::array::from_fn(|l| get(l).map_or(0, |(_, d)| d[1])),
+                    )
+                };
+                let sums = self.row_sums(i, pos[i], n, chunk);
+                pairs += u64::from(sums.count);
+                if let (Some(a), Some(smp)) = (agents.get_mut(i), samples.get_mut(i)) {
+                    self.update_one(a, smp, &sums, recompute, &mut occupancy);
+                    pos[i] = a.position;
+                    dir[i] = fixed_heading(a);
+                }
             }
         }
         self.finish(pairs, occupancy);
+    }
+
+    /// Agent i's neighbour sums over agents `0..n` (all pairs but itself), [`LANES`] at a
+    /// time: `chunk(j)` gives the positions and fixed-point headings of agents `j..j + LANES`
+    /// (lanes past `n` are ignored). The same exact sums as pair by pair
+    /// ([`accumulate`](Self::accumulate)); force terms are summed as their high and low 16
+    /// bits in `i32` lanes, moved to `i64` every 32 chunks (no lane overflows).
+    #[inline(always)]
+    fn row_sums(
+        &self,
+        i: usize,
+        qi: Vec2<T>,
+        n: usize,
+        chunk: impl Fn(usize) -> ([T; LANES], [T; LANES], [i32; LANES], [i32; LANES]),
+    ) -> Acc {
+        type V<T> = <T as Real>::Lanes;
+        use wide::i32x8;
+        let s = <V<T> as Pack<T>>::splat;
+        let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
+        let (r_sq, range_sq) = (s(self.r_sq), s(self.lattice.range_sq()));
+        let scale = s(self.fixed.force_scale);
+        let (qx, qy) = (s(qi.x), s(qi.y));
+        let low = i32x8::splat(0xffff);
+        let zero = i32x8::splat(0);
+        let mut acc = Acc::default();
+        // [heading x, heading y, −count, force x high, low, force y high, low]
+        let mut lanes = [zero; 7];
+        let flush = |lanes: &mut [i32x8; 7], acc: &mut Acc| {
+            let sum = |v: i32x8| v.to_array().iter().map(|&x| i64::from(x)).sum::<i64>();
+            acc.dir[0] += sum(lanes[0]);
+            acc.dir[1] += sum(lanes[1]);
+            acc.count += (-sum(lanes[2])) as u32;
+            acc.fg[0] += sum(lanes[3]) * 65_536 + sum(lanes[4]);
+            acc.fg[1] += sum(lanes[5]) * 65_536 + sum(lanes[6]);
+            *lanes = [zero; 7];
+        };
+        for (c, j) in (0..n).step_by(LANES).enumerate() {
+            if c % 32 == 31 {
+                flush(&mut lanes, &mut acc);
+            }
+            let (xs, ys, hx, hy) = chunk(j);
+            let dx = self.world.image_lanes(V::<T>::from_array(xs) - qx);
+            let dy = self.world.image_lanes(V::<T>::from_array(ys) - qy);
+            let z_sq = dx * dx + dy * dy;
+            let mut valid = lane_index.lt(s(T::from_f64((n - j).min(LANES) as f64)));
+            if (j..j + LANES).contains(&i) {
+                let me = s(T::from_f64((i - j) as f64));
+                valid = valid & (lane_index.lt(me) | lane_index.gt(me));
+            }
+            let near = valid & z_sq.le(r_sq);
+            let lat = near & z_sq.le(range_sq);
+            let near = i32x8::from(V::<T>::mask_to_i32(near));
+            lanes[0] += i32x8::from(hx) & near;
+            lanes[1] += i32x8::from(hy) & near;
+            lanes[2] += near;
+            if V::<T>::any(lat) {
+                let lat = i32x8::from(V::<T>::mask_to_i32(lat));
+                let (fx, fy) = self.lattice.pair_term_lanes(dx, dy);
+                let tx = i32x8::from((fx * scale).trunc_i32()) & lat;
+                let ty = i32x8::from((fy * scale).trunc_i32()) & lat;
+                lanes[3] += tx >> 16;
+                lanes[4] += tx & low;
+                lanes[5] += ty >> 16;
+                lanes[6] += ty & low;
+            }
+        }
+        flush(&mut lanes, &mut acc);
+        acc
     }
 
     /// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is
@@ -887,9 +1179,8 @@ impl<T: Real, const A: usize> Core<T, A> {
     /// is exactly the negated term for `(a, b)`.
     fn pair_diagonal(&self, pos: &[Vec2<T>], dir: &[[i32; 2]], acc: &mut [Acc]) {
         type V<T> = <T as Real>::Lanes;
-        use wide::i32x8;
-        /// The doubled rows: `DIAGONAL_MAX` agents, a copy, a chunk of slack.
-        const ROW: usize = 2 * DIAGONAL_MAX + LANES;
+        /// Agent slots: `DIAGONAL_MAX` agents, the first half again, a chunk of slack.
+        const ROW: usize = DIAGONAL_MAX + DIAGONAL_MAX / 2 + LANES;
         let n = pos.len().min(dir.len()).min(acc.len()).min(DIAGONAL_MAX);
         if n < 2 {
             return;
@@ -906,14 +1197,6 @@ impl<T: Real, const A: usize> Core<T, A> {
             xs[m] = p.x;
             ys[m] = p.y;
         }
-        // Per agent lane, the force sums' high and low halves.
-        let mut hi_x = [0i32; DIAGONAL_MAX];
-        let mut lo_x = [0i32; DIAGONAL_MAX];
-        let mut hi_y = [0i32; DIAGONAL_MAX];
-        let mut lo_y = [0i32; DIAGONAL_MAX];
-        // The partners' terms of one diagonal: slot l, and again at slot N + l.
-        let mut p_fx = [0i32; ROW];
-        let mut p_fy = [0i32; ROW];
         // Every agent's heading sum and count before the pairs beyond the radius come off.
         let total = dir[..n].iter().fold([0i64; 2], |t, d| {
             [t[0] + i64::from(d[0]), t[1] + i64::from(d[1])]
@@ -924,39 +1207,17 @@ impl<T: Real, const A: usize> Core<T, A> {
         }
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
-        let scale = s(self.fixed.force_scale);
         let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
-        let low = i32x8::splat(0xffff);
-        let add = |a: &mut [i32], c: usize, v: i32x8| {
-            if let Some(a) = a[c..].first_chunk_mut::<LANES>() {
-                *a = (i32x8::from(*a) + v).to_array();
-            }
-        };
-        let sub = |a: &mut [i32], c: usize, v: i32x8| {
-            if let Some(a) = a[c..].first_chunk_mut::<LANES>() {
-                *a = (i32x8::from(*a) - v).to_array();
-            }
-        };
-        let load = |a: &[i32], c: usize| {
-            a[c..]
-                .first_chunk::<LANES>()
-                .map_or(i32x8::splat(0), |v| i32x8::from(*v))
-        };
-        let store = |a: &mut [i32], c: usize, v: i32x8| {
-            if let Some(a) = a[c..].first_chunk_mut::<LANES>() {
-                *a = v.to_array();
-            }
-        };
+        let mut batch = DiagBatch::<T>::new();
+        // One diagonal's offsets, lane by lane.
+        let mut zxs = [T::ZERO; DIAGONAL_MAX];
+        let mut zys = [T::ZERO; DIAGONAL_MAX];
         for k in 1..=n / 2 {
             // For even N the diagonal k = N/2 meets each pair twice: only its first half.
             let valid_to = if 2 * k == n { k } else { n };
             let limit = s(T::from_f64(valid_to as f64));
-            for c in (0..pad).step_by(LANES) {
-                if c >= valid_to {
-                    store(&mut p_fx, c, i32x8::splat(0));
-                    store(&mut p_fy, c, i32x8::splat(0));
-                    continue;
-                }
+            let mut lattice_bits = 0u32;
+            for c in (0..valid_to).step_by(LANES) {
                 let (Some(xa), Some(ya), Some(xb), Some(yb)) = (
                     xs[c..].first_chunk::<LANES>(),
                     ys[c..].first_chunk::<LANES>(),
@@ -996,45 +1257,30 @@ impl<T: Real, const A: usize> Core<T, A> {
                         }
                     }
                 }
-                let lat = valid & near & z_sq.le(range_sq);
-                if V::<T>::any(lat) {
-                    let lat = i32x8::from(V::<T>::mask_to_i32(lat));
-                    let (fx, fy) = self.lattice.pair_term_lanes(zx, zy);
-                    let tx = i32x8::from((fx * scale).trunc_i32()) & lat;
-                    let ty = i32x8::from((fy * scale).trunc_i32()) & lat;
-                    add(&mut hi_x, c, tx >> 16);
-                    add(&mut lo_x, c, tx & low);
-                    add(&mut hi_y, c, ty >> 16);
-                    add(&mut lo_y, c, ty & low);
-                    store(&mut p_fx, c, tx);
-                    store(&mut p_fy, c, ty);
-                } else {
-                    store(&mut p_fx, c, i32x8::splat(0));
-                    store(&mut p_fy, c, i32x8::splat(0));
+                lattice_bits |= V::<T>::mask_bits(valid & near & z_sq.le(range_sq)) << c;
+                if let (Some(ox), Some(oy)) = (
+                    zxs[c..].first_chunk_mut::<LANES>(),
+                    zys[c..].first_chunk_mut::<LANES>(),
+                ) {
+                    *ox = zx.to_array();
+                    *oy = zy.to_array();
                 }
             }
-            // The second copy, chunk by chunk from the top (a chunk's copy never overwrites
-            // a chunk not yet copied), then every agent's terms as a partner, shifted by k.
-            for p in [&mut p_fx, &mut p_fy] {
-                for c in (0..pad).step_by(LANES).rev() {
-                    let v = load(&p[..], c);
-                    store(&mut p[..], n + c, v);
-                }
+            // The pairs within the lattice range into the batch, its forces by lanes.
+            if batch.len + DIAGONAL_MAX > BATCH {
+                batch.flush(&self.lattice, self.fixed.force_scale);
             }
-            for c in (0..pad).step_by(LANES) {
-                let at = c + n - k;
-                let (tx, ty) = (load(&p_fx, at), load(&p_fy, at));
-                sub(&mut hi_x, c, tx >> 16);
-                sub(&mut lo_x, c, tx & low);
-                sub(&mut hi_y, c, ty >> 16);
-                sub(&mut lo_y, c, ty & low);
+            let mut bits = lattice_bits;
+            while bits != 0 {
+                let l = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let b = if l + k >= n { l + k - n } else { l + k };
+                batch.push(zxs[l], zys[l], l, b);
             }
         }
-        for (l, a) in acc[..n].iter_mut().enumerate() {
-            a.fg = [
-                i64::from(hi_x[l]) * 65_536 + i64::from(lo_x[l]),
-                i64::from(hi_y[l]) * 65_536 + i64::from(lo_y[l]),
-            ];
+        batch.flush(&self.lattice, self.fixed.force_scale);
+        for ((a, &x), &y) in acc[..n].iter_mut().zip(&batch.fx).zip(&batch.fy) {
+            a.fg = [x, y];
         }
     }
 
@@ -1170,9 +1416,11 @@ impl<T: Real, const A: usize> Core<T, A> {
     /// attractors afterwards: [`advance`](Self::advance) in [`LANES`] lanes. Padding lanes
     /// repeat the first agent (keeps the lanes' bounding box tight) and are dropped.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     fn update_lanes(
         &self,
         agents: &mut [Agent<T>],
+        samples: &[Sample<T>],
         idx: &[usize; LANES],
         acc: &[Acc; LANES],
         count: usize,
@@ -1193,7 +1441,17 @@ impl<T: Real, const A: usize> Core<T, A> {
         });
         let old = AgentPack::<T::Lanes>::gather(|l| &a[l]);
         let sums = SumPack::gather(|l| &acc[l], &self.fixed);
-        let new = self.advance(&old, &sums, recompute);
+        let none = Sample::none();
+        let sample: [Sample<T>; LANES] = core::array::from_fn(|l| {
+            let i = if l < count { idx[l] } else { idx[0] };
+            samples.get(i).copied().unwrap_or(none)
+        });
+        let ctx = (
+            T::Lanes::from_fn(|l| sample[l].value),
+            T::Lanes::from_fn(|l| sample[l].slope.x),
+            T::Lanes::from_fn(|l| sample[l].slope.y),
+        );
+        let new = self.advance(&old, &sums, ctx, recompute);
         // Occupancy after the move (lanes past `count` are padding).
         let real = if count >= LANES {
             u32::MAX
@@ -1226,13 +1484,15 @@ impl<T: Real, const A: usize> Core<T, A> {
     fn update_one(
         &self,
         agent: &mut Agent<T>,
+        sample: &Sample<T>,
         acc: &Acc,
         recompute: bool,
         occupancy: &mut [u32; A],
     ) {
         let old = AgentPack::<One<T>>::gather(|_| &*agent);
         let sums = SumPack::gather(|_| acc, &self.fixed);
-        let new = self.advance(&old, &sums, recompute);
+        let ctx = (One(sample.value), One(sample.slope.x), One(sample.slope.y));
+        let new = self.advance(&old, &sums, ctx, recompute);
         self.count_occupancy(new.qx, new.qy, 1, occupancy);
         *agent = Agent {
             position: Vec2::new(new.qx.0, new.qy.0),
@@ -1252,6 +1512,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         &self,
         a: &AgentPack<P>,
         sums: &SumPack<P, P::Mask>,
+        (value, slx, sly): (P, P, P),
         recompute: bool,
     ) -> AgentPack<P> {
         let s = P::splat;
@@ -1278,8 +1539,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         } else {
             (gx, gy)
         };
-        // 3. Habituation and the context force.
-        let (value, slx, sly) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
+        // 3. Habituation and the context force (from the agents' context samples).
         let ctx = s(self.ctx_mult);
         let divisor = a.divisor;
         let (divisor, mult) = match &self.habituation {
@@ -1538,7 +1798,7 @@ macro_rules! common_methods {
 /// needs and the neutral attractor write `Flock<f32, 15, 0, { attractors_for(5) }>`
 /// ([`attractors_for`](crate::attractors_for)).
 ///
-/// The reference configuration `Flock<f32, 15>` takes 1,168 bytes (`size_of`, checked by a
+/// The reference configuration `Flock<f32, 15>` takes 1,472 bytes (`size_of`, checked by a
 /// unit test).
 ///
 /// ```
@@ -1561,6 +1821,7 @@ pub struct Flock<
 > {
     core: Core<T, ATTRACTORS>,
     agents: [Agent<T>; N],
+    samples: [Sample<T>; N],
     pos: [Vec2<T>; N],
     dir: [[i32; 2]; N],
     items: [u32; N],
@@ -1598,6 +1859,7 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
         Ok(Flock {
             core: Core::new(cfg, N, CELLS)?,
             agents: [Agent::default(); N],
+            samples: [Sample::none(); N],
             pos: [Vec2::ZERO; N],
             dir: [[0; 2]; N],
             items: [0; N],
@@ -1611,13 +1873,18 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
     /// on the stack (`40 · N` bytes during the step).
     pub fn advance(&mut self) -> NeedSet {
         if self.core.update == UpdateOrder::Sequential {
-            self.core
-                .step_sequential(&mut self.agents, &mut self.pos, &mut self.dir);
+            self.core.step_sequential(
+                &mut self.agents,
+                &mut self.samples,
+                &mut self.pos,
+                &mut self.dir,
+            );
         } else if self.core.grid.is_none() {
             self.advance_all_pairs();
         } else {
             self.core.step(
                 &mut self.agents,
+                &mut self.samples,
                 &mut self.pos,
                 &mut self.dir,
                 &mut self.items,
@@ -1633,6 +1900,7 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
         let mut acc = [Acc::default(); N];
         self.core.step(
             &mut self.agents,
+            &mut self.samples,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
@@ -1651,6 +1919,7 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
 pub struct DynFlock<T: Real> {
     core: Core<T, MAX_ATTRACTORS>,
     agents: alloc::vec::Vec<Agent<T>>,
+    samples: alloc::vec::Vec<Sample<T>>,
     pos: alloc::vec::Vec<Vec2<T>>,
     dir: alloc::vec::Vec<[i32; 2]>,
     items: alloc::vec::Vec<u32>,
@@ -1738,6 +2007,7 @@ impl<T: Real> DynFlock<T> {
         Ok(DynFlock {
             core,
             agents: alloc::vec![Agent::default(); n],
+            samples: alloc::vec![Sample::none(); n],
             pos: alloc::vec![Vec2::ZERO; n],
             dir: alloc::vec![[0; 2]; n],
             items: alloc::vec![0; n],
@@ -1753,8 +2023,12 @@ impl<T: Real> DynFlock<T> {
     /// Advances one step with the current strengths; returns the active needs.
     pub fn advance(&mut self) -> NeedSet {
         if self.core.update == UpdateOrder::Sequential {
-            self.core
-                .step_sequential(&mut self.agents, &mut self.pos, &mut self.dir);
+            self.core.step_sequential(
+                &mut self.agents,
+                &mut self.samples,
+                &mut self.pos,
+                &mut self.dir,
+            );
             return self.core.active;
         }
         let acc = if self.core.grid.is_none() {
@@ -1765,6 +2039,7 @@ impl<T: Real> DynFlock<T> {
         };
         self.core.step(
             &mut self.agents,
+            &mut self.samples,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
@@ -1875,10 +2150,11 @@ mod tests {
     #[test]
     fn reference_flock_fits_the_controller_budget() {
         // The reference configuration: 15 agents, all pairs, 2 needs + neutral (the project's target:
-        // the whole controller embedding it must stay within 2 KiB).
+        // the whole controller embedding it must stay within 2 KiB). 1,168 B before the
+        // agents' context samples (20 B each) were kept from step to step.
         let size = core::mem::size_of::<Flock<f32, 15>>();
         std::println!("size_of::<Flock<f32, 15>>() = {size} B");
-        assert!(size <= 1168, "{size} B");
+        assert!(size <= 1472, "{size} B");
         assert_eq!(
             size,
             core::mem::size_of::<Flock<f32, 15, 0, DEFAULT_ATTRACTORS>>()

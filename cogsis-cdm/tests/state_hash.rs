@@ -234,6 +234,8 @@ fn run_time_sized_flocks() {
         dynamic(&auto(1000), 1000, 1, 30),
         dynamic(&dense, 300, 1, 30),
         dynamic(&sequential(FlockConfig::<f32>::reference()), 20, 1, 300),
+        dynamic(&sequential(all(40)), 40, 1, 200),
+        dynamic(&sequential(FlockConfig::<f64>::reference()), 33, 1, 100),
     ];
     std::println!("{got:#018x?}");
     assert_eq!(
@@ -246,6 +248,8 @@ fn run_time_sized_flocks() {
             0x38abbb7d2f228289,
             0xcbd6185657a639d2,
             0xbef7a25e873da1c9,
+            0xb291678603b77bc6,
+            0xf68c39ddab43b905,
         ]
     );
 }
