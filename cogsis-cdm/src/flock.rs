@@ -414,8 +414,10 @@ impl<T: Real> DiagBatch<T> {
     fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
         let scale = <T::Lanes as Pack<T>>::splat(force_scale);
         for k in (0..self.len).step_by(LANES) {
-            let zx = T::Lanes::from_fn(|l| self.zx[(k + l) % BATCH]);
-            let zy = T::Lanes::from_fn(|l| self.zy[(k + l) % BATCH]);
+            let chunk = |a: &[T; BATCH]| {
+                T::Lanes::from_array(a[k..].first_chunk().copied().unwrap_or([T::ZERO; LANES]))
+            };
+            let (zx, zy) = (chunk(&self.zx), chunk(&self.zy));
             let (fx, fy) = lattice.pair_term_lanes(zx, zy);
             let tx = (fx * scale).trunc_i32();
             let ty = (fy * scale).trunc_i32();
@@ -894,11 +896,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 // the agents, `LANES` at a time.
                 // (The callers hand in zeroed accumulators.)
                 let acc = &mut acc[..n];
-                if n <= DIAGONAL_MAX {
-                    self.pair_diagonal(pos, dir, acc);
-                } else {
-                    self.pair_tiles(pos, dir, acc);
-                }
+                self.pair_tiles(pos, dir, acc);
                 for ((chunk, smp), accs) in agents
                     .chunks_mut(LANES)
                     .zip(samples.chunks_mut(LANES))
@@ -1145,10 +1143,16 @@ impl<T: Real, const A: usize> Core<T, A> {
     /// neighbourhood (the box's diagonal within the neighbourhood radius, so everybody is
     /// everybody's neighbour).
     fn shape(&self, pos: &[Vec2<T>]) -> (bool, bool) {
+        self.shape_of(pos.iter().copied())
+    }
+
+    /// [`shape`](Self::shape) of the points `pos`.
+    #[inline(always)]
+    fn shape_of(&self, mut pos: impl Iterator<Item = Vec2<T>>) -> (bool, bool) {
         // Computed in `T`: rounding is monotone, so every rounded difference is within half
         // the world too, and `image1` would return every difference unchanged.
-        let first = pos.first().copied().unwrap_or(Vec2::ZERO);
-        let (lo, hi) = pos.iter().fold((first, first), |(lo, hi), p| {
+        let first = pos.next().unwrap_or(Vec2::ZERO);
+        let (lo, hi) = pos.fold((first, first), |(lo, hi), p| {
             (
                 Vec2::new(min(lo.x, p.x), min(lo.y, p.y)),
                 Vec2::new(max(hi.x, p.x), max(hi.y, p.y)),
@@ -1164,50 +1168,313 @@ impl<T: Real, const A: usize> Core<T, A> {
         (compact, compact && wx * wx + wy * wy <= self.r_sq)
     }
 
-    /// The all-pairs search of a small flock (at most [`DIAGONAL_MAX`] agents), each
-    /// unordered pair once, by diagonals: for `k = 1..=N/2`, lane `l` holds the pair
-    /// `(l, (l + k) mod N)` (for even N the last diagonal only its first N/2 lanes), so the
-    /// N(N − 1)/2 pairs fill ⌈N/8⌉ chunks of [`LANES`] per diagonal (14 chunks for the
-    /// reference flock's 105 pairs) and every chunk evaluates its forces in place. Agent l's
-    /// own force term adds to its accumulator lane by lane; the partner's (the negated term)
-    /// is stored in a doubled row and read back shifted by k, so it lands in the partner's
-    /// lane. Force terms (each below 2³¹) are summed as their high and low 16 bits in `i32`
-    /// lanes (at most 31 of each per agent: no overflow) and joined in `i64`. The heading
-    /// sums and counts start from everybody's (the total minus one's own, N − 1) and take
+    /// The synchronous step of an all-pairs flock of at most [`DIAGONAL_MAX`] agents (every
+    /// flock below [`AUTO_GRID_MIN_AGENTS`] with the automatic search), from one snapshot of
+    /// the agents in lanes on the stack: context samples, neighbour sums, update.
+    ///
+    /// The pairs are visited by diagonals, each unordered pair once: for `k = 1..=N/2`,
+    /// lane `l` holds the pair `(l, (l + k) mod N)` (for even N the last diagonal only its
+    /// first N/2 lanes), so the N(N − 1)/2 pairs fill ⌈N/8⌉ chunks of [`LANES`] per diagonal
+    /// (14 chunks for the reference flock's 105 pairs). The pairs within the lattice range
+    /// are packed into a batch whose forces are evaluated [`LANES`] at a time (7 chunks for
+    /// the reference flock) and summed per agent in `i64`. The heading sums and counts start
+    /// from everybody's (the total minus one's own, N − 1; below 2³⁰, so in `i32`) and take
     /// off the pairs beyond the neighbourhood radius, which in a flock are few. All sums are
-    /// exact integers, the same as [`pair_tiles`](Self::pair_tiles)'s: the term for `(b, a)`
-    /// is exactly the negated term for `(a, b)`.
-    fn pair_diagonal(&self, pos: &[Vec2<T>], dir: &[[i32; 2]], acc: &mut [Acc]) {
+    /// the exact sums of the general search ([`pair_tiles`](Self::pair_tiles)): the term for
+    /// `(b, a)` is exactly the negated term for `(a, b)`, and each sum is of integers.
+    fn step_small(&mut self, agents: &mut [Agent<T>], samples: &mut [Sample<T>]) {
         type V<T> = <T as Real>::Lanes;
-        /// Agent slots: `DIAGONAL_MAX` agents, the first half again, a chunk of slack.
-        const ROW: usize = DIAGONAL_MAX + DIAGONAL_MAX / 2 + LANES;
-        let n = pos.len().min(dir.len()).min(acc.len()).min(DIAGONAL_MAX);
-        if n < 2 {
+        /// Slots: `DIAGONAL_MAX` agents, the first half again, a chunk of slack.
+        const W: usize = DIAGONAL_MAX + DIAGONAL_MAX / 2 + LANES;
+        const D: usize = DIAGONAL_MAX;
+        let n = agents.len().min(samples.len()).min(DIAGONAL_MAX);
+        if n == 0 {
             return;
         }
         let s = <V<T> as Pack<T>>::splat;
-        let image = |d: V<T>| self.world.image_lanes(d);
-        let (compact, _) = self.shape(&pos[..n]);
         let pad = n.div_ceil(LANES) * LANES;
-        // Agent m mod N at slot m, so a chunk shifted by k reads its partners contiguously.
-        let mut xs = [T::ZERO; ROW];
-        let mut ys = [T::ZERO; ROW];
-        for m in 0..(pad + n / 2).min(ROW) {
-            let p = pos[m % n];
-            xs[m] = p.x;
-            ys[m] = p.y;
+        let load = |a: &[T], c: usize| {
+            V::<T>::from_array(
+                a[c..]
+                    .first_chunk::<LANES>()
+                    .copied()
+                    .unwrap_or([T::ZERO; LANES]),
+            )
+        };
+        let load_i =
+            |a: &[i32], c: usize| a[c..].first_chunk::<LANES>().copied().unwrap_or([0; LANES]);
+        // The snapshot: agent m mod N at slot m (the diagonals read partners up to N/2
+        // slots on; the update's padding lanes repeat agents from the first on).
+        let (mut x, mut y) = ([T::ZERO; W], [T::ZERO; W]);
+        let (mut hx, mut hy) = ([T::ZERO; D], [T::ZERO; D]);
+        let (mut ax, mut ay) = ([T::ZERO; D], [T::ZERO; D]);
+        let (mut gx, mut gy) = ([T::ZERO; D], [T::ZERO; D]);
+        let mut dv = [T::ZERO; D];
+        for (m, a) in agents[..n].iter().enumerate() {
+            (x[m], y[m]) = (a.position.x, a.position.y);
+            (hx[m], hy[m]) = (a.heading.x, a.heading.y);
+            (ax[m], ay[m]) = (a.average_heading.x, a.average_heading.y);
+            (gx[m], gy[m]) = (a.goal_offset.x, a.goal_offset.y);
+            dv[m] = a.divisor;
         }
-        // Every agent's heading sum and count before the pairs beyond the radius come off.
-        let total = dir[..n].iter().fold([0i64; 2], |t, d| {
-            [t[0] + i64::from(d[0]), t[1] + i64::from(d[1])]
+        for m in n..(pad + n / 2).min(W) {
+            // Slot m − N is filled already (m − N < m).
+            (x[m], y[m]) = (x[m - n], y[m - n]);
+            if m < pad.min(D) {
+                (hx[m], hy[m]) = (hx[m - n], hy[m - n]);
+                (ax[m], ay[m]) = (ax[m - n], ay[m - n]);
+                (gx[m], gy[m]) = (gx[m - n], gy[m - n]);
+                dv[m] = dv[m - n];
+            }
+        }
+        // Fixed-point heading terms θ + φ (as `to_fixed`: the values are within ±2²⁵).
+        let (mut tx, mut ty) = ([0i32; D], [0i32; D]);
+        let hs = s(self.fixed.heading_scale);
+        for c in (0..pad).step_by(LANES) {
+            let (vx, vy) = (
+                ((load(&hx, c) + load(&ax, c)) * hs).trunc_i32(),
+                ((load(&hy, c) + load(&ay, c)) * hs).trunc_i32(),
+            );
+            if let (Some(ox), Some(oy)) = (
+                tx[c..].first_chunk_mut::<LANES>(),
+                ty[c..].first_chunk_mut::<LANES>(),
+            ) {
+                (*ox, *oy) = (vx, vy);
+            }
+        }
+        self.refresh_samples(&x, &y, n, samples);
+        // Neighbour sums.
+        let (total_x, total_y) = tx[..n]
+            .iter()
+            .zip(&ty[..n])
+            .fold((0i32, 0i32), |(a, b), (&u, &v)| (a + u, b + v));
+        let (mut sum_x, mut sum_y) = ([0i32; D], [0i32; D]);
+        for l in 0..n {
+            (sum_x[l], sum_y[l]) = (total_x - tx[l], total_y - ty[l]);
+        }
+        let mut count = [n as i32 - 1; D];
+        let mut batch = self.diagonals(&x, &y, n, |a, b| {
+            // A pair beyond the radius (rare in a flock): off both agents' sums.
+            sum_x[a] -= tx[b];
+            sum_y[a] -= ty[b];
+            sum_x[b] -= tx[a];
+            sum_y[b] -= ty[a];
+            count[a] -= 1;
+            count[b] -= 1;
         });
-        for (a, d) in acc[..n].iter_mut().zip(dir) {
-            a.dir = [total[0] - i64::from(d[0]), total[1] - i64::from(d[1])];
-            a.count = n as u32 - 1;
+        batch.flush(&self.lattice, self.fixed.force_scale);
+        // The update, `LANES` agents at a time.
+        let recompute = self
+            .steps
+            .is_multiple_of(u64::from(self.motive.update_every));
+        let fu = self.fixed.force_unit;
+        let hu = s(T::from_f64(HEADING_UNIT));
+        let none = Sample::none();
+        for c in (0..n).step_by(LANES) {
+            let live = (n - c).min(LANES);
+            let old = AgentPack {
+                qx: load(&x, c),
+                qy: load(&y, c),
+                hx: load(&hx, c),
+                hy: load(&hy, c),
+                avx: load(&ax, c),
+                avy: load(&ay, c),
+                gx: load(&gx, c),
+                gy: load(&gy, c),
+                divisor: load(&dv, c),
+            };
+            // Padding lanes (past N) hold copies of agents and zero sums: finite, dropped.
+            let sums = SumPack {
+                fgx: V::<T>::from_fn(|l| unfix::<T>(batch.fx[(c + l) % D], fu)),
+                fgy: V::<T>::from_fn(|l| unfix::<T>(batch.fy[(c + l) % D], fu)),
+                // `unfix` in lanes: the i32 sum rounded to `T` once, then scaled by 2⁻²⁴
+                // (exact), as `T::from_f64(v as f64 · 2⁻²⁴)`.
+                sx: V::<T>::from_i32(load_i(&sum_x, c)) * hu,
+                sy: V::<T>::from_i32(load_i(&sum_y, c)) * hu,
+                isolated: V::<T>::from_i32(load_i(&count, c)).le(s(T::ZERO)),
+            };
+            let sample = |l: usize| samples.get(c + l).copied().unwrap_or(none);
+            let ctx = (
+                V::<T>::from_fn(|l| sample(l).value),
+                V::<T>::from_fn(|l| sample(l).slope.x),
+                V::<T>::from_fn(|l| sample(l).slope.y),
+            );
+            let new = self.advance(&old, &sums, ctx, recompute);
+            let (px, py) = (new.qx.to_array(), new.qy.to_array());
+            if let (Some(ox), Some(oy)) = (
+                x[c..].first_chunk_mut::<LANES>(),
+                y[c..].first_chunk_mut::<LANES>(),
+            ) {
+                (*ox, *oy) = (px, py);
+            }
+            let (nx, ny) = (new.hx.to_array(), new.hy.to_array());
+            let (avx, avy) = (new.avx.to_array(), new.avy.to_array());
+            let (ngx, ngy) = (new.gx.to_array(), new.gy.to_array());
+            let divisor = new.divisor.to_array();
+            for (l, ag) in agents[c..c + live].iter_mut().enumerate() {
+                *ag = Agent {
+                    position: Vec2::new(px[l], py[l]),
+                    heading: Vec2::new(nx[l], ny[l]),
+                    average_heading: Vec2::new(avx[l], avy[l]),
+                    goal_offset: Vec2::new(ngx[l], ngy[l]),
+                    divisor: divisor[l],
+                };
+            }
         }
+        // Occupancy after the move, the padding slots repeating agents (a tight box).
+        for m in n..pad {
+            (x[m], y[m]) = (x[m - n], y[m - n]);
+        }
+        let occupancy = self.occupancy_of(&x[..pad], &y[..pad], n);
+        let pairs = count[..n].iter().map(|&c| c as u64).sum();
+        self.finish(pairs, occupancy);
+    }
+
+    /// The agents at `(x[i], y[i])`, `i < n`, within the decision radius of each attractor
+    /// (`x` and `y` padded to whole chunks with copies of those agents).
+    fn occupancy_of(&self, x: &[T], y: &[T], n: usize) -> [u32; A] {
+        type V<T> = <T as Real>::Lanes;
+        let s = <V<T> as Pack<T>>::splat;
+        let chunks = || x.chunks_exact(LANES).zip(y.chunks_exact(LANES));
+        let lanes =
+            |a: &[T]| V::<T>::from_array(a.first_chunk().copied().unwrap_or([T::ZERO; LANES]));
+        // The flock's bounding box: within half a world of a centre, no image is needed.
+        let (mut lo_x, mut lo_y) = (s(T::from_f64(f64::INFINITY)), s(T::from_f64(f64::INFINITY)));
+        let (mut hi_x, mut hi_y) = (
+            s(T::from_f64(f64::NEG_INFINITY)),
+            s(T::from_f64(f64::NEG_INFINITY)),
+        );
+        for (cx, cy) in chunks() {
+            let (vx, vy) = (lanes(cx), lanes(cy));
+            (lo_x, hi_x) = (lo_x.min_fast(vx), hi_x.max_fast(vx));
+            (lo_y, hi_y) = (lo_y.min_fast(vy), hi_y.max_fast(vy));
+        }
+        let ((x_lo, _), (_, x_hi)) = (lo_x.bounds(), hi_x.bounds());
+        let ((y_lo, _), (_, y_hi)) = (lo_y.bounds(), hi_y.bounds());
+        let h = self.world.size() * T::from_f64(0.5);
+        let near = |lo: T, hi: T, c: T| lo - c >= -h && hi - c <= h;
+        let radius_sq = s(self.decision_r_sq);
+        let mut occupancy = [0u32; A];
+        for (k, occ) in occupancy.iter_mut().enumerate().take(self.field.len()) {
+            let Some(c) = self.field.centre(k) else {
+                continue;
+            };
+            let plain = near(x_lo, x_hi, c.x) && near(y_lo, y_hi, c.y);
+            for (b, (cx, cy)) in chunks().enumerate() {
+                let (dx, dy) = (lanes(cx) - s(c.x), lanes(cy) - s(c.y));
+                let (dx, dy) = if plain {
+                    (dx, dy)
+                } else {
+                    (self.world.image_lanes(dx), self.world.image_lanes(dy))
+                };
+                // The chunks cover `n` rounded up to whole chunks: each holds a live agent.
+                let live = n.saturating_sub(b * LANES).clamp(1, LANES);
+                let inside = V::<T>::mask_bits((dx * dx + dy * dy).le(radius_sq));
+                *occ += (inside & (u32::MAX >> (32 - live))).count_ones();
+            }
+        }
+        occupancy
+    }
+
+    /// Takes afresh the context samples of the agents (at `x[i], y[i]`, `i < n`) whose
+    /// sampling point moved, or of all of them if the strengths changed, [`LANES`] at a
+    /// time.
+    fn refresh_samples(&mut self, x: &[T], y: &[T], n: usize, samples: &mut [Sample<T>]) {
+        type V<T> = <T as Real>::Lanes;
+        let all = core::mem::take(&mut self.resample);
+        let n = n.min(samples.len()).min(x.len()).min(y.len());
+        let mut idx = [0usize; LANES];
+        let mut k = 0;
+        let lanes = |a: &[T], c: usize| {
+            V::<T>::from_array(a[c..].first_chunk().copied().unwrap_or([T::ZERO; LANES]))
+        };
+        for c in (0..n).step_by(LANES) {
+            let live = (n - c).min(LANES);
+            let (px, py) = self.sampling_point(lanes(x, c), lanes(y, c));
+            let key = |l: usize, f: fn(&Vec2<T>) -> T| {
+                samples.get(c + l).map_or(T::ZERO, |s| f(&s.point))
+            };
+            let (kx, ky) = (
+                V::<T>::from_fn(|l| key(l, |p| p.x)),
+                V::<T>::from_fn(|l| key(l, |p| p.y)),
+            );
+            // A NaN key (no sample yet) is never the same.
+            let same = V::<T>::mask_bits(px.le(kx) & px.ge(kx) & py.le(ky) & py.ge(ky));
+            let mut moved = if all { u32::MAX } else { !same } & (u32::MAX >> (32 - live));
+            if moved == 0 {
+                continue;
+            }
+            let (px, py) = (px.to_array(), py.to_array());
+            while moved != 0 {
+                let l = moved.trailing_zeros() as usize;
+                moved &= moved - 1;
+                if let Some(s) = samples.get_mut(c + l) {
+                    s.point = Vec2::new(px[l], py[l]);
+                }
+                idx[k] = c + l;
+                k += 1;
+                if k == LANES {
+                    self.sample_at(x, y, samples, &idx, k);
+                    k = 0;
+                }
+            }
+        }
+        if k > 0 {
+            self.sample_at(x, y, samples, &idx, k);
+        }
+    }
+
+    /// The context samples of agents `idx[..count]` (at `x[i], y[i]`) in one pack of lanes
+    /// (padding lanes repeat the first agent, which keeps the lanes' bounding box tight).
+    #[inline(always)]
+    fn sample_at(
+        &self,
+        x: &[T],
+        y: &[T],
+        samples: &mut [Sample<T>],
+        idx: &[usize; LANES],
+        count: usize,
+    ) {
+        let at = |a: &[T], l: usize| {
+            let i = if l < count { idx[l] } else { idx[0] };
+            a.get(i).copied().unwrap_or(T::ZERO)
+        };
+        let qx = T::Lanes::from_fn(|l| at(x, l));
+        let qy = T::Lanes::from_fn(|l| at(y, l));
+        let (value, gx, gy) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
+        let (value, gx, gy) = (value.to_array(), gx.to_array(), gy.to_array());
+        for (l, &i) in idx.iter().enumerate().take(count) {
+            if let Some(s) = samples.get_mut(i) {
+                s.value = value[l];
+                s.slope = Vec2::new(gx[l], gy[l]);
+            }
+        }
+    }
+
+    /// The diagonal scan of [`step_small`](Self::step_small) over agents at `x[m mod N],
+    /// y[m mod N]` (slots up to `pad + N/2` filled): calls `far(a, b)` for every pair beyond
+    /// the neighbourhood radius and returns the pairs within the lattice range, packed and
+    /// evaluated but for the last batch (the caller flushes it).
+    #[inline(always)]
+    fn diagonals(
+        &self,
+        x: &[T],
+        y: &[T],
+        n: usize,
+        mut far: impl FnMut(usize, usize),
+    ) -> DiagBatch<T> {
+        type V<T> = <T as Real>::Lanes;
+        let s = <V<T> as Pack<T>>::splat;
+        let image = |d: V<T>| self.world.image_lanes(d);
+        let pos = |m: usize| {
+            Vec2::new(
+                x.get(m).copied().unwrap_or(T::ZERO),
+                y.get(m).copied().unwrap_or(T::ZERO),
+            )
+        };
+        let (compact, _) = self.shape_of((0..n).map(pos));
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
-        let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
         let mut batch = DiagBatch::<T>::new();
         // One diagonal's offsets, lane by lane.
         let mut zxs = [T::ZERO; DIAGONAL_MAX];
@@ -1215,14 +1482,13 @@ impl<T: Real, const A: usize> Core<T, A> {
         for k in 1..=n / 2 {
             // For even N the diagonal k = N/2 meets each pair twice: only its first half.
             let valid_to = if 2 * k == n { k } else { n };
-            let limit = s(T::from_f64(valid_to as f64));
             let mut lattice_bits = 0u32;
             for c in (0..valid_to).step_by(LANES) {
                 let (Some(xa), Some(ya), Some(xb), Some(yb)) = (
-                    xs[c..].first_chunk::<LANES>(),
-                    ys[c..].first_chunk::<LANES>(),
-                    xs[c + k..].first_chunk::<LANES>(),
-                    ys[c + k..].first_chunk::<LANES>(),
+                    x[c..].first_chunk::<LANES>(),
+                    y[c..].first_chunk::<LANES>(),
+                    x[c + k..].first_chunk::<LANES>(),
+                    y[c + k..].first_chunk::<LANES>(),
                 ) else {
                     break;
                 };
@@ -1234,30 +1500,16 @@ impl<T: Real, const A: usize> Core<T, A> {
                     (image(dx), image(dy))
                 };
                 let z_sq = zx * zx + zy * zy;
-                let valid = (lane_index + s(T::from_f64(c as f64))).lt(limit);
-                let near = z_sq.le(r_sq);
-                let far = V::<T>::mask_bits(valid & !near);
-                if far != 0 {
-                    // Pairs beyond the radius (rare in a flock): off both agents' sums.
-                    let mut bits = far;
-                    while bits != 0 {
-                        let l = bits.trailing_zeros() as usize;
-                        bits &= bits - 1;
-                        let (a, b) = (c + l, (c + l + k) % n);
-                        let (da, db) = (dir[a], dir[b]);
-                        if let Some(x) = acc.get_mut(a) {
-                            x.dir[0] -= i64::from(db[0]);
-                            x.dir[1] -= i64::from(db[1]);
-                            x.count -= 1;
-                        }
-                        if let Some(x) = acc.get_mut(b) {
-                            x.dir[0] -= i64::from(da[0]);
-                            x.dir[1] -= i64::from(da[1]);
-                            x.count -= 1;
-                        }
-                    }
+                let valid = u32::MAX >> (32 - (valid_to - c).min(LANES));
+                let near = V::<T>::mask_bits(z_sq.le(r_sq));
+                let mut beyond = valid & !near;
+                while beyond != 0 {
+                    let l = beyond.trailing_zeros() as usize;
+                    beyond &= beyond - 1;
+                    let a = c + l;
+                    far(a, if a + k >= n { a + k - n } else { a + k });
                 }
-                lattice_bits |= V::<T>::mask_bits(valid & near & z_sq.le(range_sq)) << c;
+                lattice_bits |= (valid & near & V::<T>::mask_bits(z_sq.le(range_sq))) << c;
                 if let (Some(ox), Some(oy)) = (
                     zxs[c..].first_chunk_mut::<LANES>(),
                     zys[c..].first_chunk_mut::<LANES>(),
@@ -1278,10 +1530,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 batch.push(zxs[l], zys[l], l, b);
             }
         }
-        batch.flush(&self.lattice, self.fixed.force_scale);
-        for ((a, &x), &y) in acc[..n].iter_mut().zip(&batch.fx).zip(&batch.fy) {
-            a.fg = [x, y];
-        }
+        batch
     }
 
     /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
@@ -1879,6 +2128,8 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
                 &mut self.pos,
                 &mut self.dir,
             );
+        } else if self.core.grid.is_none() && N <= DIAGONAL_MAX {
+            self.core.step_small(&mut self.agents, &mut self.samples);
         } else if self.core.grid.is_none() {
             self.advance_all_pairs();
         } else {
@@ -2029,6 +2280,10 @@ impl<T: Real> DynFlock<T> {
                 &mut self.pos,
                 &mut self.dir,
             );
+            return self.core.active;
+        }
+        if self.core.grid.is_none() && self.agents.len() <= DIAGONAL_MAX {
+            self.core.step_small(&mut self.agents, &mut self.samples);
             return self.core.active;
         }
         let acc = if self.core.grid.is_none() {

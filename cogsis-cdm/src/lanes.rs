@@ -89,6 +89,8 @@ pub trait Lanes<T>: Pack<T> {
     fn trunc_i32(self) -> [i32; LANES];
     /// `m` as `i32` lanes: −1 (all bits) where it holds, else 0.
     fn mask_to_i32(m: Self::Mask) -> [i32; LANES];
+    /// Each value rounded to `T` (to nearest, ties to even: `T::from_f64(v as f64)`).
+    fn from_i32(v: [i32; LANES]) -> Self;
 }
 
 /// Lane helpers built from the [`Pack`] operations.
@@ -295,6 +297,10 @@ impl Lanes<f32> for F32x8 {
     fn mask_to_i32(m: M32x8) -> [i32; LANES] {
         wide::bytemuck::cast::<wide::f32x8, wide::i32x8>(m.0).to_array()
     }
+    #[inline(always)]
+    fn from_i32(v: [i32; LANES]) -> Self {
+        F32x8(wide::i32x8::from(v).round_float())
+    }
 }
 
 /// Lanes as a plain array, each operation lane by lane with the scalar's own (for `f64`, and
@@ -479,6 +485,10 @@ impl<T: Real> Lanes<T> for Arr<T> {
     #[inline(always)]
     fn mask_to_i32(m: ArrMask) -> [i32; LANES] {
         m.0.map(|b| -i32::from(b))
+    }
+    #[inline(always)]
+    fn from_i32(v: [i32; LANES]) -> Self {
+        Arr(v.map(|x| T::from_f64(f64::from(x))))
     }
 }
 
