@@ -54,7 +54,7 @@ use crate::attractor::{Attractor, ContextSampling, DEFAULT_ATTRACTORS, Field};
 use crate::config::{ConfigError, ConfigErrorKind, FlockConfig, LatticeConfig, MotionConfig};
 use crate::decision::{DecisionError, DecisionMaker, ErrorType, NeedSet, check_urgencies};
 use crate::habituation::Habituation;
-use crate::lanes::{LANES, LaneExt, Lanes};
+use crate::lanes::{LANES, LaneExt, Lanes, One, Pack};
 use crate::lattice::LatticeForce;
 use crate::motive::Motive;
 use crate::neighbours::{AUTO_GRID_MIN_AGENTS, Grid, NeighbourSearch};
@@ -249,6 +249,10 @@ const TINY_FORCE: f64 = 5.421_010_862_427_522e-20;
 /// reference flock fits in one).
 const TILE: usize = 32;
 
+/// Agents up to which the all-pairs search scans by diagonals (`Core::pair_diagonal`; every
+/// flock below [`AUTO_GRID_MIN_AGENTS`] = 32).
+const DIAGONAL_MAX: usize = TILE;
+
 /// Pairs per force batch of the all-pairs search (the reference flock's ≈ 56 pairs within
 /// the lattice range fit in one).
 const BATCH: usize = 64;
@@ -303,7 +307,7 @@ impl<T: Real> PairBatch<T> {
     /// its negation to agent j's.
     #[inline(always)]
     fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T, acc: &mut [Acc]) {
-        let scale = <T::Lanes as Lanes<T>>::splat(force_scale);
+        let scale = <T::Lanes as Pack<T>>::splat(force_scale);
         let mut k = 0;
         while k < self.len {
             let (Some(zx), Some(zy)) = (
@@ -364,6 +368,72 @@ impl<T: Real> PairBatch<T> {
             a.fg[0] += own[0];
             a.fg[1] += own[1];
         }
+    }
+}
+
+/// The pairs of the diagonal scan within the lattice range, packed for the lane evaluation
+/// of their forces, and the force sums of the (at most [`DIAGONAL_MAX`]) agents.
+struct DiagBatch<T> {
+    zx: [T; BATCH],
+    zy: [T; BATCH],
+    i: [u8; BATCH],
+    j: [u8; BATCH],
+    len: usize,
+    fx: [i64; DIAGONAL_MAX],
+    fy: [i64; DIAGONAL_MAX],
+}
+
+impl<T: Real> DiagBatch<T> {
+    fn new() -> Self {
+        DiagBatch {
+            zx: [T::ZERO; BATCH],
+            zy: [T::ZERO; BATCH],
+            i: [0; BATCH],
+            j: [0; BATCH],
+            len: 0,
+            fx: [0; DIAGONAL_MAX],
+            fy: [0; DIAGONAL_MAX],
+        }
+    }
+
+    /// Appends the pair `(i, j)` (agents below [`DIAGONAL_MAX`]) with offset `(zx, zy)`; the
+    /// caller flushes before the batch is full.
+    #[inline(always)]
+    fn push(&mut self, zx: T, zy: T, i: usize, j: usize) {
+        let at = self.len % BATCH;
+        self.zx[at] = zx;
+        self.zy[at] = zy;
+        self.i[at] = i as u8;
+        self.j[at] = j as u8;
+        self.len = at + 1;
+    }
+
+    /// Evaluates the batch's forces [`LANES`] at a time and adds each to agent i's sum and
+    /// its negation to agent j's.
+    #[inline(always)]
+    fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
+        let scale = <T::Lanes as Pack<T>>::splat(force_scale);
+        for k in (0..self.len).step_by(LANES) {
+            let chunk = |a: &[T; BATCH]| {
+                T::Lanes::from_array(a[k..].first_chunk().copied().unwrap_or([T::ZERO; LANES]))
+            };
+            let (zx, zy) = (chunk(&self.zx), chunk(&self.zy));
+            let (fx, fy) = lattice.pair_term_lanes(zx, zy);
+            let tx = (fx * scale).trunc_i32();
+            let ty = (fy * scale).trunc_i32();
+            for l in 0..LANES.min(self.len - k) {
+                let (i, j) = (
+                    usize::from(self.i[k + l]) % DIAGONAL_MAX,
+                    usize::from(self.j[k + l]) % DIAGONAL_MAX,
+                );
+                let (x, y) = (i64::from(tx[l]), i64::from(ty[l]));
+                self.fx[i] += x;
+                self.fy[i] += y;
+                self.fx[j] -= x;
+                self.fy[j] -= y;
+            }
+        }
+        self.len = 0;
     }
 }
 
@@ -441,6 +511,99 @@ impl<T: Real> FlockConfig<T> {
     }
 }
 
+/// An agent's context sample: the field at its sampling point (for habituation) and the
+/// field's unscaled slope there, kept from step to step and taken afresh only when the
+/// agent's sampling point or the strengths change. With [`ContextSampling::Lattice`] (the
+/// default) the point is the agent's position rounded to the integer lattice, which a slow
+/// agent keeps for several steps: in the running reference flock 84 % of the agents sample
+/// where they sampled the step before. Reusing a sample changes nothing: it depends on the
+/// point and the strengths alone, and the lanes give every agent's sample the same bits
+/// whatever its lane-mates (see `Field::context_lanes`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Sample<T> {
+    /// Where it was taken (NaN: not yet).
+    point: Vec2<T>,
+    value: T,
+    slope: Vec2<T>,
+}
+
+impl<T: Real> Sample<T> {
+    /// No sample yet.
+    fn none() -> Self {
+        Sample {
+            point: Vec2::new(T::nan(), T::nan()),
+            value: T::ZERO,
+            slope: Vec2::ZERO,
+        }
+    }
+}
+
+/// Agents' state in a pack of lanes, one agent per lane (internal to the update).
+#[derive(Clone, Copy)]
+struct AgentPack<P> {
+    qx: P,
+    qy: P,
+    hx: P,
+    hy: P,
+    avx: P,
+    avy: P,
+    gx: P,
+    gy: P,
+    divisor: P,
+}
+
+impl<P> AgentPack<P> {
+    /// Lane `l` from `agent(l)`.
+    #[inline(always)]
+    fn gather<'a, T: Real>(agent: impl Fn(usize) -> &'a Agent<T>) -> Self
+    where
+        P: Pack<T>,
+    {
+        let f = |g: fn(&Agent<T>) -> T| P::from_fn(|l| g(agent(l)));
+        AgentPack {
+            qx: f(|a| a.position.x),
+            qy: f(|a| a.position.y),
+            hx: f(|a| a.heading.x),
+            hy: f(|a| a.heading.y),
+            avx: f(|a| a.average_heading.x),
+            avy: f(|a| a.average_heading.y),
+            gx: f(|a| a.goal_offset.x),
+            gy: f(|a| a.goal_offset.y),
+            divisor: f(|a| a.divisor),
+        }
+    }
+}
+
+/// Agents' neighbour sums in a pack of lanes, back from the fixed point.
+struct SumPack<P: Copy, M> {
+    fgx: P,
+    fgy: P,
+    sx: P,
+    sy: P,
+    /// No neighbours.
+    isolated: M,
+}
+
+impl<P: Copy, M> SumPack<P, M> {
+    /// Lane `l` from `acc(l)`.
+    #[inline(always)]
+    fn gather<'a, T: Real>(acc: impl Fn(usize) -> &'a Acc, fixed: &FixedPoint<T>) -> Self
+    where
+        P: Pack<T, Mask = M>,
+    {
+        let (fu, hu) = (fixed.force_unit, HEADING_UNIT);
+        let zero = P::splat(T::ZERO);
+        let isolated = P::from_fn(|l| if acc(l).count == 0 { T::ONE } else { T::ZERO });
+        SumPack {
+            fgx: P::from_fn(|l| unfix::<T>(acc(l).fg[0], fu)),
+            fgy: P::from_fn(|l| unfix::<T>(acc(l).fg[1], fu)),
+            sx: P::from_fn(|l| unfix::<T>(acc(l).dir[0], hu)),
+            sy: P::from_fn(|l| unfix::<T>(acc(l).dir[1], hu)),
+            isolated: isolated.gt(zero),
+        }
+    }
+}
+
 /// Everything but the agents: derived parameters and the decision state, for up to `A`
 /// attractors. No heap.
 #[derive(Clone, Debug)]
@@ -467,6 +630,8 @@ pub(crate) struct Core<T, const A: usize> {
     occupancy: [u32; A],
     active: NeedSet,
     pairs: u64,
+    /// The strengths changed since the agents' context samples were taken.
+    resample: bool,
 }
 
 impl<T: Real, const A: usize> Core<T, A> {
@@ -540,6 +705,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             occupancy: [0; A],
             active: NeedSet::new(),
             pairs: 0,
+            resample: true,
         };
         for k in 0..core.needs {
             let m = core.clamp_strength(core.field.strength(k).unwrap_or(T::ZERO));
@@ -597,7 +763,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         check_urgencies(self.needs, urgencies)?;
         for (k, &u) in urgencies.iter().enumerate() {
             let m = self.clamp_strength(T::from_f32(u));
-            self.field.set_strength(k, m);
+            self.put_strength(k, m);
         }
         Ok(())
     }
@@ -616,16 +782,96 @@ impl<T: Real, const A: usize> Core<T, A> {
             return Err(DecisionError::negative(need));
         }
         let m = self.clamp_strength(m);
-        self.field.set_strength(need, m);
+        self.put_strength(need, m);
         Ok(())
+    }
+
+    /// Sets need `k`'s strength; a change makes the agents take fresh context samples.
+    fn put_strength(&mut self, k: usize, m: T) {
+        if self.field.strength(k) != Some(m) {
+            self.field.set_strength(k, m);
+            self.resample = true;
+        }
+    }
+
+    /// Takes the context sample of every agent whose sampling point moved (or of every
+    /// agent if the strengths changed), [`LANES`] at a time. Whatever the update order, an
+    /// agent samples at its own position before its update, which nobody else changes.
+    fn sample_context(&mut self, agents: &[Agent<T>], samples: &mut [Sample<T>]) {
+        let all = core::mem::take(&mut self.resample);
+        let n = agents.len().min(samples.len());
+        let mut idx = [0usize; LANES];
+        let mut k = 0;
+        for b in (0..n).step_by(LANES) {
+            let at = |l: usize| agents.get(b + l).map_or(Vec2::ZERO, |a| a.position);
+            let (px, py) = self.sampling_point(
+                T::Lanes::from_fn(|l| at(l).x),
+                T::Lanes::from_fn(|l| at(l).y),
+            );
+            let (px, py) = (px.to_array(), py.to_array());
+            for l in 0..LANES.min(n - b) {
+                let i = b + l;
+                let p = Vec2::new(px[l], py[l]);
+                if all || samples[i].point != p {
+                    samples[i].point = p;
+                    idx[k] = i;
+                    k += 1;
+                    if k == LANES {
+                        self.sample_block(agents, samples, &idx, k);
+                        k = 0;
+                    }
+                }
+            }
+        }
+        if k > 0 {
+            self.sample_block(agents, samples, &idx, k);
+        }
+    }
+
+    /// Where the context samples the field for agents at `(qx, qy)`.
+    #[inline(always)]
+    fn sampling_point<P: Pack<T>>(&self, qx: P, qy: P) -> (P, P) {
+        if self.sampling == ContextSampling::Lattice {
+            (qx.round_even(), qy.round_even())
+        } else {
+            (qx, qy)
+        }
+    }
+
+    /// The context samples of agents `idx[..count]` in one pack of lanes (padding lanes
+    /// repeat the first agent, which keeps the lanes' bounding box tight).
+    #[inline(always)]
+    fn sample_block(
+        &self,
+        agents: &[Agent<T>],
+        samples: &mut [Sample<T>],
+        idx: &[usize; LANES],
+        count: usize,
+    ) {
+        let at = |l: usize| {
+            let i = if l < count { idx[l] } else { idx[0] };
+            agents.get(i).map_or(Vec2::ZERO, |a| a.position)
+        };
+        let qx = T::Lanes::from_fn(|l| at(l).x);
+        let qy = T::Lanes::from_fn(|l| at(l).y);
+        let (value, gx, gy) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
+        let (value, gx, gy) = (value.to_array(), gx.to_array(), gy.to_array());
+        for (l, &i) in idx.iter().enumerate().take(count) {
+            if let Some(s) = samples.get_mut(i) {
+                s.value = value[l];
+                s.slope = Vec2::new(gx[l], gy[l]);
+            }
+        }
     }
 
     /// One synchronous step over the given storage (all slices at least `agents.len()` long;
     /// `cells` at least the grid's cell count; `acc`, for the all-pairs search, at least
     /// `agents.len()` and zeroed).
+    #[allow(clippy::too_many_arguments)]
     fn step(
         &mut self,
         agents: &mut [Agent<T>],
+        samples: &mut [Sample<T>],
         pos: &mut [Vec2<T>],
         dir: &mut [[i32; 2]],
         items: &mut [u32],
@@ -633,6 +879,8 @@ impl<T: Real, const A: usize> Core<T, A> {
         acc: Option<&mut [Acc]>,
     ) {
         let n = agents.len();
+        self.sample_context(agents, samples);
+        let samples = &mut samples[..n];
         let pos = &mut pos[..n];
         let dir = &mut dir[..n];
         let items = &mut items[..n];
@@ -676,7 +924,11 @@ impl<T: Real, const A: usize> Core<T, A> {
                 // (The callers hand in zeroed accumulators.)
                 let acc = &mut acc[..n];
                 self.pair_tiles(pos, dir, acc);
-                for (chunk, accs) in agents.chunks_mut(LANES).zip(acc.chunks(LANES)) {
+                for ((chunk, smp), accs) in agents
+                    .chunks_mut(LANES)
+                    .zip(samples.chunks_mut(LANES))
+                    .zip(acc.chunks(LANES))
+                {
                     let mut block = [Acc::default(); LANES];
                     for (b, a) in block.iter_mut().zip(accs) {
                         *b = *a;
@@ -684,7 +936,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                     }
                     let idx: [usize; LANES] = core::array::from_fn(|l| l);
                     let count = chunk.len();
-                    self.update_lanes(chunk, &idx, &block, count, recompute, &mut occupancy);
+                    self.update_lanes(chunk, smp, &idx, &block, count, recompute, &mut occupancy);
                 }
             }
             (grid, _) => {
@@ -715,7 +967,15 @@ impl<T: Real, const A: usize> Core<T, A> {
                         None => b + l,
                     });
                     let count = (n - b).min(LANES);
-                    self.update_lanes(agents, &idx, &block, count, recompute, &mut occupancy);
+                    self.update_lanes(
+                        agents,
+                        samples,
+                        &idx,
+                        &block,
+                        count,
+                        recompute,
+                        &mut occupancy,
+                    );
                 }
             }
         }
@@ -744,10 +1004,16 @@ impl<T: Real, const A: usize> Core<T, A> {
     fn step_sequential(
         &mut self,
         agents: &mut [Agent<T>],
+        samples: &mut [Sample<T>],
         pos: &mut [Vec2<T>],
         dir: &mut [[i32; 2]],
     ) {
-        let n = agents.len().min(pos.len()).min(dir.len());
+        self.sample_context(agents, samples);
+        let n = agents
+            .len()
+            .min(pos.len())
+            .min(dir.len())
+            .min(samples.len());
         let hs = self.fixed.heading_scale;
         let fixed_heading = |a: &Agent<T>| {
             let h = a.heading + a.average_heading;
@@ -762,22 +1028,120 @@ impl<T: Real, const A: usize> Core<T, A> {
             .is_multiple_of(u64::from(self.motive.update_every));
         let mut occupancy = [0u32; A];
         let mut pairs = 0u64;
-        for i in 0..n {
-            let mut block = [Acc::default(); LANES];
-            let qi = pos[i];
-            for (j, (&qj, &dj)) in pos[..n].iter().zip(&dir[..n]).enumerate() {
-                if j != i {
-                    self.accumulate(qi, qj, dj, &mut block[0]);
+        if n <= DIAGONAL_MAX {
+            // A small flock: the snapshot as lanes on the stack, refreshed agent by agent.
+            const W: usize = DIAGONAL_MAX + LANES;
+            let (mut xs, mut ys) = ([T::ZERO; W], [T::ZERO; W]);
+            let (mut hxs, mut hys) = ([0i32; W], [0i32; W]);
+            for (k, (p, d)) in pos[..n].iter().zip(&dir[..n]).enumerate() {
+                (xs[k], ys[k], hxs[k], hys[k]) = (p.x, p.y, d[0], d[1]);
+            }
+            for i in 0..n {
+                let chunk = |j: usize| {
+                    (
+                        xs[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                        ys[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                        hxs[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                        hys[j..].first_chunk::<LANES>().copied().unwrap_or_default(),
+                    )
+                };
+                let sums = self.row_sums(i, Vec2::new(xs[i], ys[i]), n, chunk);
+                pairs += u64::from(sums.count);
+                if let (Some(a), Some(smp)) = (agents.get_mut(i), samples.get_mut(i)) {
+                    self.update_one(a, smp, &sums, recompute, &mut occupancy);
+                    let d = fixed_heading(a);
+                    (xs[i], ys[i], hxs[i], hys[i]) = (a.position.x, a.position.y, d[0], d[1]);
                 }
             }
-            pairs += u64::from(block[0].count);
-            self.update_lanes(agents, &[i; LANES], &block, 1, recompute, &mut occupancy);
-            if let Some(a) = agents.get(i) {
-                pos[i] = a.position;
-                dir[i] = fixed_heading(a);
+        } else {
+            for i in 0..n {
+                let chunk = |j: usize| {
+                    let get = |l: usize| pos.get(j + l).zip(dir.get(j + l));
+                    (
+                        core::array::from_fn(|l| get(l).map_or(T::ZERO, |(p, _)| p.x)),
+                        core::array::from_fn(|l| get(l).map_or(T::ZERO, |(p, _)| p.y)),
+                        core::array::from_fn(|l| get(l).map_or(0, |(_, d)| d[0])),
+                        core::array::from_fn(|l| get(l).map_or(0, |(_, d)| d[1])),
+                    )
+                };
+                let sums = self.row_sums(i, pos[i], n, chunk);
+                pairs += u64::from(sums.count);
+                if let (Some(a), Some(smp)) = (agents.get_mut(i), samples.get_mut(i)) {
+                    self.update_one(a, smp, &sums, recompute, &mut occupancy);
+                    pos[i] = a.position;
+                    dir[i] = fixed_heading(a);
+                }
             }
         }
         self.finish(pairs, occupancy);
+    }
+
+    /// Agent i's neighbour sums over agents `0..n` (all pairs but itself), [`LANES`] at a
+    /// time: `chunk(j)` gives the positions and fixed-point headings of agents `j..j + LANES`
+    /// (lanes past `n` are ignored). The same exact sums as pair by pair
+    /// ([`accumulate`](Self::accumulate)); force terms are summed as their high and low 16
+    /// bits in `i32` lanes, moved to `i64` every 32 chunks (no lane overflows).
+    #[inline(always)]
+    fn row_sums(
+        &self,
+        i: usize,
+        qi: Vec2<T>,
+        n: usize,
+        chunk: impl Fn(usize) -> ([T; LANES], [T; LANES], [i32; LANES], [i32; LANES]),
+    ) -> Acc {
+        type V<T> = <T as Real>::Lanes;
+        use wide::i32x8;
+        let s = <V<T> as Pack<T>>::splat;
+        let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
+        let (r_sq, range_sq) = (s(self.r_sq), s(self.lattice.range_sq()));
+        let scale = s(self.fixed.force_scale);
+        let (qx, qy) = (s(qi.x), s(qi.y));
+        let low = i32x8::splat(0xffff);
+        let zero = i32x8::splat(0);
+        let mut acc = Acc::default();
+        // [heading x, heading y, −count, force x high, low, force y high, low]
+        let mut lanes = [zero; 7];
+        let flush = |lanes: &mut [i32x8; 7], acc: &mut Acc| {
+            let sum = |v: i32x8| v.to_array().iter().map(|&x| i64::from(x)).sum::<i64>();
+            acc.dir[0] += sum(lanes[0]);
+            acc.dir[1] += sum(lanes[1]);
+            acc.count += (-sum(lanes[2])) as u32;
+            acc.fg[0] += sum(lanes[3]) * 65_536 + sum(lanes[4]);
+            acc.fg[1] += sum(lanes[5]) * 65_536 + sum(lanes[6]);
+            *lanes = [zero; 7];
+        };
+        for (c, j) in (0..n).step_by(LANES).enumerate() {
+            if c % 32 == 31 {
+                flush(&mut lanes, &mut acc);
+            }
+            let (xs, ys, hx, hy) = chunk(j);
+            let dx = self.world.image_lanes(V::<T>::from_array(xs) - qx);
+            let dy = self.world.image_lanes(V::<T>::from_array(ys) - qy);
+            let z_sq = dx * dx + dy * dy;
+            let mut valid = lane_index.lt(s(T::from_f64((n - j).min(LANES) as f64)));
+            if (j..j + LANES).contains(&i) {
+                let me = s(T::from_f64((i - j) as f64));
+                valid = valid & (lane_index.lt(me) | lane_index.gt(me));
+            }
+            let near = valid & z_sq.le(r_sq);
+            let lat = near & z_sq.le(range_sq);
+            let near = i32x8::from(V::<T>::mask_to_i32(near));
+            lanes[0] += i32x8::from(hx) & near;
+            lanes[1] += i32x8::from(hy) & near;
+            lanes[2] += near;
+            if V::<T>::any(lat) {
+                let lat = i32x8::from(V::<T>::mask_to_i32(lat));
+                let (fx, fy) = self.lattice.pair_term_lanes(dx, dy);
+                let tx = i32x8::from((fx * scale).trunc_i32()) & lat;
+                let ty = i32x8::from((fy * scale).trunc_i32()) & lat;
+                lanes[3] += tx >> 16;
+                lanes[4] += tx & low;
+                lanes[5] += ty >> 16;
+                lanes[6] += ty & low;
+            }
+        }
+        flush(&mut lanes, &mut acc);
+        acc
     }
 
     /// Adds neighbour j (at `qj`, fixed-point heading sum `dj`) to agent i's sums if it is
@@ -801,6 +1165,401 @@ impl<T: Real, const A: usize> Core<T, A> {
         }
     }
 
+    /// Whether the flock at `pos` is compact (its bounding box at most half the world on
+    /// each axis, so no difference needs the minimum image) and whether it is one
+    /// neighbourhood (the box's diagonal within the neighbourhood radius, so everybody is
+    /// everybody's neighbour).
+    fn shape(&self, pos: &[Vec2<T>]) -> (bool, bool) {
+        self.shape_of(pos.iter().copied())
+    }
+
+    /// [`shape`](Self::shape) of the points `pos`.
+    #[inline(always)]
+    fn shape_of(&self, mut pos: impl Iterator<Item = Vec2<T>>) -> (bool, bool) {
+        // Computed in `T`: rounding is monotone, so every rounded difference is within half
+        // the world too, and `image1` would return every difference unchanged.
+        let first = pos.next().unwrap_or(Vec2::ZERO);
+        let (lo, hi) = pos.fold((first, first), |(lo, hi), p| {
+            (
+                Vec2::new(min(lo.x, p.x), min(lo.y, p.y)),
+                Vec2::new(max(hi.x, p.x), max(hi.y, p.y)),
+            )
+        });
+        let h = self.world.size() * T::from_f64(0.5);
+        let (wx, wy) = (hi.x - lo.x, hi.y - lo.y);
+        let compact = wx <= h && wy <= h;
+        // And when even the box's diagonal is within the neighbourhood radius (squared as
+        // the pairs' distances are, so by monotone rounding every pair's is at most it),
+        // everybody is everybody's neighbour: the heading sums are the total minus one's
+        // own, the counts N − 1, exactly as pair by pair.
+        (compact, compact && wx * wx + wy * wy <= self.r_sq)
+    }
+
+    /// The synchronous step of an all-pairs flock of at most [`DIAGONAL_MAX`] agents (every
+    /// flock below [`AUTO_GRID_MIN_AGENTS`] with the automatic search), from one snapshot of
+    /// the agents in lanes on the stack: context samples, neighbour sums, update.
+    ///
+    /// The pairs are visited by diagonals, each unordered pair once: for `k = 1..=N/2`,
+    /// lane `l` holds the pair `(l, (l + k) mod N)` (for even N the last diagonal only its
+    /// first N/2 lanes), so the N(N − 1)/2 pairs fill ⌈N/8⌉ chunks of [`LANES`] per diagonal
+    /// (14 chunks for the reference flock's 105 pairs). The pairs within the lattice range
+    /// are packed into a batch whose forces are evaluated [`LANES`] at a time (7 chunks for
+    /// the reference flock) and summed per agent in `i64`. The heading sums and counts start
+    /// from everybody's (the total minus one's own, N − 1; below 2³⁰, so in `i32`) and take
+    /// off the pairs beyond the neighbourhood radius, which in a flock are few. All sums are
+    /// the exact sums of the general search ([`pair_tiles`](Self::pair_tiles)): the term for
+    /// `(b, a)` is exactly the negated term for `(a, b)`, and each sum is of integers.
+    fn step_small(&mut self, agents: &mut [Agent<T>], samples: &mut [Sample<T>]) {
+        type V<T> = <T as Real>::Lanes;
+        /// Slots: `DIAGONAL_MAX` agents, the first half again, a chunk of slack.
+        const W: usize = DIAGONAL_MAX + DIAGONAL_MAX / 2 + LANES;
+        const D: usize = DIAGONAL_MAX;
+        let n = agents.len().min(samples.len()).min(DIAGONAL_MAX);
+        if n == 0 {
+            return;
+        }
+        let s = <V<T> as Pack<T>>::splat;
+        let pad = n.div_ceil(LANES) * LANES;
+        let load = |a: &[T], c: usize| {
+            V::<T>::from_array(
+                a[c..]
+                    .first_chunk::<LANES>()
+                    .copied()
+                    .unwrap_or([T::ZERO; LANES]),
+            )
+        };
+        let load_i =
+            |a: &[i32], c: usize| a[c..].first_chunk::<LANES>().copied().unwrap_or([0; LANES]);
+        // The snapshot: agent m mod N at slot m (the diagonals read partners up to N/2
+        // slots on; the update's padding lanes repeat agents from the first on).
+        let (mut x, mut y) = ([T::ZERO; W], [T::ZERO; W]);
+        let (mut hx, mut hy) = ([T::ZERO; D], [T::ZERO; D]);
+        let (mut ax, mut ay) = ([T::ZERO; D], [T::ZERO; D]);
+        let (mut gx, mut gy) = ([T::ZERO; D], [T::ZERO; D]);
+        let mut dv = [T::ZERO; D];
+        for (m, a) in agents[..n].iter().enumerate() {
+            (x[m], y[m]) = (a.position.x, a.position.y);
+            (hx[m], hy[m]) = (a.heading.x, a.heading.y);
+            (ax[m], ay[m]) = (a.average_heading.x, a.average_heading.y);
+            (gx[m], gy[m]) = (a.goal_offset.x, a.goal_offset.y);
+            dv[m] = a.divisor;
+        }
+        for m in n..(pad + n / 2).min(W) {
+            // Slot m − N is filled already (m − N < m).
+            (x[m], y[m]) = (x[m - n], y[m - n]);
+            if m < pad.min(D) {
+                (hx[m], hy[m]) = (hx[m - n], hy[m - n]);
+                (ax[m], ay[m]) = (ax[m - n], ay[m - n]);
+                (gx[m], gy[m]) = (gx[m - n], gy[m - n]);
+                dv[m] = dv[m - n];
+            }
+        }
+        // Fixed-point heading terms θ + φ (as `to_fixed`: the values are within ±2²⁵).
+        let (mut tx, mut ty) = ([0i32; D], [0i32; D]);
+        let hs = s(self.fixed.heading_scale);
+        for c in (0..pad).step_by(LANES) {
+            let (vx, vy) = (
+                ((load(&hx, c) + load(&ax, c)) * hs).trunc_i32(),
+                ((load(&hy, c) + load(&ay, c)) * hs).trunc_i32(),
+            );
+            if let (Some(ox), Some(oy)) = (
+                tx[c..].first_chunk_mut::<LANES>(),
+                ty[c..].first_chunk_mut::<LANES>(),
+            ) {
+                (*ox, *oy) = (vx, vy);
+            }
+        }
+        self.refresh_samples(&x, &y, n, samples);
+        // Neighbour sums.
+        let (total_x, total_y) = tx[..n]
+            .iter()
+            .zip(&ty[..n])
+            .fold((0i32, 0i32), |(a, b), (&u, &v)| (a + u, b + v));
+        let (mut sum_x, mut sum_y) = ([0i32; D], [0i32; D]);
+        for l in 0..n {
+            (sum_x[l], sum_y[l]) = (total_x - tx[l], total_y - ty[l]);
+        }
+        let mut count = [n as i32 - 1; D];
+        let mut batch = self.diagonals(&x, &y, n, |a, b| {
+            // A pair beyond the radius (rare in a flock): off both agents' sums.
+            sum_x[a] -= tx[b];
+            sum_y[a] -= ty[b];
+            sum_x[b] -= tx[a];
+            sum_y[b] -= ty[a];
+            count[a] -= 1;
+            count[b] -= 1;
+        });
+        batch.flush(&self.lattice, self.fixed.force_scale);
+        // The update, `LANES` agents at a time.
+        let recompute = self
+            .steps
+            .is_multiple_of(u64::from(self.motive.update_every));
+        let fu = self.fixed.force_unit;
+        let hu = s(T::from_f64(HEADING_UNIT));
+        let none = Sample::none();
+        for c in (0..n).step_by(LANES) {
+            let live = (n - c).min(LANES);
+            let old = AgentPack {
+                qx: load(&x, c),
+                qy: load(&y, c),
+                hx: load(&hx, c),
+                hy: load(&hy, c),
+                avx: load(&ax, c),
+                avy: load(&ay, c),
+                gx: load(&gx, c),
+                gy: load(&gy, c),
+                divisor: load(&dv, c),
+            };
+            // Padding lanes (past N) hold copies of agents and zero sums: finite, dropped.
+            let sums = SumPack {
+                fgx: V::<T>::from_fn(|l| unfix::<T>(batch.fx[(c + l) % D], fu)),
+                fgy: V::<T>::from_fn(|l| unfix::<T>(batch.fy[(c + l) % D], fu)),
+                // `unfix` in lanes: the i32 sum rounded to `T` once, then scaled by 2⁻²⁴
+                // (exact), as `T::from_f64(v as f64 · 2⁻²⁴)`.
+                sx: V::<T>::from_i32(load_i(&sum_x, c)) * hu,
+                sy: V::<T>::from_i32(load_i(&sum_y, c)) * hu,
+                isolated: V::<T>::from_i32(load_i(&count, c)).le(s(T::ZERO)),
+            };
+            let sample = |l: usize| samples.get(c + l).copied().unwrap_or(none);
+            let ctx = (
+                V::<T>::from_fn(|l| sample(l).value),
+                V::<T>::from_fn(|l| sample(l).slope.x),
+                V::<T>::from_fn(|l| sample(l).slope.y),
+            );
+            let new = self.advance(&old, &sums, ctx, recompute);
+            let (px, py) = (new.qx.to_array(), new.qy.to_array());
+            if let (Some(ox), Some(oy)) = (
+                x[c..].first_chunk_mut::<LANES>(),
+                y[c..].first_chunk_mut::<LANES>(),
+            ) {
+                (*ox, *oy) = (px, py);
+            }
+            let (nx, ny) = (new.hx.to_array(), new.hy.to_array());
+            let (avx, avy) = (new.avx.to_array(), new.avy.to_array());
+            let (ngx, ngy) = (new.gx.to_array(), new.gy.to_array());
+            let divisor = new.divisor.to_array();
+            for (l, ag) in agents[c..c + live].iter_mut().enumerate() {
+                *ag = Agent {
+                    position: Vec2::new(px[l], py[l]),
+                    heading: Vec2::new(nx[l], ny[l]),
+                    average_heading: Vec2::new(avx[l], avy[l]),
+                    goal_offset: Vec2::new(ngx[l], ngy[l]),
+                    divisor: divisor[l],
+                };
+            }
+        }
+        // Occupancy after the move, the padding slots repeating agents (a tight box).
+        for m in n..pad {
+            (x[m], y[m]) = (x[m - n], y[m - n]);
+        }
+        let occupancy = self.occupancy_of(&x[..pad], &y[..pad], n);
+        let pairs = count[..n].iter().map(|&c| c as u64).sum();
+        self.finish(pairs, occupancy);
+    }
+
+    /// The agents at `(x[i], y[i])`, `i < n`, within the decision radius of each attractor
+    /// (`x` and `y` padded to whole chunks with copies of those agents).
+    fn occupancy_of(&self, x: &[T], y: &[T], n: usize) -> [u32; A] {
+        type V<T> = <T as Real>::Lanes;
+        let s = <V<T> as Pack<T>>::splat;
+        let chunks = || x.chunks_exact(LANES).zip(y.chunks_exact(LANES));
+        let lanes =
+            |a: &[T]| V::<T>::from_array(a.first_chunk().copied().unwrap_or([T::ZERO; LANES]));
+        // The flock's bounding box: within half a world of a centre, no image is needed.
+        let (mut lo_x, mut lo_y) = (s(T::from_f64(f64::INFINITY)), s(T::from_f64(f64::INFINITY)));
+        let (mut hi_x, mut hi_y) = (
+            s(T::from_f64(f64::NEG_INFINITY)),
+            s(T::from_f64(f64::NEG_INFINITY)),
+        );
+        for (cx, cy) in chunks() {
+            let (vx, vy) = (lanes(cx), lanes(cy));
+            (lo_x, hi_x) = (lo_x.min_fast(vx), hi_x.max_fast(vx));
+            (lo_y, hi_y) = (lo_y.min_fast(vy), hi_y.max_fast(vy));
+        }
+        let ((x_lo, _), (_, x_hi)) = (lo_x.bounds(), hi_x.bounds());
+        let ((y_lo, _), (_, y_hi)) = (lo_y.bounds(), hi_y.bounds());
+        let h = self.world.size() * T::from_f64(0.5);
+        let near = |lo: T, hi: T, c: T| lo - c >= -h && hi - c <= h;
+        let radius_sq = s(self.decision_r_sq);
+        let mut occupancy = [0u32; A];
+        for (k, occ) in occupancy.iter_mut().enumerate().take(self.field.len()) {
+            let Some(c) = self.field.centre(k) else {
+                continue;
+            };
+            let plain = near(x_lo, x_hi, c.x) && near(y_lo, y_hi, c.y);
+            for (b, (cx, cy)) in chunks().enumerate() {
+                let (dx, dy) = (lanes(cx) - s(c.x), lanes(cy) - s(c.y));
+                let (dx, dy) = if plain {
+                    (dx, dy)
+                } else {
+                    (self.world.image_lanes(dx), self.world.image_lanes(dy))
+                };
+                // The chunks cover `n` rounded up to whole chunks: each holds a live agent.
+                let live = n.saturating_sub(b * LANES).clamp(1, LANES);
+                let inside = V::<T>::mask_bits((dx * dx + dy * dy).le(radius_sq));
+                *occ += (inside & (u32::MAX >> (32 - live))).count_ones();
+            }
+        }
+        occupancy
+    }
+
+    /// Takes afresh the context samples of the agents (at `x[i], y[i]`, `i < n`) whose
+    /// sampling point moved, or of all of them if the strengths changed, [`LANES`] at a
+    /// time.
+    fn refresh_samples(&mut self, x: &[T], y: &[T], n: usize, samples: &mut [Sample<T>]) {
+        type V<T> = <T as Real>::Lanes;
+        let all = core::mem::take(&mut self.resample);
+        let n = n.min(samples.len()).min(x.len()).min(y.len());
+        let mut idx = [0usize; LANES];
+        let mut k = 0;
+        let lanes = |a: &[T], c: usize| {
+            V::<T>::from_array(a[c..].first_chunk().copied().unwrap_or([T::ZERO; LANES]))
+        };
+        for c in (0..n).step_by(LANES) {
+            let live = (n - c).min(LANES);
+            let (px, py) = self.sampling_point(lanes(x, c), lanes(y, c));
+            let key = |l: usize, f: fn(&Vec2<T>) -> T| {
+                samples.get(c + l).map_or(T::ZERO, |s| f(&s.point))
+            };
+            let (kx, ky) = (
+                V::<T>::from_fn(|l| key(l, |p| p.x)),
+                V::<T>::from_fn(|l| key(l, |p| p.y)),
+            );
+            // A NaN key (no sample yet) is never the same.
+            let same = V::<T>::mask_bits(px.le(kx) & px.ge(kx) & py.le(ky) & py.ge(ky));
+            let mut moved = if all { u32::MAX } else { !same } & (u32::MAX >> (32 - live));
+            if moved == 0 {
+                continue;
+            }
+            let (px, py) = (px.to_array(), py.to_array());
+            while moved != 0 {
+                let l = moved.trailing_zeros() as usize;
+                moved &= moved - 1;
+                if let Some(s) = samples.get_mut(c + l) {
+                    s.point = Vec2::new(px[l], py[l]);
+                }
+                idx[k] = c + l;
+                k += 1;
+                if k == LANES {
+                    self.sample_at(x, y, samples, &idx, k);
+                    k = 0;
+                }
+            }
+        }
+        if k > 0 {
+            self.sample_at(x, y, samples, &idx, k);
+        }
+    }
+
+    /// The context samples of agents `idx[..count]` (at `x[i], y[i]`) in one pack of lanes
+    /// (padding lanes repeat the first agent, which keeps the lanes' bounding box tight).
+    #[inline(always)]
+    fn sample_at(
+        &self,
+        x: &[T],
+        y: &[T],
+        samples: &mut [Sample<T>],
+        idx: &[usize; LANES],
+        count: usize,
+    ) {
+        let at = |a: &[T], l: usize| {
+            let i = if l < count { idx[l] } else { idx[0] };
+            a.get(i).copied().unwrap_or(T::ZERO)
+        };
+        let qx = T::Lanes::from_fn(|l| at(x, l));
+        let qy = T::Lanes::from_fn(|l| at(y, l));
+        let (value, gx, gy) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
+        let (value, gx, gy) = (value.to_array(), gx.to_array(), gy.to_array());
+        for (l, &i) in idx.iter().enumerate().take(count) {
+            if let Some(s) = samples.get_mut(i) {
+                s.value = value[l];
+                s.slope = Vec2::new(gx[l], gy[l]);
+            }
+        }
+    }
+
+    /// The diagonal scan of [`step_small`](Self::step_small) over agents at `x[m mod N],
+    /// y[m mod N]` (slots up to `pad + N/2` filled): calls `far(a, b)` for every pair beyond
+    /// the neighbourhood radius and returns the pairs within the lattice range, packed and
+    /// evaluated but for the last batch (the caller flushes it).
+    #[inline(always)]
+    fn diagonals(
+        &self,
+        x: &[T],
+        y: &[T],
+        n: usize,
+        mut far: impl FnMut(usize, usize),
+    ) -> DiagBatch<T> {
+        type V<T> = <T as Real>::Lanes;
+        let s = <V<T> as Pack<T>>::splat;
+        let image = |d: V<T>| self.world.image_lanes(d);
+        let pos = |m: usize| {
+            Vec2::new(
+                x.get(m).copied().unwrap_or(T::ZERO),
+                y.get(m).copied().unwrap_or(T::ZERO),
+            )
+        };
+        let (compact, _) = self.shape_of((0..n).map(pos));
+        let r_sq = s(self.r_sq);
+        let range_sq = s(self.lattice.range_sq());
+        let mut batch = DiagBatch::<T>::new();
+        // One diagonal's offsets, lane by lane.
+        let mut zxs = [T::ZERO; DIAGONAL_MAX];
+        let mut zys = [T::ZERO; DIAGONAL_MAX];
+        for k in 1..=n / 2 {
+            // For even N the diagonal k = N/2 meets each pair twice: only its first half.
+            let valid_to = if 2 * k == n { k } else { n };
+            let mut lattice_bits = 0u32;
+            for c in (0..valid_to).step_by(LANES) {
+                let (Some(xa), Some(ya), Some(xb), Some(yb)) = (
+                    x[c..].first_chunk::<LANES>(),
+                    y[c..].first_chunk::<LANES>(),
+                    x[c + k..].first_chunk::<LANES>(),
+                    y[c + k..].first_chunk::<LANES>(),
+                ) else {
+                    break;
+                };
+                let dx = V::<T>::from_array(*xb) - V::<T>::from_array(*xa);
+                let dy = V::<T>::from_array(*yb) - V::<T>::from_array(*ya);
+                let (zx, zy) = if compact {
+                    (dx, dy)
+                } else {
+                    (image(dx), image(dy))
+                };
+                let z_sq = zx * zx + zy * zy;
+                let valid = u32::MAX >> (32 - (valid_to - c).min(LANES));
+                let near = V::<T>::mask_bits(z_sq.le(r_sq));
+                let mut beyond = valid & !near;
+                while beyond != 0 {
+                    let l = beyond.trailing_zeros() as usize;
+                    beyond &= beyond - 1;
+                    let a = c + l;
+                    far(a, if a + k >= n { a + k - n } else { a + k });
+                }
+                lattice_bits |= (valid & near & V::<T>::mask_bits(z_sq.le(range_sq))) << c;
+                if let (Some(ox), Some(oy)) = (
+                    zxs[c..].first_chunk_mut::<LANES>(),
+                    zys[c..].first_chunk_mut::<LANES>(),
+                ) {
+                    *ox = zx.to_array();
+                    *oy = zy.to_array();
+                }
+            }
+            // The pairs within the lattice range into the batch, its forces by lanes.
+            if batch.len + DIAGONAL_MAX > BATCH {
+                batch.flush(&self.lattice, self.fixed.force_scale);
+            }
+            let mut bits = lattice_bits;
+            while bits != 0 {
+                let l = bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let b = if l + k >= n { l + k - n } else { l + k };
+                batch.push(zxs[l], zys[l], l, b);
+            }
+        }
+        batch
+    }
+
     /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
     /// (the term for j is exactly the negated term for i, and truncation toward zero is
     /// odd), and each agent's heading sum is added to the other, so the exact sums are those
@@ -815,28 +1574,9 @@ impl<T: Real, const A: usize> Core<T, A> {
         type V<T> = <T as Real>::Lanes;
         use wide::i32x8;
         let n = pos.len().min(dir.len());
-        let s = <V<T> as Lanes<T>>::splat;
+        let s = <V<T> as Pack<T>>::splat;
         let image = |d: V<T>| self.world.image_lanes(d);
-        // A compact flock (bounding box at most half the world on each axis, computed in `T`:
-        // rounding is monotone, so every rounded difference is within half the world too)
-        // needs no minimum image at all: `image1` would return every difference unchanged.
-        let (compact, one_neighbourhood) = {
-            let first = pos.first().copied().unwrap_or(Vec2::ZERO);
-            let (lo, hi) = pos.iter().fold((first, first), |(lo, hi), p| {
-                (
-                    Vec2::new(min(lo.x, p.x), min(lo.y, p.y)),
-                    Vec2::new(max(hi.x, p.x), max(hi.y, p.y)),
-                )
-            });
-            let h = self.world.size() * T::from_f64(0.5);
-            let (wx, wy) = (hi.x - lo.x, hi.y - lo.y);
-            let compact = wx <= h && wy <= h;
-            // And when even the box's diagonal is within the neighbourhood radius (squared as
-            // the pairs' distances are, so by monotone rounding every pair's is at most it),
-            // everybody is everybody's neighbour: the heading sums are the total minus one's
-            // own, the counts N − 1, exactly as pair by pair.
-            (compact, compact && wx * wx + wy * wy <= self.r_sq)
-        };
+        let (compact, one_neighbourhood) = self.shape(pos);
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
         let lane_index = V::<T>::from_array(core::array::from_fn(|l| T::from_f64(l as f64)));
@@ -949,20 +1689,20 @@ impl<T: Real, const A: usize> Core<T, A> {
 
     /// Updates up to [`LANES`] agents, `agents[idx[l]]` for `l < count`, from their
     /// neighbour sums `acc[l]` (positions are still the snapshot's), and counts them at the
-    /// attractors afterwards. Straight-line lane code: every case of the model is computed
-    /// and selected per lane; padding lanes are computed and dropped.
+    /// attractors afterwards: [`advance`](Self::advance) in [`LANES`] lanes. Padding lanes
+    /// repeat the first agent (keeps the lanes' bounding box tight) and are dropped.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     fn update_lanes(
         &self,
         agents: &mut [Agent<T>],
+        samples: &[Sample<T>],
         idx: &[usize; LANES],
         acc: &[Acc; LANES],
         count: usize,
         recompute: bool,
         occupancy: &mut [u32; A],
     ) {
-        type M<T> = <<T as Real>::Lanes as Lanes<T>>::Mask;
-        // Padding lanes repeat the first agent (keeps the lanes' bounding box tight).
         let pad = idx
             .first()
             .and_then(|&i| agents.get(i))
@@ -975,56 +1715,117 @@ impl<T: Real, const A: usize> Core<T, A> {
                 pad
             }
         });
-        let s = <T::Lanes as Lanes<T>>::splat;
-        let lanes =
-            |f: fn(&Agent<T>) -> T| T::Lanes::from_array(core::array::from_fn(|l| f(&a[l])));
-        let qx = lanes(|g| g.position.x);
-        let qy = lanes(|g| g.position.y);
-        let hx = lanes(|g| g.heading.x);
-        let hy = lanes(|g| g.heading.y);
-        let isolated_b: [bool; LANES] = core::array::from_fn(|l| acc[l].count == 0);
-        let one_if = |b: &[bool; LANES]| {
-            T::Lanes::from_array(core::array::from_fn(
-                |l| if b[l] { T::ONE } else { T::ZERO },
-            ))
+        let old = AgentPack::<T::Lanes>::gather(|l| &a[l]);
+        let sums = SumPack::gather(|l| &acc[l], &self.fixed);
+        let none = Sample::none();
+        let sample: [Sample<T>; LANES] = core::array::from_fn(|l| {
+            let i = if l < count { idx[l] } else { idx[0] };
+            samples.get(i).copied().unwrap_or(none)
+        });
+        let ctx = (
+            T::Lanes::from_fn(|l| sample[l].value),
+            T::Lanes::from_fn(|l| sample[l].slope.x),
+            T::Lanes::from_fn(|l| sample[l].slope.y),
+        );
+        let new = self.advance(&old, &sums, ctx, recompute);
+        // Occupancy after the move (lanes past `count` are padding).
+        let real = if count >= LANES {
+            u32::MAX
+        } else {
+            (1u32 << count) - 1
         };
+        self.count_occupancy(new.qx, new.qy, real, occupancy);
+        let (px, py) = (new.qx.to_array(), new.qy.to_array());
+        let (nx, ny) = (new.hx.to_array(), new.hy.to_array());
+        let (avx, avy) = (new.avx.to_array(), new.avy.to_array());
+        let (gx, gy) = (new.gx.to_array(), new.gy.to_array());
+        let divisor = new.divisor.to_array();
+        for (l, &i) in idx.iter().enumerate().take(count) {
+            if let Some(ag) = agents.get_mut(i) {
+                *ag = Agent {
+                    position: Vec2::new(px[l], py[l]),
+                    heading: Vec2::new(nx[l], ny[l]),
+                    average_heading: Vec2::new(avx[l], avy[l]),
+                    goal_offset: Vec2::new(gx[l], gy[l]),
+                    divisor: divisor[l],
+                };
+            }
+        }
+    }
+
+    /// Updates agent `i` alone from its neighbour sums, in place, and counts it at the
+    /// attractors: [`advance`](Self::advance) in one lane ([`One`]), bit for bit one lane of
+    /// [`update_lanes`](Self::update_lanes).
+    #[inline(always)]
+    fn update_one(
+        &self,
+        agent: &mut Agent<T>,
+        sample: &Sample<T>,
+        acc: &Acc,
+        recompute: bool,
+        occupancy: &mut [u32; A],
+    ) {
+        let old = AgentPack::<One<T>>::gather(|_| &*agent);
+        let sums = SumPack::gather(|_| acc, &self.fixed);
+        let ctx = (One(sample.value), One(sample.slope.x), One(sample.slope.y));
+        let new = self.advance(&old, &sums, ctx, recompute);
+        self.count_occupancy(new.qx, new.qy, 1, occupancy);
+        *agent = Agent {
+            position: Vec2::new(new.qx.0, new.qy.0),
+            heading: Vec2::new(new.hx.0, new.hy.0),
+            average_heading: Vec2::new(new.avx.0, new.avy.0),
+            goal_offset: Vec2::new(new.gx.0, new.gy.0),
+            divisor: new.divisor.0,
+        };
+    }
+
+    /// The agent update, for a pack of agents at once (eight lanes in the synchronous step,
+    /// one in the sequential): from each agent's state and neighbour sums (positions are
+    /// the snapshot's), its state after the step. Straight-line code: every case of the model
+    /// is computed and selected per lane, so a lane of any width gives the same bits.
+    #[inline(always)]
+    fn advance<P: Pack<T>>(
+        &self,
+        a: &AgentPack<P>,
+        sums: &SumPack<P, P::Mask>,
+        (value, slx, sly): (P, P, P),
+        recompute: bool,
+    ) -> AgentPack<P> {
+        let s = P::splat;
+        let (qx, qy, hx, hy) = (a.qx, a.qy, a.hx, a.hy);
         let zero = s(T::ZERO);
         let one = s(T::ONE);
-        let isolated: M<T> = one_if(&isolated_b).gt(zero);
+        let isolated = sums.isolated;
         let social = !isolated;
-        let fu = self.fixed.force_unit;
-        let hu = HEADING_UNIT;
         // 1. Average heading: the normalised heading sum.
-        let sx = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].dir[0], hu)));
-        let sy = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].dir[1], hu)));
+        let (sx, sy) = (sums.sx, sums.sy);
         let sn = (sx * sx + sy * sy).sqrt();
         let mean_ok = social & sn.gt(zero) & sn.finite();
         let inv_sn = one / sn;
-        let avx = T::Lanes::select(mean_ok, sx * inv_sn, lanes(|g| g.average_heading.x));
-        let avy = T::Lanes::select(mean_ok, sy * inv_sn, lanes(|g| g.average_heading.y));
+        let avx = P::select(mean_ok, sx * inv_sn, a.avx);
+        let avy = P::select(mean_ok, sy * inv_sn, a.avy);
         // 2. Virtual goal, re-projected on update steps.
-        let (gx, gy) = (lanes(|g| g.goal_offset.x), lanes(|g| g.goal_offset.y));
+        let (gx, gy) = (a.gx, a.gy);
         let (gx, gy) = if recompute {
             let d = s(self.motive.distance);
             (
-                T::Lanes::select(social, avx * d, gx),
-                T::Lanes::select(social, avy * d, gy),
+                P::select(social, avx * d, gx),
+                P::select(social, avy * d, gy),
             )
         } else {
             (gx, gy)
         };
-        // 3. Habituation and the context force.
-        let (value, slx, sly) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
+        // 3. Habituation and the context force (from the agents' context samples).
         let ctx = s(self.ctx_mult);
-        let divisor = lanes(|g| g.divisor);
+        let divisor = a.divisor;
         let (divisor, mult) = match &self.habituation {
             Some(h) => {
                 let up = divisor + s(h.rise);
-                let up = T::Lanes::select(up.gt(s(h.max)), s(h.max), up);
+                let up = P::select(up.gt(s(h.max)), s(h.max), up);
                 let down = divisor - s(h.decay);
-                let down = T::Lanes::select(down.lt(zero), zero, down);
-                let d = T::Lanes::select(value.ge(s(h.threshold)), up, down);
-                (d, T::Lanes::select(d.ge(s(h.engage)), ctx / d, ctx))
+                let down = P::select(down.lt(zero), zero, down);
+                let d = P::select(value.ge(s(h.threshold)), up, down);
+                (d, P::select(d.ge(s(h.engage)), ctx / d, ctx))
             }
             None => (divisor, ctx),
         };
@@ -1032,20 +1833,18 @@ impl<T: Real, const A: usize> Core<T, A> {
         let ux = slx * mult;
         let uy = sly * mult;
         let pull = s(-self.motive.c1);
-        let fgx = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].fg[0], fu)));
-        let fgy = T::Lanes::from_array(core::array::from_fn(|l| unfix::<T>(acc[l].fg[1], fu)));
-        let ux = T::Lanes::select(social, ux + fgx + gx * pull, ux);
-        let uy = T::Lanes::select(social, uy + fgy + gy * pull, uy);
+        let ux = P::select(social, ux + sums.fgx + gx * pull, ux);
+        let uy = P::select(social, uy + sums.fgy + gy * pull, uy);
         // 5. Turn toward u by at most max_turn, step along the new heading. u is scaled by
         // its largest component first, so neither tiny nor huge forces lose the unit length
         // of the heading to underflow or overflow of |u|². A largest component below 2⁻⁶⁴
         // (a subnormal force, whose reciprocal would overflow to ∞) is first scaled up by
         // 2⁶⁴, exactly: the same direction, and the same bits wherever 1/big was finite. A
         // non-finite u (an overflowing force) does not move the agent, as u = 0.
-        let big = T::Lanes::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
+        let big = P::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
         let moving = big.gt(zero) & ux.finite() & uy.finite();
         let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
-        let up = T::Lanes::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
+        let up = P::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
         let inv_big = one / (big * up);
         let (vx, vy) = ((ux * up) * inv_big, (uy * up) * inv_big);
         let vn = (vx * vx + vy * vy).sqrt();
@@ -1053,7 +1852,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let inv_vn = one / vn;
         let cos = s(self.cos_turn);
         let within = (hx * vx + hy * vy).ge(vn * cos);
-        let sin = T::Lanes::select(
+        let sin = P::select(
             (hx * vy - hy * vx).ge(zero),
             s(self.sin_turn),
             s(-self.sin_turn),
@@ -1062,39 +1861,54 @@ impl<T: Real, const A: usize> Core<T, A> {
         let rn = (rx * rx + ry * ry).sqrt();
         let inv_rn = one / rn;
         let rot_ok = rn.gt(zero) & rn.finite();
-        let tx = T::Lanes::select(rot_ok, rx * inv_rn, hx);
-        let ty = T::Lanes::select(rot_ok, ry * inv_rn, hy);
-        let nx = T::Lanes::select(within, vx * inv_vn, tx);
-        let ny = T::Lanes::select(within, vy * inv_vn, ty);
-        let nx = T::Lanes::select(moving, nx, hx);
-        let ny = T::Lanes::select(moving, ny, hy);
-        let un = T::Lanes::select(moving, un, zero);
+        let tx = P::select(rot_ok, rx * inv_rn, hx);
+        let ty = P::select(rot_ok, ry * inv_rn, hy);
+        let nx = P::select(within, vx * inv_vn, tx);
+        let ny = P::select(within, vy * inv_vn, ty);
+        let nx = P::select(moving, nx, hx);
+        let ny = P::select(moving, ny, hy);
+        let un = P::select(moving, un, zero);
         let m = &self.motion;
-        let lo = T::Lanes::select(isolated, s(m.min_step_isolated), s(m.min_step));
+        let lo = P::select(isolated, s(m.min_step_isolated), s(m.min_step));
         let len = s(m.step_gain) * un;
         // NaN (0 · ∞: no gain, an overflowing |u|) becomes the shortest step.
-        let len = T::Lanes::select(len.ge(lo), len, lo);
-        let len = T::Lanes::select(len.gt(s(m.max_step)), s(m.max_step), len);
+        let len = P::select(len.ge(lo), len, lo);
+        let len = P::select(len.gt(s(m.max_step)), s(m.max_step), len);
         let (stx, sty) = (nx * len, ny * len);
         // Wrap onto the torus (as `World::wrap1`).
         let size = s(self.world.size());
-        let wrap = |x: T::Lanes| {
+        let wrap = |x: P| {
             let kept = x.ge(zero) & x.lt(size);
-            if T::Lanes::mask_bits(kept) == (1 << LANES) - 1 {
+            if P::mask_bits(kept) == u32::MAX >> (32 - P::WIDTH) {
                 // Nobody crossed the seam (the common case): nothing to wrap.
                 return x;
             }
             let r = x - size * (x / size).floor();
-            let r = T::Lanes::select(r.ge(zero) & r.lt(size), r, zero);
-            T::Lanes::select(kept, x, r)
+            let r = P::select(r.ge(zero) & r.lt(size), r, zero);
+            P::select(kept, x, r)
         };
         let (px, py) = (wrap(qx + stx), wrap(qy + sty));
-        // Occupancy after the move (lanes past `count` are padding).
-        let real = if count >= LANES {
-            u32::MAX
-        } else {
-            (1u32 << count) - 1
-        };
+        // The goal offset is reduced by the step; a reduction that would overflow (a step
+        // and an offset near the type's largest value) leaves the offset as it was.
+        let (gx2, gy2) = (gx - stx, gy - sty);
+        AgentPack {
+            qx: px,
+            qy: py,
+            hx: nx,
+            hy: ny,
+            avx,
+            avy,
+            gx: P::select(gx2.finite(), gx2, gx),
+            gy: P::select(gy2.finite(), gy2, gy),
+            divisor,
+        }
+    }
+
+    /// Counts the agents at `(px, py)` (the lanes whose bit is set in `real`) within the
+    /// decision radius of each attractor.
+    #[inline(always)]
+    fn count_occupancy<P: Pack<T>>(&self, px: P, py: P, real: u32, occupancy: &mut [u32; A]) {
+        let s = P::splat;
         let radius_sq = s(self.decision_r_sq);
         // As in the context: a bounding box within half a world of the centre needs no image.
         let ((x_lo, x_hi), (y_lo, y_hi)) = (px.bounds(), py.bounds());
@@ -1108,30 +1922,8 @@ impl<T: Real, const A: usize> Core<T, A> {
                 } else {
                     (self.world.image_lanes(dx), self.world.image_lanes(dy))
                 };
-                let inside = T::Lanes::mask_bits((dx * dx + dy * dy).le(radius_sq));
+                let inside = P::mask_bits((dx * dx + dy * dy).le(radius_sq));
                 *occ += (inside & real).count_ones();
-            }
-        }
-        let (px, py) = (px.to_array(), py.to_array());
-        let (nx, ny) = (nx.to_array(), ny.to_array());
-        let (avx, avy) = (avx.to_array(), avy.to_array());
-        // The goal offset is reduced by the step; a reduction that would overflow (a step
-        // and an offset near the type's largest value) leaves the offset as it was.
-        let (gx2, gy2) = (gx - stx, gy - sty);
-        let (gx, gy) = (
-            T::Lanes::select(gx2.finite(), gx2, gx).to_array(),
-            T::Lanes::select(gy2.finite(), gy2, gy).to_array(),
-        );
-        let divisor = divisor.to_array();
-        for (l, &i) in idx.iter().enumerate().take(count) {
-            if let Some(ag) = agents.get_mut(i) {
-                *ag = Agent {
-                    position: Vec2::new(px[l], py[l]),
-                    heading: Vec2::new(nx[l], ny[l]),
-                    average_heading: Vec2::new(avx[l], avy[l]),
-                    goal_offset: Vec2::new(gx[l], gy[l]),
-                    divisor: divisor[l],
-                };
             }
         }
     }
@@ -1282,7 +2074,7 @@ macro_rules! common_methods {
 /// needs and the neutral attractor write `Flock<f32, 15, 0, { attractors_for(5) }>`
 /// ([`attractors_for`](crate::attractors_for)).
 ///
-/// The reference configuration `Flock<f32, 15>` takes 1,168 bytes (`size_of`, checked by a
+/// The reference configuration `Flock<f32, 15>` takes 1,472 bytes (`size_of`, checked by a
 /// unit test).
 ///
 /// ```
@@ -1305,6 +2097,7 @@ pub struct Flock<
 > {
     core: Core<T, ATTRACTORS>,
     agents: [Agent<T>; N],
+    samples: [Sample<T>; N],
     pos: [Vec2<T>; N],
     dir: [[i32; 2]; N],
     items: [u32; N],
@@ -1342,6 +2135,7 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
         Ok(Flock {
             core: Core::new(cfg, N, CELLS)?,
             agents: [Agent::default(); N],
+            samples: [Sample::none(); N],
             pos: [Vec2::ZERO; N],
             dir: [[0; 2]; N],
             items: [0; N],
@@ -1355,13 +2149,20 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
     /// on the stack (`40 · N` bytes during the step).
     pub fn advance(&mut self) -> NeedSet {
         if self.core.update == UpdateOrder::Sequential {
-            self.core
-                .step_sequential(&mut self.agents, &mut self.pos, &mut self.dir);
+            self.core.step_sequential(
+                &mut self.agents,
+                &mut self.samples,
+                &mut self.pos,
+                &mut self.dir,
+            );
+        } else if self.core.grid.is_none() && N <= DIAGONAL_MAX {
+            self.core.step_small(&mut self.agents, &mut self.samples);
         } else if self.core.grid.is_none() {
             self.advance_all_pairs();
         } else {
             self.core.step(
                 &mut self.agents,
+                &mut self.samples,
                 &mut self.pos,
                 &mut self.dir,
                 &mut self.items,
@@ -1377,6 +2178,7 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
         let mut acc = [Acc::default(); N];
         self.core.step(
             &mut self.agents,
+            &mut self.samples,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
@@ -1395,6 +2197,7 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
 pub struct DynFlock<T: Real> {
     core: Core<T, MAX_ATTRACTORS>,
     agents: alloc::vec::Vec<Agent<T>>,
+    samples: alloc::vec::Vec<Sample<T>>,
     pos: alloc::vec::Vec<Vec2<T>>,
     dir: alloc::vec::Vec<[i32; 2]>,
     items: alloc::vec::Vec<u32>,
@@ -1463,6 +2266,7 @@ impl<T: Real> DynFlock<T> {
         Ok(DynFlock {
             core,
             agents: alloc::vec![Agent::default(); n],
+            samples: alloc::vec![Sample::none(); n],
             pos: alloc::vec![Vec2::ZERO; n],
             dir: alloc::vec![[0; 2]; n],
             items: alloc::vec![0; n],
@@ -1478,8 +2282,16 @@ impl<T: Real> DynFlock<T> {
     /// Advances one step with the current strengths; returns the active needs.
     pub fn advance(&mut self) -> NeedSet {
         if self.core.update == UpdateOrder::Sequential {
-            self.core
-                .step_sequential(&mut self.agents, &mut self.pos, &mut self.dir);
+            self.core.step_sequential(
+                &mut self.agents,
+                &mut self.samples,
+                &mut self.pos,
+                &mut self.dir,
+            );
+            return self.core.active;
+        }
+        if self.core.grid.is_none() && self.agents.len() <= DIAGONAL_MAX {
+            self.core.step_small(&mut self.agents, &mut self.samples);
             return self.core.active;
         }
         let acc = if self.core.grid.is_none() {
@@ -1490,6 +2302,7 @@ impl<T: Real> DynFlock<T> {
         };
         self.core.step(
             &mut self.agents,
+            &mut self.samples,
             &mut self.pos,
             &mut self.dir,
             &mut self.items,
@@ -1600,10 +2413,11 @@ mod tests {
     #[test]
     fn reference_flock_fits_the_controller_budget() {
         // The reference configuration: 15 agents, all pairs, 2 needs + neutral (the project's target:
-        // the whole controller embedding it must stay within 2 KiB).
+        // the whole controller embedding it must stay within 2 KiB). 1,168 B before the
+        // agents' context samples (20 B each) were kept from step to step.
         let size = core::mem::size_of::<Flock<f32, 15>>();
         std::println!("size_of::<Flock<f32, 15>>() = {size} B");
-        assert!(size <= 1168, "{size} B");
+        assert!(size <= 1472, "{size} B");
         assert_eq!(
             size,
             core::mem::size_of::<Flock<f32, 15, 0, DEFAULT_ATTRACTORS>>()
