@@ -48,11 +48,12 @@ pub(crate) mod channel_format {
     }
 
     pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Channel, D::Error> {
-        let name = <&str>::deserialize(d)?;
+        // Owned: a `serde_json::Value` (a sweep's edited configuration) lends no `&str`.
+        let name = String::deserialize(d)?;
         Channel::ALL
             .into_iter()
             .find(|&c| channel_name(c) == name)
-            .ok_or_else(|| D::Error::unknown_variant(name, &["red", "green", "blue"]))
+            .ok_or_else(|| D::Error::unknown_variant(&name, &["red", "green", "blue"]))
     }
 }
 
@@ -279,6 +280,35 @@ pub enum WallTurn {
     FaceAway,
 }
 
+/// Which arms of a comparison dwell (stay put for `dwell_ticks` control ticks) while a need
+/// is being met, in the intended model. The published model's dwell follows its own switches
+/// (`published.dwell`, `published.threshold_conflict`, `published.threshold_homeostasis`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DwellArms {
+    /// Both arms dwell (the reference model; the default).
+    #[default]
+    Both,
+    /// Only the CDM arm dwells.
+    Cdm,
+    /// Only the threshold arm dwells.
+    Threshold,
+    /// Neither arm dwells.
+    None,
+}
+
+impl DwellArms {
+    /// Whether the CDM arm dwells.
+    pub const fn cdm(self) -> bool {
+        matches!(self, DwellArms::Both | DwellArms::Cdm)
+    }
+
+    /// Whether the threshold arm dwells.
+    pub const fn threshold(self) -> bool {
+        matches!(self, DwellArms::Both | DwellArms::Threshold)
+    }
+}
+
 /// The robot's body and its fixed reflexes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -296,6 +326,9 @@ pub struct Robot {
     pub proximity_range: f64,
     /// Control ticks the robot stays put while a need is being met. Reference 10.
     pub dwell_ticks: u32,
+    /// Which arms dwell (intended model). Reference: both.
+    #[serde(default)]
+    pub dwell_arms: DwellArms,
     /// Start: x uniform in arena centre ± this, cm. Reference 50.
     pub start_half_width: f64,
     /// Start: y uniform in arena centre ± this, cm. Reference 40.
@@ -514,6 +547,7 @@ impl Config {
                 wall_turn: WallTurn::Reflect,
                 proximity_range: 30.0,
                 dwell_ticks: 10,
+                dwell_arms: DwellArms::Both,
                 start_half_width: 50.0,
                 start_half_height: 40.0,
             },

@@ -68,6 +68,7 @@ fn controller_config(
     config: &Config,
     mapping: impl Fn(&Need) -> UrgencyMapping,
     learning: bool,
+    dwells: bool,
 ) -> ControllerConfig<NEEDS, COLOURS> {
     let need = |i: usize| {
         let n = &config.needs[i];
@@ -81,7 +82,7 @@ fn controller_config(
     ControllerConfig {
         needs: [need(0), need(1)],
         decision_steps: config.timing.cdm_steps_per_tick,
-        dwell_ticks: config.robot.dwell_ticks,
+        dwell_ticks: if dwells { config.robot.dwell_ticks } else { 0 },
         chromotaxis: ChromotaxisConfig {
             step: (config.robot.step / 100.0) as f32,
             probe_angle: config.robot.probe_angle_deg.to_radians() as f32,
@@ -176,13 +177,15 @@ pub fn threshold(config: &Config) -> Result<ThresholdControl<NEEDS>, SimError> {
 
 impl<D: DecisionMaker> CogsisBrain<D> {
     /// The controller for the CDM arm (or any decision maker fed urgencies): each need's
-    /// urgency mapping from its polarity and baseline ([`Need::urgency_mapping`]).
+    /// urgency mapping from its polarity and baseline ([`Need::urgency_mapping`]); it dwells
+    /// unless `robot.dwell_arms` leaves the CDM arm out.
     ///
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_urgencies(config: &Config, dm: D, learning: bool) -> Result<Self, SimError> {
         need_count(config)?;
-        let cfg = controller_config(config, Need::urgency_mapping, learning);
+        let dwells = config.robot.dwell_arms.cdm();
+        let cfg = controller_config(config, Need::urgency_mapping, learning, dwells);
         let ctl = CogsisController::new(dm, image(config, learning)?, LastCommand::default(), cfg)
             .map_err(|e| bad(format!("controller: {e}")))?;
         Ok(CogsisBrain {
@@ -192,13 +195,15 @@ impl<D: DecisionMaker> CogsisBrain<D> {
         })
     }
 
-    /// The controller for the threshold arm (or any decision maker fed raw values).
+    /// The controller for the threshold arm (or any decision maker fed raw values); it
+    /// dwells unless `robot.dwell_arms` leaves the threshold arm out.
     ///
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_raw_values(config: &Config, dm: D) -> Result<Self, SimError> {
         need_count(config)?;
-        let cfg = controller_config(config, |_| UrgencyMapping::Identity, false);
+        let dwells = config.robot.dwell_arms.threshold();
+        let cfg = controller_config(config, |_| UrgencyMapping::Identity, false, dwells);
         let ctl = CogsisController::new(dm, image(config, false)?, LastCommand::default(), cfg)
             .map_err(|e| bad(format!("controller: {e}")))?;
         Ok(CogsisBrain {
@@ -358,6 +363,45 @@ mod tests {
             "{e}"
         );
         assert!(CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).is_err());
+    }
+
+    #[test]
+    fn dwell_arms_leave_an_arm_moving_while_its_need_is_met() {
+        use crate::config::DwellArms;
+        // Charge low and inside the charging zone: an arm that dwells stops.
+        let met = senses([0.0, 0.0, 50.0], &[25.0, 2.0], &[false, true]);
+        for (arms, cdm_dwells, threshold_dwells) in [
+            (DwellArms::Both, true, true),
+            (DwellArms::Cdm, true, false),
+            (DwellArms::Threshold, false, true),
+            (DwellArms::None, false, false),
+        ] {
+            assert_eq!(
+                (arms.cdm(), arms.threshold()),
+                (cdm_dwells, threshold_dwells)
+            );
+            let mut c = Config::homeostasis();
+            c.robot.dwell_arms = arms;
+            let mut b = CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+            let act = b.tick(&met, 0.0).unwrap();
+            assert_eq!(
+                act.behaviour == Behaviour::Dwell,
+                threshold_dwells,
+                "{arms:?}"
+            );
+            let cdm_cfg = controller_config(&c, Need::urgency_mapping, false, arms.cdm());
+            assert_eq!(
+                cdm_cfg.dwell_ticks,
+                if cdm_dwells { 10 } else { 0 },
+                "{arms:?}"
+            );
+        }
+        // Older files without the field read as both arms dwelling.
+        let mut v: serde_json::Value =
+            serde_json::from_str(&Config::homeostasis().to_json().unwrap()).unwrap();
+        v["robot"].as_object_mut().unwrap().remove("dwell_arms");
+        let c: Config = serde_json::from_value(v).unwrap();
+        assert_eq!(c.robot.dwell_arms, DwellArms::Both);
     }
 
     #[test]
