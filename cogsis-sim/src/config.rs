@@ -21,6 +21,8 @@ use cogsis_sensors::{
 };
 use serde::{Deserialize, Serialize};
 
+pub mod lab;
+
 use crate::models::intended::cogsis::NEEDS;
 use crate::models::published::Mechanisms;
 

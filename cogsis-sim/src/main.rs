@@ -69,13 +69,107 @@ enum Command {
     /// Write a preset configuration (the paper's setup, every parameter) to a JSON file, to
     /// edit and pass back with `experiment --config`.
     Preset {
-        /// Which setup.
+        /// Which preset: the paper's homeostasis or conflict setup, or the lab arena's
+        /// (lab: homeostasis with spot lamps, lab-conflict: the conflict setup with one).
         #[arg(value_enum)]
-        setup: SetupArg,
+        setup: PresetArg,
         /// File to write.
         #[arg(long, short = 'o', value_name = "FILE")]
         out: PathBuf,
     },
+    /// Compare the CDM arm with the threshold arm over a grid of configurations.
+    ///
+    /// Every cell (one value of each --vary) runs the comparison with its own seeds and
+    /// writes a row of sweep.csv (the varied values, both arms' medians and censored shares,
+    /// p, A and its 95% interval) and an entry of sweep.json; a complete sweep over one
+    /// field also draws line.svg, over two heatmap.svg. PATH names a field as the preset's
+    /// JSON spells it: needs[1].zone_threshold, lamps[0].spread, robot.wall_turn,
+    /// published.sensing, ...
+    Sweep {
+        /// The preset every cell starts from.
+        #[arg(
+            long,
+            value_enum,
+            value_name = "SETUP",
+            required_unless_present = "config"
+        )]
+        setup: Option<PresetArg>,
+        /// Start from this configuration file instead (JSON, as `preset` writes it).
+        #[arg(long, short = 'c', value_name = "FILE", conflicts_with = "setup")]
+        config: Option<PathBuf>,
+        /// The model every cell runs.
+        #[arg(long, value_enum, value_name = "M", default_value = "intended")]
+        model: SweepModelArg,
+        /// A field to vary: PATH=LO:HI:STEPS (STEPS values from LO to HI inclusive) or
+        /// PATH=a,b,c (listed values; names for a field of names). One gives a line, two a
+        /// grid, more a table; the first is outermost in the cell order.
+        #[arg(long, value_name = "PATH=VALUES", required = true)]
+        vary: Vec<String>,
+        /// A field fixed for every cell: PATH=VALUE.
+        #[arg(long, value_name = "PATH=VALUE")]
+        set: Vec<String>,
+        /// Replicates per arm and cell.
+        #[arg(long, short = 'n', value_name = "N", default_value_t = 200)]
+        replicates: usize,
+        /// Sweep seed; cell c's replicates run with seeds derived from it and c alone.
+        #[arg(long, short = 's', value_name = "S", default_value_t = 1)]
+        seed: u64,
+        /// Output folder [default: results/sweep].
+        #[arg(long, short = 'o', value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Worker threads [default: all cores]. Results do not depend on it.
+        #[arg(long, short = 'j', value_name = "J")]
+        jobs: Option<usize>,
+        /// Run only shard K of N: the cells c with c mod N = K - 1 (join the shards' folders
+        /// with `merge`).
+        #[arg(long, value_name = "K/N")]
+        shard: Option<String>,
+    },
+    /// Join the result folders of a sweep's shards into the whole sweep's outputs, the same
+    /// bytes as the unsharded run writes.
+    Merge {
+        /// The shards' result folders (each holding a sweep.json).
+        #[arg(value_name = "DIR", required = true)]
+        dirs: Vec<PathBuf>,
+        /// Output folder [default: results/sweep].
+        #[arg(long, short = 'o', value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+}
+
+/// The presets `preset` writes and `sweep --setup` starts from.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum PresetArg {
+    Homeostasis,
+    Conflict,
+    Lab,
+    LabConflict,
+}
+
+impl PresetArg {
+    fn config(self) -> Config {
+        match self {
+            PresetArg::Homeostasis => Config::homeostasis(),
+            PresetArg::Conflict => Config::conflict(),
+            PresetArg::Lab => Config::lab(),
+            PresetArg::LabConflict => Config::lab_conflict(),
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            PresetArg::Homeostasis => "homeostasis",
+            PresetArg::Conflict => "conflict",
+            PresetArg::Lab => "lab",
+            PresetArg::LabConflict => "lab-conflict",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum SweepModelArg {
+    Intended,
+    Published,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -245,9 +339,9 @@ fn main() -> ExitCode {
                     let _ = e.print();
                     ExitCode::SUCCESS
                 }
-                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
-                    fail("a command is required: experiment or preset (see cogsis-sim --help)")
-                }
+                ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => fail(
+                    "a command is required: experiment, preset, sweep or merge (see cogsis-sim --help)",
+                ),
                 _ => {
                     // clap's message up to its first blank line, folded into one line.
                     let rendered = e.render().to_string();
@@ -273,8 +367,7 @@ fn main() -> ExitCode {
     };
     match cli.command {
         Command::Preset { setup, out } => {
-            let setup = Setup::from(setup);
-            let text = match Config::preset(setup).to_json() {
+            let text = match setup.config().to_json() {
                 Ok(t) => t + "\n",
                 Err(e) => return fail(e),
             };
@@ -295,6 +388,39 @@ fn main() -> ExitCode {
                 Err(e) => fail(e),
             }
         }
+        Command::Sweep {
+            setup,
+            config,
+            model,
+            vary,
+            set,
+            replicates,
+            seed,
+            out,
+            jobs,
+            shard,
+        } => {
+            let args = SweepArgs {
+                setup,
+                config,
+                model,
+                vary,
+                set,
+                replicates,
+                seed,
+                out,
+                jobs,
+                shard,
+            };
+            match sweep(&signals, args) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => fail(e),
+            }
+        }
+        Command::Merge { dirs, out } => match merge(&signals, &dirs, out) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => fail(e),
+        },
         Command::Experiment {
             experiment,
             replicates,
@@ -349,18 +475,10 @@ fn run(
         let _deferred = signals.defer();
         output::check_writable(&dir)?;
     }
-    let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(experiments::total_runs(experiment, &opts) as u64);
-        if let Ok(style) = indicatif::ProgressStyle::with_template(
-            "{prefix} [{bar:30}] {pos}/{len} runs ({elapsed})",
-        ) {
-            b.set_style(style.progress_chars("=> "));
-        }
-        b.set_prefix(experiment.name());
-        Some(b)
-    } else {
-        None
-    };
+    let bar = progress_bar(
+        experiments::total_runs(experiment, &opts),
+        experiment.name(),
+    );
     let started = Instant::now();
     let outcome: Outcome = experiments::run_experiment(experiment, &opts, &|| {
         if let Some(b) = &bar {
@@ -381,5 +499,120 @@ fn run(
     let mut stdout = std::io::stdout().lock();
     let _ = write!(stdout, "{}", table::table(&outcome, elapsed, opts.jobs));
     let _ = writeln!(stdout, "wrote {} into {}", names.join(", "), dir.display());
+    Ok(())
+}
+
+/// The options of `sweep`.
+#[derive(Debug)]
+struct SweepArgs {
+    setup: Option<PresetArg>,
+    config: Option<PathBuf>,
+    model: SweepModelArg,
+    vary: Vec<String>,
+    set: Vec<String>,
+    replicates: usize,
+    seed: u64,
+    out: Option<PathBuf>,
+    jobs: Option<usize>,
+    shard: Option<String>,
+}
+
+/// A progress bar on a terminal's stderr, else nothing.
+fn progress_bar(len: usize, prefix: &'static str) -> Option<indicatif::ProgressBar> {
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let b = indicatif::ProgressBar::new(len as u64);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} runs ({elapsed})")
+    {
+        b.set_style(style.progress_chars("=> "));
+    }
+    b.set_prefix(prefix);
+    Some(b)
+}
+
+fn sweep(signals: &Signals, a: SweepArgs) -> Result<(), SimError> {
+    use cogsis_sim::experiments::sweep::{self, Plan, Shard, SweepOptions};
+    let (base, preset) = match (&a.config, a.setup) {
+        (Some(path), _) => (Config::load(path)?, None),
+        (None, Some(p)) => (p.config(), Some(p.name())),
+        (None, None) => {
+            return Err(SimError::new(
+                cogsis_sim::error::SimErrorKind::Invalid,
+                "a sweep needs --setup or --config",
+            ));
+        }
+    };
+    let opts = SweepOptions {
+        model: match a.model {
+            SweepModelArg::Intended => experiments::Model::Intended,
+            SweepModelArg::Published => experiments::Model::Published,
+        },
+        replicates: a.replicates,
+        seed: a.seed,
+        jobs: a
+            .jobs
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),
+        shard: a.shard.as_deref().map(Shard::parse).transpose()?,
+    };
+    let plan = Plan::new(&base, &a.set, &a.vary)?;
+    let dir = a
+        .out
+        .unwrap_or_else(|| PathBuf::from("results").join("sweep"));
+    {
+        let _deferred = signals.defer();
+        output::check_writable(&dir)?;
+    }
+    let bar = progress_bar(sweep::total_runs(&plan, &opts), "sweep");
+    let started = Instant::now();
+    let summary = sweep::run(&plan, preset, &opts, &|| {
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    })?;
+    let elapsed = started.elapsed();
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let files = output::render_sweep(&summary)?;
+    {
+        let deferred = signals.defer();
+        output::publish(&dir, &files, &|| deferred.received())?;
+    }
+    let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
+    let mut stdout = std::io::stdout().lock();
+    let _ = write!(
+        stdout,
+        "{}",
+        table::sweep_table(&summary, Some(elapsed), opts.jobs)
+    );
+    let _ = writeln!(stdout, "wrote {} into {}", names.join(", "), dir.display());
+    Ok(())
+}
+
+fn merge(signals: &Signals, dirs: &[PathBuf], out: Option<PathBuf>) -> Result<(), SimError> {
+    use cogsis_sim::experiments::sweep;
+    let parts = dirs
+        .iter()
+        .map(|d| Ok((d.display().to_string(), sweep::read_summary(d)?)))
+        .collect::<Result<Vec<_>, SimError>>()?;
+    let summary = sweep::merge(&parts)?;
+    let dir = out.unwrap_or_else(|| PathBuf::from("results").join("sweep"));
+    let files = output::render_sweep(&summary)?;
+    {
+        let deferred = signals.defer();
+        output::publish(&dir, &files, &|| deferred.received())?;
+    }
+    let names: Vec<&str> = files.iter().map(|f| f.name.as_str()).collect();
+    let mut stdout = std::io::stdout().lock();
+    let _ = write!(stdout, "{}", table::sweep_table(&summary, None, 0));
+    let _ = writeln!(
+        stdout,
+        "merged {} shards; wrote {} into {}",
+        parts.len(),
+        names.join(", "),
+        dir.display()
+    );
     Ok(())
 }

@@ -22,6 +22,13 @@ pub fn replicate_seed(seed: u64, i: usize) -> u64 {
     mix(seed ^ mix(i as u64))
 }
 
+/// The experiment seed of cell `cell` of a sweep seeded `seed`: its replicate `i` runs with
+/// [`replicate_seed`]`(cell_seed(seed, cell), i)`. It depends on the cell's index in the
+/// whole sweep only, so running a sweep in shards cannot change any cell's results.
+pub fn cell_seed(seed: u64, cell: usize) -> u64 {
+    mix(seed ^ mix((cell as u64) ^ 0x5EE9_CE11_5EE9_CE11))
+}
+
 /// The seed of the CDM flock's start in replicate `seed` (a separate stream from the start
 /// pose).
 pub fn flock_seed(seed: u64) -> u64 {

@@ -157,7 +157,8 @@ pub fn run_replicate(
     }
 }
 
-/// Runs `replicates` paired replicates of both arms in `model` and compares them.
+/// Runs `replicates` paired replicates of both arms in `model` and compares them; replicate
+/// 0 of each arm is recorded for the plots.
 ///
 /// # Errors
 /// A controller error, or statistics on degenerate data.
@@ -166,6 +167,22 @@ pub fn compare(
     experiment: &str,
     config: Config,
     opts: &Options,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Comparison, SimError> {
+    compare_with(model, experiment, config, opts, true, progress)
+}
+
+/// [`compare`], recording replicate 0 of each arm only if `record` (a sweep draws no
+/// paths: its [`Comparison::recorded`] runs then hold no trace).
+///
+/// # Errors
+/// As [`compare`].
+pub fn compare_with(
+    model: Model,
+    experiment: &str,
+    config: Config,
+    opts: &Options,
+    record: bool,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Comparison, SimError> {
     let world = World::new(&config);
@@ -178,7 +195,7 @@ pub fn compare(
         .par_iter()
         .map(|&(arm, i)| {
             let seed = replicate_seed(opts.seed, i);
-            let r = run_replicate(model, &config, &world, arm, seed, i == 0);
+            let r = run_replicate(model, &config, &world, arm, seed, record && i == 0);
             progress();
             r
         })

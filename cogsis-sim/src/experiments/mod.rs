@@ -1,5 +1,5 @@
 //! The experiments: `training`, `homeostasis`, `conflict`, `traversal` and `ablation`, one
-//! module each.
+//! module each, and the `sweep` of a comparison over a grid of configurations ([`sweep`]).
 //!
 //! Replicate `i` of an experiment with seed `s` uses the replicate seed
 //! [`replicate_seed`](crate::seed::replicate_seed)`(s, i)`, shared by both arms: paired
@@ -9,6 +9,7 @@
 
 pub mod ablation;
 pub mod comparison;
+pub mod sweep;
 pub mod training;
 pub mod traversal;
 

@@ -53,6 +53,10 @@ pub const RESULT_FILES: &[&str] = &[
     "timeline.svg",
     "ablation.csv",
     "ablation.svg",
+    "sweep.csv",
+    "sweep.json",
+    "heatmap.svg",
+    "line.svg",
 ];
 
 /// The sub-folders a result set may hold: one per model (`published/`, `intended/`), as a

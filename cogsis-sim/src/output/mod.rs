@@ -10,7 +10,9 @@ pub mod table;
 
 pub use files::{check_writable, publish, write_all, write_file};
 
+use crate::config::num;
 use crate::error::{SimError, SimErrorKind};
+use crate::experiments::sweep::{self, SweepSummary};
 use crate::experiments::{Ablation, Comparison, Model, Outcome};
 use crate::models::published::light::Light;
 use crate::models::{Arm, RunResult};
@@ -141,6 +143,127 @@ fn ablation_files(a: &Ablation) -> Result<Vec<File>, SimError> {
             plot::forest(&a.title(), &a.subtitle(), &a.rows)?,
         ),
     ])
+}
+
+/// The rows of `sweep.csv`: `cell`, one column per varied field (named by its path), both
+/// arms' medians (minutes) and censored shares, p, A, its interval, the verdict, and the
+/// failures per arm (`charge:3 temperature:1`).
+fn sweep_csv(s: &SweepSummary) -> Result<File, SimError> {
+    let e =
+        |e: csv::Error| SimError::new(SimErrorKind::Io, format!("cannot encode sweep.csv: {e}"));
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["cell".to_string()];
+    header.extend(s.vary.iter().map(|a| a.path.clone()));
+    header.extend(
+        [
+            "cdm_median_minutes",
+            "threshold_median_minutes",
+            "cdm_censored",
+            "threshold_censored",
+            "p",
+            "a",
+            "a_lo",
+            "a_hi",
+            "better",
+            "cdm_failures",
+            "threshold_failures",
+        ]
+        .map(String::from),
+    );
+    w.write_record(&header).map_err(e)?;
+    let failures = |m: &std::collections::BTreeMap<String, usize>| {
+        m.iter()
+            .map(|(k, v)| format!("{k}:{v}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    for c in &s.cells {
+        let mut row = vec![c.cell.to_string()];
+        row.extend(c.values.iter().map(sweep::value_text));
+        row.extend(
+            [
+                c.cdm_median_minutes,
+                c.threshold_median_minutes,
+                c.cdm_censored,
+                c.threshold_censored,
+                c.p,
+                c.a,
+                c.a_lo,
+                c.a_hi,
+            ]
+            .map(num),
+        );
+        row.push(c.better.clone());
+        row.push(failures(&c.cdm_failures));
+        row.push(failures(&c.threshold_failures));
+        w.write_record(&row).map_err(e)?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|x| SimError::new(SimErrorKind::Io, format!("cannot encode sweep.csv: {x}")))?;
+    Ok(File {
+        name: "sweep.csv".into(),
+        bytes,
+    })
+}
+
+/// Renders the files of a sweep: `sweep.csv` and `sweep.json`, and once every cell is there
+/// (not for a shard) `heatmap.svg` of A over two varied fields or `line.svg` over one (more
+/// fields: no plot).
+///
+/// # Errors
+/// Encoding or drawing errors.
+pub fn render_sweep(s: &SweepSummary) -> Result<Vec<File>, SimError> {
+    use plot::sweep::{Estimate, heatmap, line};
+    let mut files = vec![sweep_csv(s)?, json("sweep.json", s)?];
+    if !s.complete() {
+        return Ok(files);
+    }
+    let estimates: Vec<Estimate> = s
+        .cells
+        .iter()
+        .map(|c| Estimate {
+            a: c.a,
+            lo: c.a_lo,
+            hi: c.a_hi,
+        })
+        .collect();
+    let labels = |a: &sweep::Axis| a.values.iter().map(sweep::value_text).collect::<Vec<_>>();
+    match s.vary.as_slice() {
+        [x] => {
+            let numeric: Option<Vec<f64>> =
+                x.values.iter().map(serde_json::Value::as_f64).collect();
+            files.push(svg(
+                "line.svg",
+                line(
+                    &s.title(),
+                    &s.subtitle(),
+                    &x.path,
+                    &labels(x),
+                    numeric.as_deref(),
+                    &estimates,
+                )?,
+            ));
+        }
+        [x, y] => {
+            let sub = format!(
+                "{}; framed, *: the interval excludes 0.5; blue: CDM longer",
+                s.subtitle()
+            );
+            files.push(svg(
+                "heatmap.svg",
+                heatmap(
+                    &s.title(),
+                    &sub,
+                    (&x.path, &labels(x)),
+                    (&y.path, &labels(y)),
+                    &estimates,
+                )?,
+            ));
+        }
+        _ => {}
+    }
+    Ok(files)
 }
 
 /// Renders every output file of `outcome`.

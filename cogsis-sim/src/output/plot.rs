@@ -4,7 +4,10 @@
 //! - [`boxplot`]: survival per arm, as the paper's figures;
 //! - [`trace`]: the robot's path over the arena and its lamps, coloured by behaviour;
 //! - [`timeline`]: the internal variables (top) and the decisions (bottom) over time;
-//! - [`forest`]: the ablation's A per row with its 95% interval.
+//! - [`forest`]: the ablation's A per row with its 95% interval;
+//! - [`sweep::heatmap`], [`sweep::line`]: a sweep's A over its varied fields.
+
+pub mod sweep;
 
 use std::sync::Once;
 

@@ -4,6 +4,7 @@ use std::fmt::Write;
 use std::time::Duration;
 
 use crate::experiments::comparison::ArmSummary;
+use crate::experiments::sweep::{SweepSummary, value_text};
 use crate::experiments::{Ablation, Comparison, Outcome, Row};
 use crate::stats::{self, Method};
 
@@ -218,5 +219,89 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             );
         }
     }
+    out
+}
+
+/// The table of a sweep (or of one shard of it, or a merge when `elapsed` is `None`): one
+/// line per cell, then how many cells favour each arm.
+pub fn sweep_table(s: &SweepSummary, elapsed: Option<Duration>, jobs: usize) -> String {
+    let mut out = String::new();
+    let shard = s.shard.map_or(String::new(), |k| {
+        format!(
+            " (shard {}/{}: {} of them)",
+            k.index,
+            k.count,
+            s.cells.len()
+        )
+    });
+    let timing = elapsed.map_or(String::new(), |e| {
+        format!(" ({:.2} s wall, {jobs} jobs)", e.as_secs_f64())
+    });
+    let _ = writeln!(
+        out,
+        "sweep: {}, {} model, {} cells{shard} × {} replicates per arm, seed {}{timing}",
+        s.preset.as_deref().unwrap_or(&s.setup),
+        s.model,
+        s.cells_total,
+        s.replicates,
+        s.seed
+    );
+    for x in &s.set {
+        let _ = writeln!(out, "  set {} = {}", x.path, value_text(&x.value));
+    }
+    let widths: Vec<usize> = s
+        .vary
+        .iter()
+        .map(|a| {
+            a.values
+                .iter()
+                .map(|v| value_text(v).len())
+                .chain([a.path.len()])
+                .max()
+                .unwrap_or(1)
+        })
+        .collect();
+    let mut head = format!("  {:>5}", "cell");
+    for (a, w) in s.vary.iter().zip(&widths) {
+        let _ = write!(head, "  {:<w$}", a.path);
+    }
+    let _ = writeln!(
+        out,
+        "{head}  {:>7} {:>7} {:>5} {:>5} {:>8} {:>6} {:>15}  better",
+        "cdm", "thr", "cdm@", "thr@", "p", "A", "A 95% CI"
+    );
+    let mut counts = [0usize; 3];
+    for c in &s.cells {
+        let mut line = format!("  {:>5}", c.cell);
+        for (v, w) in c.values.iter().zip(&widths) {
+            let _ = write!(line, "  {:<w$}", value_text(v));
+        }
+        let _ = writeln!(
+            out,
+            "{line}  {:>7.2} {:>7.2} {:>4.0}% {:>4.0}% {:>8} {:>6.3} {:>15}  {}",
+            c.cdm_median_minutes,
+            c.threshold_median_minutes,
+            100.0 * c.cdm_censored,
+            100.0 * c.threshold_censored,
+            p_text(c.p),
+            c.a,
+            format!("[{:.3}, {:.3}]", c.a_lo, c.a_hi),
+            c.better
+        );
+        match c.better.as_str() {
+            "cdm" => counts[0] += 1,
+            "threshold" => counts[1] += 1,
+            _ => counts[2] += 1,
+        }
+    }
+    let _ = writeln!(
+        out,
+        "  (cdm, thr: median survival, minutes; @: share alive at the cap; better: the arm whose survival A's 95% interval favours)"
+    );
+    let _ = writeln!(
+        out,
+        "  CDM better in {} cells, threshold better in {}, neither in {}",
+        counts[0], counts[1], counts[2]
+    );
     out
 }

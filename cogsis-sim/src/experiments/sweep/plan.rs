@@ -1,0 +1,505 @@
+//! A sweep's plan: the base configuration with its `--set` values, the varied fields with
+//! their values (`--vary`), and the configuration of every cell.
+//!
+//! `--vary PATH=LO:HI:STEPS` gives STEPS values from LO to HI inclusive, evenly spaced (a
+//! whole-number field needs whole steps); `--vary PATH=a,b,c` lists the values (names for a
+//! field of names, such as `robot.wall_turn=reflect,face_away`; numbers for a numeric field,
+//! such as `timing.cdm_steps_per_tick=1,2,5,10`; `null` for an optional field left unset).
+//! `--set PATH=VALUE` fixes one field for every cell. Cells are numbered with the first
+//! `--vary` outermost: with `--vary a=… --vary b=…`, cell `i · |b| + j` takes a's value i and
+//! b's value j.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+
+use crate::config::{Config, num};
+use crate::error::{SimError, SimErrorKind};
+use crate::experiments::sweep::path::{FieldPath, Kind};
+
+/// The most cells a sweep may have.
+pub const MAX_CELLS: usize = 100_000;
+
+/// One varied field and its values, in `sweep.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axis {
+    /// The field's path (`needs[1].zone_threshold`).
+    pub path: String,
+    /// Its values, in cell order.
+    pub values: Vec<Value>,
+}
+
+/// One field fixed for every cell (`--set`), in `sweep.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Setting {
+    /// The field's path.
+    pub path: String,
+    /// Its value.
+    pub value: Value,
+}
+
+/// A sweep's plan.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// The configuration every cell starts from, with the `--set` values.
+    pub base: Config,
+    /// The fixed fields.
+    pub sets: Vec<Setting>,
+    /// The varied fields, outermost first.
+    pub axes: Vec<Axis>,
+    base_json: Value,
+    paths: Vec<FieldPath>,
+}
+
+fn invalid(msg: String) -> SimError {
+    SimError::new(SimErrorKind::Invalid, msg)
+}
+
+/// A value as tables and file names show it: a name without quotes, a number as JSON
+/// writes it.
+pub fn value_text(v: &Value) -> String {
+    match v {
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+/// `v` rounded to 12 significant digits, so that a range's steps read 0.3, not
+/// 0.30000000000000004.
+fn tidy(v: f64) -> f64 {
+    format!("{v:.11e}").parse().unwrap_or(v)
+}
+
+/// Splits `PATH=SPEC` (the first `=`).
+fn split<'a>(flag: &str, arg: &'a str, form: &str) -> Result<(FieldPath, &'a str), SimError> {
+    let Some((path, spec)) = arg.split_once('=') else {
+        return Err(invalid(format!("{flag} {arg}: expected {form}")));
+    };
+    let path = FieldPath::parse(path.trim())?;
+    Ok((path, spec.trim()))
+}
+
+/// One value for the field `path` of kind `kind`, from its text.
+fn parse_value(flag: &str, path: &FieldPath, kind: Kind, text: &str) -> Result<Value, SimError> {
+    let p = path.as_str();
+    let bad = |why: String| invalid(format!("{flag} {p}={text}: {why}"));
+    if text.is_empty() {
+        return Err(bad("a value is missing".into()));
+    }
+    if text == "null" {
+        // Only an optional field takes it; reading the configuration back decides.
+        return Ok(Value::Null);
+    }
+    match kind {
+        Kind::Integer => {
+            if let Ok(i) = text.parse::<i64>() {
+                return Ok(Value::from(i));
+            }
+            if let Ok(u) = text.parse::<u64>() {
+                return Ok(Value::from(u));
+            }
+            match text.parse::<f64>() {
+                Ok(v) if v.is_finite() => Err(bad(format!("{p} holds whole numbers"))),
+                _ => Err(bad(format!("{p} holds whole numbers, not `{text}`"))),
+            }
+        }
+        Kind::Real => match text.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(Value::from(v)),
+            _ => Err(bad(format!("{p} holds numbers, not `{text}`"))),
+        },
+        Kind::Name => {
+            if text.parse::<f64>().is_ok() {
+                return Err(bad(format!("{p} holds a name, not a number")));
+            }
+            Ok(Value::String(text.to_string()))
+        }
+        Kind::Boolean => match text {
+            "true" => Ok(Value::Bool(true)),
+            "false" => Ok(Value::Bool(false)),
+            _ => Err(bad(format!("{p} is true or false"))),
+        },
+        Kind::Unset => {
+            Ok(serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.into())))
+        }
+    }
+}
+
+/// The values of `LO:HI:STEPS` for a field of kind `kind`.
+fn range(path: &FieldPath, kind: Kind, spec: &str) -> Result<Vec<Value>, SimError> {
+    let p = path.as_str();
+    let bad = |why: String| invalid(format!("--vary {p}={spec}: {why}"));
+    match kind {
+        Kind::Integer | Kind::Real => {}
+        Kind::Name | Kind::Boolean => {
+            return Err(bad(format!(
+                "{p} is not numeric, so it takes no range LO:HI:STEPS: list its values, {p}=a,b,c"
+            )));
+        }
+        Kind::Unset => {
+            return Err(bad(format!(
+                "{p} is not set (null) in the base configuration, so it takes no range: list its values, {p}=a,b,c"
+            )));
+        }
+    }
+    let parts: Vec<&str> = spec.split(':').map(str::trim).collect();
+    let [lo, hi, steps] = parts.as_slice() else {
+        return Err(bad("a range is LO:HI:STEPS".into()));
+    };
+    let number = |t: &str, what: &str| match t.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(bad(format!("{what} must be a number, got `{t}`"))),
+    };
+    let (lo, hi) = (number(lo, "LO")?, number(hi, "HI")?);
+    let steps: usize = match steps.parse::<usize>() {
+        Ok(n) if n >= 1 => n,
+        _ => {
+            return Err(bad(format!(
+                "STEPS must be a whole number of at least 1, got `{steps}`"
+            )));
+        }
+    };
+    if lo > hi {
+        return Err(bad(format!("LO ({}) is above HI ({})", num(lo), num(hi))));
+    }
+    if steps == 1 && lo != hi {
+        return Err(bad(
+            "STEPS = 1 is the single value LO = HI; give STEPS ≥ 2 for a range".into(),
+        ));
+    }
+    if steps > MAX_CELLS {
+        return Err(bad(format!("STEPS must be at most {MAX_CELLS}")));
+    }
+    (0..steps)
+        .map(|i| {
+            let v = if i + 1 == steps {
+                hi
+            } else {
+                tidy(lo + (hi - lo) * i as f64 / (steps - 1) as f64)
+            };
+            if kind == Kind::Real {
+                return Ok(Value::from(v));
+            }
+            let r = v.round();
+            if (v - r).abs() > 1e-9 * v.abs().max(1.0) || r.abs() > 9e15 {
+                return Err(bad(format!(
+                    "{p} holds whole numbers, but the range steps to {}: choose STEPS so that (HI − LO) / (STEPS − 1) is whole",
+                    num(v)
+                )));
+            }
+            Ok(Value::from(r as i64))
+        })
+        .collect()
+}
+
+/// `base` with `values` set at `paths`, read back as a configuration and validated.
+fn configure(base: &Value, paths: &[&FieldPath], values: &[&Value]) -> Result<Config, SimError> {
+    let mut v = base.clone();
+    for (p, x) in paths.iter().zip(values) {
+        p.set(&mut v, (*x).clone())?;
+    }
+    let c: Config = serde_json::from_value(v)
+        .map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
+    c.validate()?;
+    Ok(c)
+}
+
+impl Plan {
+    /// The plan of `base` with the `--set` arguments `sets` (`PATH=VALUE`) and the `--vary`
+    /// arguments `vary` (`PATH=LO:HI:STEPS` or `PATH=a,b,c`). Every value is checked as a
+    /// configuration file's would be, on its own and in every cell.
+    ///
+    /// # Errors
+    /// [`SimErrorKind::Invalid`] or [`SimErrorKind::Config`], one line naming the path: an
+    /// unknown path, a range on a field that is not numeric, a range with STEPS < 1 or
+    /// LO > HI, a path both set and varied (or given twice), a value the field does not
+    /// take, a cell whose configuration is invalid, more than [`MAX_CELLS`] cells.
+    pub fn new(base: &Config, sets: &[String], vary: &[String]) -> Result<Self, SimError> {
+        if vary.is_empty() {
+            return Err(invalid(
+                "a sweep needs at least one --vary PATH=LO:HI:STEPS or PATH=a,b,c".into(),
+            ));
+        }
+        let json = serde_json::to_value(base)
+            .map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
+        let mut seen: Vec<(String, &str)> = Vec::new();
+        let mut note = |p: &FieldPath, flag: &'static str| -> Result<(), SimError> {
+            if let Some((_, before)) = seen.iter().find(|(s, _)| s == p.as_str()) {
+                let what = if *before == flag {
+                    format!("{flag} names {} twice", p.as_str())
+                } else {
+                    format!("{} is given to both --set and --vary", p.as_str())
+                };
+                return Err(invalid(what));
+            }
+            seen.push((p.as_str().to_string(), flag));
+            Ok(())
+        };
+        // Each value alone on the base: a typo in a name is reported with its path.
+        let check_one = |flag: &str, p: &FieldPath, v: &Value, base: &Value| {
+            let mut j = base.clone();
+            p.set(&mut j, v.clone())?;
+            serde_json::from_value::<Config>(j)
+                .map(|_| ())
+                .map_err(|e| invalid(format!("{flag} {}={}: {e}", p.as_str(), value_text(v))))
+        };
+        let mut set_list = Vec::new();
+        let mut set_paths = Vec::new();
+        for arg in sets {
+            let (p, text) = split("--set", arg, "PATH=VALUE")?;
+            note(&p, "--set")?;
+            let kind = p.kind(&json)?;
+            if kind != Kind::Unset && (text.contains(':') || text.contains(',')) {
+                return Err(invalid(format!(
+                    "--set {}={text}: --set takes one value (vary a field with --vary)",
+                    p.as_str()
+                )));
+            }
+            let value = parse_value("--set", &p, kind, text)?;
+            check_one("--set", &p, &value, &json)?;
+            set_list.push(Setting {
+                path: p.as_str().to_string(),
+                value,
+            });
+            set_paths.push(p);
+        }
+        let mut axes = Vec::new();
+        let mut paths = Vec::new();
+        for arg in vary {
+            let (p, spec) = split("--vary", arg, "PATH=LO:HI:STEPS or PATH=a,b,c")?;
+            note(&p, "--vary")?;
+            let kind = p.kind(&json)?;
+            let values = if spec.contains(':') {
+                range(&p, kind, spec)?
+            } else {
+                spec.split(',')
+                    .map(|t| parse_value("--vary", &p, kind, t.trim()))
+                    .collect::<Result<Vec<_>, _>>()?
+            };
+            for v in &values {
+                check_one("--vary", &p, v, &json)?;
+            }
+            axes.push(Axis {
+                path: p.as_str().to_string(),
+                values,
+            });
+            paths.push(p);
+        }
+        let cells = axes
+            .iter()
+            .try_fold(1usize, |n, a| n.checked_mul(a.values.len()))
+            .filter(|&n| n <= MAX_CELLS)
+            .ok_or_else(|| {
+                invalid(format!(
+                    "the --vary fields give more than {MAX_CELLS} cells"
+                ))
+            })?;
+        let set_refs: Vec<&FieldPath> = set_paths.iter().collect();
+        let set_values: Vec<&Value> = set_list.iter().map(|s| &s.value).collect();
+        let based = configure(&json, &set_refs, &set_values)
+            .map_err(|e| SimError::new(e.kind(), format!("the --set values: {e}")))?;
+        let base_json = serde_json::to_value(&based)
+            .map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
+        let plan = Plan {
+            base: based,
+            sets: set_list,
+            axes,
+            base_json,
+            paths,
+        };
+        for c in 0..cells {
+            plan.config(c)?;
+        }
+        Ok(plan)
+    }
+
+    /// The number of cells (the product of the varied fields' value counts).
+    pub fn cells(&self) -> usize {
+        self.axes.iter().map(|a| a.values.len()).product()
+    }
+
+    /// The index of each varied field's value in cell `cell`.
+    pub fn coordinates(&self, cell: usize) -> Vec<usize> {
+        coordinates(&self.axes, cell)
+    }
+
+    /// The varied fields' values in cell `cell`.
+    pub fn values(&self, cell: usize) -> Vec<Value> {
+        self.coordinates(cell)
+            .iter()
+            .zip(&self.axes)
+            .map(|(&i, a)| a.values.get(i).cloned().unwrap_or(Value::Null))
+            .collect()
+    }
+
+    /// The configuration of cell `cell`.
+    ///
+    /// # Errors
+    /// [`SimErrorKind::Config`]: the cell's configuration is invalid; the message names the
+    /// cell's values.
+    pub fn config(&self, cell: usize) -> Result<Config, SimError> {
+        let values = self.values(cell);
+        let paths: Vec<&FieldPath> = self.paths.iter().collect();
+        let refs: Vec<&Value> = values.iter().collect();
+        configure(&self.base_json, &paths, &refs).map_err(|e| {
+            let at: Vec<String> = self
+                .axes
+                .iter()
+                .zip(&values)
+                .map(|(a, v)| format!("{}={}", a.path, value_text(v)))
+                .collect();
+            SimError::new(e.kind(), format!("cell {cell} ({}): {e}", at.join(", ")))
+        })
+    }
+}
+
+/// The index of each axis's value in cell `cell`, the first axis outermost.
+pub fn coordinates(axes: &[Axis], cell: usize) -> Vec<usize> {
+    let mut rest = cell;
+    let mut out = vec![0; axes.len()];
+    for (o, a) in out.iter_mut().zip(axes).rev() {
+        let n = a.values.len().max(1);
+        *o = rest % n;
+        rest /= n;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(list: &[&str]) -> Vec<String> {
+        list.iter().map(|s| (*s).to_string()).collect()
+    }
+
+    fn plan(sets: &[&str], vary: &[&str]) -> Result<Plan, SimError> {
+        Plan::new(&Config::conflict(), &args(sets), &args(vary))
+    }
+
+    #[test]
+    fn ranges_lists_and_sets_give_the_cells() {
+        let p = plan(
+            &["robot.wall_turn=face_away", "timing.cap=60"],
+            &[
+                "needs[1].zone_threshold=10:30:5",
+                "timing.cdm_steps_per_tick=1,2,5,10",
+            ],
+        )
+        .unwrap();
+        assert_eq!(p.cells(), 20);
+        assert_eq!(
+            p.axes[0].values,
+            vec![
+                Value::from(10.0),
+                Value::from(15.0),
+                Value::from(20.0),
+                Value::from(25.0),
+                Value::from(30.0)
+            ]
+        );
+        assert_eq!(p.coordinates(7), vec![1, 3]);
+        let c = p.config(7).unwrap();
+        assert_eq!(c.needs[1].zone_threshold, 15.0);
+        assert_eq!(c.timing.cdm_steps_per_tick, 10);
+        assert_eq!(c.robot.wall_turn, crate::config::WallTurn::FaceAway);
+        assert_eq!(c.timing.cap, 60.0);
+        assert_eq!(p.base.timing.cap, 60.0);
+        // Steps read as written, not 0.30000000000000004.
+        let p = plan(&[], &["lamps[0].spread=0.1:0.5:5"]).unwrap();
+        let texts: Vec<String> = p.axes[0].values.iter().map(value_text).collect();
+        assert_eq!(texts, ["0.1", "0.2", "0.3", "0.4", "0.5"]);
+        let p = plan(
+            &[],
+            &[
+                "robot.dwell_ticks=0:20:5",
+                "published.sensing=quarter_offset,true_position",
+                "needs[0].control_threshold=25,null",
+            ],
+        )
+        .unwrap();
+        assert_eq!(p.cells(), 20);
+        assert_eq!(p.config(19).unwrap().needs[0].control_threshold, None);
+        assert_eq!(p.config(19).unwrap().robot.dwell_ticks, 20);
+        assert_eq!(plan(&[], &["robot.step=5:5:1"]).unwrap().cells(), 1);
+    }
+
+    #[test]
+    fn bad_input_names_the_path() {
+        for (sets, vary, needle) in [
+            (
+                &[][..],
+                &["needs[3].zone_threshold=1:2:2"][..],
+                "needs[3].zone_threshold",
+            ),
+            (
+                &[],
+                &["robot.wall_turn=0:1:2"],
+                "robot.wall_turn is not numeric",
+            ),
+            (
+                &[],
+                &["robot.step=1:5:0"],
+                "robot.step=1:5:0: STEPS must be",
+            ),
+            (
+                &[],
+                &["robot.step=5:1:3"],
+                "robot.step=5:1:3: LO (5) is above HI (1)",
+            ),
+            (&[], &["robot.step=1:5"], "a range is LO:HI:STEPS"),
+            (&[], &["robot.step=1:5:1"], "STEPS = 1"),
+            (
+                &[],
+                &["robot.dwell_ticks=0:10:4"],
+                "robot.dwell_ticks holds whole numbers",
+            ),
+            (
+                &[],
+                &["robot.dwell_ticks=2.5"],
+                "robot.dwell_ticks holds whole numbers",
+            ),
+            (
+                &[],
+                &["robot.wall_turn=reflect,sideways"],
+                "robot.wall_turn=sideways: unknown variant `sideways`",
+            ),
+            (&[], &["robot.step"], "--vary robot.step: expected PATH="),
+            (
+                &["robot.step=4"],
+                &["robot.step=1:5:3"],
+                "robot.step is given to both --set and --vary",
+            ),
+            (
+                &[],
+                &["robot.step=1,2", "robot.step=3,4"],
+                "--vary names robot.step twice",
+            ),
+            (
+                &["robot.step=1,2"],
+                &["lamps[0].spread=1,2"],
+                "--set takes one value",
+            ),
+            (
+                &[],
+                &["needs[0].start=10,100"],
+                "cell 1 (needs[0].start=100.0): needs[0] (temperature)",
+            ),
+            (&[], &["robot.step=x"], "robot.step holds numbers"),
+            (
+                &[],
+                &["robot.dwell_ticks=-1"],
+                "--vary robot.dwell_ticks=-1: invalid value",
+            ),
+            (&[], &["robot=1,2"], "names a group of fields"),
+            (&[], &[], "at least one --vary"),
+        ] {
+            let e = plan(sets, vary).unwrap_err();
+            let m = e.to_string();
+            assert!(m.contains(needle), "{needle}: {m}");
+            assert_eq!(m.lines().count(), 1, "{m}");
+        }
+        let e = plan(&[], &["robot.step=1:2:1000", "lamps[0].spread=1:2:1000"]).unwrap_err();
+        assert!(e.to_string().contains("more than 100000 cells"), "{e}");
+    }
+}
