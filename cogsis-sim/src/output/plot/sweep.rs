@@ -299,10 +299,7 @@ mod tests {
             &cells,
         )
         .unwrap();
-        assert!(
-            svg.contains("0.80*") && svg.contains("0.20*") && svg.contains("0.50<"),
-            "{svg}"
-        );
+        assert!(svg.contains("0.80*") && svg.contains("0.20*") && !svg.contains("0.50*"));
         assert!(svg.len() < 40_000, "{}", svg.len());
         let svg = line(
             "t",
@@ -315,7 +312,7 @@ mod tests {
         .unwrap();
         assert!(svg.contains("<polygon"), "{svg}");
         let svg = line("t", "s", "x", &labels(&["a", "b"]), None, &cells[..2]).unwrap();
-        assert!(svg.contains(">a<") && svg.contains(">b<"), "{svg}");
+        assert!(svg.contains("\na\n") && svg.contains("\nb\n"), "{svg}");
         // Degenerate input draws.
         line("t", "s", "x", &[], None, &[]).unwrap();
         heatmap("t", "s", ("x", &[]), ("y", &[]), &[]).unwrap();
