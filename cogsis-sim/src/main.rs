@@ -102,7 +102,8 @@ enum Command {
         model: SweepModelArg,
         /// A field to vary: PATH=LO:HI:STEPS (STEPS values from LO to HI inclusive) or
         /// PATH=a,b,c (listed values; names for a field of names). One gives a line, two a
-        /// grid, more a table; the first is outermost in the cell order.
+        /// grid, more a table; the first is outermost in the cell order. +PATH=... moves
+        /// with the --vary before it, value i with value i.
         #[arg(long, value_name = "PATH=VALUES", required = true)]
         vary: Vec<String>,
         /// A field fixed for every cell: PATH=VALUE.

@@ -182,6 +182,8 @@ fn one_field_draws_a_line_and_the_published_model_sweeps_its_switches() {
         "homeostasis",
         "--vary",
         "timing.cdm_steps_per_tick=1,2,5",
+        "--vary",
+        "+timing.cdm_step=0.45,0.225,0.09",
         "--set",
         "timing.cap=30",
         "-n",
@@ -193,6 +195,10 @@ fn one_field_draws_a_line_and_the_published_model_sweeps_its_switches() {
         stdout.contains("wrote sweep.csv, sweep.json, line.svg"),
         "{stdout}"
     );
+    let svg = std::fs::read_to_string(out.join("line.svg")).unwrap();
+    assert!(svg.contains("timing.cdm_steps_per_tick + timing.cdm_step"));
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert!(csv.contains("\n2,5,0.09,"), "{csv}");
     let out = dir.join("p");
     let stdout = ok(&run(&[
         "sweep",

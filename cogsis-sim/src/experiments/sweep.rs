@@ -27,7 +27,9 @@ use crate::experiments::{Model, Models, Options, check_options, pool};
 use crate::seed::cell_seed;
 use crate::stats;
 
-pub use plan::{Axis, MAX_CELLS, Plan, Setting, value_text};
+pub use plan::{
+    Axis, MAX_CELLS, Plan, Setting, dimension_labels, dimension_name, dimensions, value_text,
+};
 
 /// The most shards a sweep may be cut into.
 pub const MAX_SHARDS: usize = 100_000;
@@ -170,7 +172,10 @@ impl SweepSummary {
 
     /// The plot title.
     pub fn title(&self) -> String {
-        let paths: Vec<&str> = self.vary.iter().map(|a| a.path.as_str()).collect();
+        let paths: Vec<String> = dimensions(&self.vary)
+            .into_iter()
+            .map(dimension_name)
+            .collect();
         format!(
             "{}, {} model: A (CDM vs threshold) over {}",
             self.preset.as_deref().unwrap_or(&self.setup),

@@ -228,17 +228,17 @@ pub fn render_sweep(s: &SweepSummary) -> Result<Vec<File>, SimError> {
             hi: c.a_hi,
         })
         .collect();
-    let labels = |a: &sweep::Axis| a.values.iter().map(sweep::value_text).collect::<Vec<_>>();
-    match s.vary.as_slice() {
+    let (name, labels) = (sweep::dimension_name, sweep::dimension_labels);
+    match sweep::dimensions(&s.vary).as_slice() {
         [x] => {
             let numeric: Option<Vec<f64>> =
-                x.values.iter().map(serde_json::Value::as_f64).collect();
+                x[0].values.iter().map(serde_json::Value::as_f64).collect();
             files.push(svg(
                 "line.svg",
                 line(
                     &s.title(),
                     &s.subtitle(),
-                    &x.path,
+                    &name(x),
                     &labels(x),
                     numeric.as_deref(),
                     &estimates,
@@ -255,8 +255,8 @@ pub fn render_sweep(s: &SweepSummary) -> Result<Vec<File>, SimError> {
                 heatmap(
                     &s.title(),
                     &sub,
-                    (&x.path, &labels(x)),
-                    (&y.path, &labels(y)),
+                    (&name(x), &labels(x)),
+                    (&name(y), &labels(y)),
                     &estimates,
                 )?,
             ));

@@ -5,9 +5,11 @@
 //! whole-number field needs whole steps); `--vary PATH=a,b,c` lists the values (names for a
 //! field of names, such as `robot.wall_turn=reflect,face_away`; numbers for a numeric field,
 //! such as `timing.cdm_steps_per_tick=1,2,5,10`; `null` for an optional field left unset).
-//! `--set PATH=VALUE` fixes one field for every cell. Cells are numbered with the first
-//! `--vary` outermost: with `--vary a=… --vary b=…`, cell `i · |b| + j` takes a's value i and
-//! b's value j.
+//! A `--vary` whose PATH starts with `+` moves with the `--vary` before it, value i with value
+//! i (`--vary timing.cdm_steps_per_tick=1,2,5 --vary +timing.cdm_step=0.45,0.225,0.09` keeps
+//! the control tick at 0.45 s): the two make one dimension of the grid. `--set PATH=VALUE`
+//! fixes one field for every cell. Cells are numbered with the first dimension outermost:
+//! with `--vary a=… --vary b=…`, cell `i · |b| + j` takes a's value i and b's value j.
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -27,6 +29,45 @@ pub struct Axis {
     pub path: String,
     /// Its values, in cell order.
     pub values: Vec<Value>,
+    /// Whether it moves with the axis before it (`--vary +PATH=…`), value i with value i.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub linked: bool,
+}
+
+/// The dimensions of a grid: each axis with the linked axes after it.
+pub fn dimensions(axes: &[Axis]) -> Vec<&[Axis]> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for i in 1..=axes.len() {
+        if i == axes.len() || !axes[i].linked {
+            if let Some(d) = axes.get(start..i) {
+                out.push(d);
+            }
+            start = i;
+        }
+    }
+    out
+}
+
+/// A dimension's name: its paths joined by ` + `.
+pub fn dimension_name(d: &[Axis]) -> String {
+    d.iter()
+        .map(|a| a.path.as_str())
+        .collect::<Vec<_>>()
+        .join(" + ")
+}
+
+/// A dimension's values as text: each step's values joined by ` / `.
+pub fn dimension_labels(d: &[Axis]) -> Vec<String> {
+    let n = d.first().map_or(0, |a| a.values.len());
+    (0..n)
+        .map(|i| {
+            d.iter()
+                .filter_map(|a| a.values.get(i).map(value_text))
+                .collect::<Vec<_>>()
+                .join(" / ")
+        })
+        .collect()
 }
 
 /// One field fixed for every cell (`--set`), in `sweep.json`.
@@ -263,9 +304,13 @@ impl Plan {
             });
             set_paths.push(p);
         }
-        let mut axes = Vec::new();
+        let mut axes: Vec<Axis> = Vec::new();
         let mut paths = Vec::new();
         for arg in vary {
+            let (linked, arg) = match arg.trim_start().strip_prefix('+') {
+                Some(rest) => (true, rest),
+                None => (false, arg.as_str()),
+            };
             let (p, spec) = split("--vary", arg, "PATH=LO:HI:STEPS or PATH=a,b,c")?;
             note(&p, "--vary")?;
             let kind = p.kind(&json)?;
@@ -279,15 +324,33 @@ impl Plan {
             for v in &values {
                 check_one("--vary", &p, v, &json)?;
             }
+            if linked {
+                let Some(before) = axes.last() else {
+                    return Err(invalid(format!(
+                        "--vary +{}: a --vary starting with + moves with the --vary before it, and there is none",
+                        p.as_str()
+                    )));
+                };
+                if before.values.len() != values.len() {
+                    return Err(invalid(format!(
+                        "--vary +{}: it moves with {}, so it needs as many values ({}), got {}",
+                        p.as_str(),
+                        before.path,
+                        before.values.len(),
+                        values.len()
+                    )));
+                }
+            }
             axes.push(Axis {
                 path: p.as_str().to_string(),
                 values,
+                linked,
             });
             paths.push(p);
         }
-        let cells = axes
+        let cells = dimensions(&axes)
             .iter()
-            .try_fold(1usize, |n, a| n.checked_mul(a.values.len()))
+            .try_fold(1usize, |n, d| n.checked_mul(d[0].values.len()))
             .filter(|&n| n <= MAX_CELLS)
             .ok_or_else(|| {
                 invalid(format!(
@@ -313,9 +376,12 @@ impl Plan {
         Ok(plan)
     }
 
-    /// The number of cells (the product of the varied fields' value counts).
+    /// The number of cells (the product of the dimensions' value counts).
     pub fn cells(&self) -> usize {
-        self.axes.iter().map(|a| a.values.len()).product()
+        dimensions(&self.axes)
+            .iter()
+            .map(|d| d[0].values.len())
+            .product()
     }
 
     /// The index of each varied field's value in cell `cell`.
@@ -353,15 +419,17 @@ impl Plan {
     }
 }
 
-/// The index of each axis's value in cell `cell`, the first axis outermost.
+/// The index of each axis's value in cell `cell`, the first dimension outermost (a linked
+/// axis takes its dimension's index).
 pub fn coordinates(axes: &[Axis], cell: usize) -> Vec<usize> {
     let mut rest = cell;
-    let mut out = vec![0; axes.len()];
-    for (o, a) in out.iter_mut().zip(axes).rev() {
-        let n = a.values.len().max(1);
-        *o = rest % n;
+    let mut out = Vec::with_capacity(axes.len());
+    for d in dimensions(axes).iter().rev() {
+        let n = d[0].values.len().max(1);
+        out.extend(std::iter::repeat_n(rest % n, d.len()));
         rest /= n;
     }
+    out.reverse();
     out
 }
 
@@ -422,6 +490,43 @@ mod tests {
         assert_eq!(p.config(19).unwrap().needs[0].control_threshold, None);
         assert_eq!(p.config(19).unwrap().robot.dwell_ticks, 20);
         assert_eq!(plan(&[], &["robot.step=5:5:1"]).unwrap().cells(), 1);
+    }
+
+    #[test]
+    fn a_linked_axis_moves_with_the_one_before() {
+        let p = plan(
+            &["timing.cap=60"],
+            &[
+                "robot.step=2,5",
+                "timing.cdm_steps_per_tick=1,2,5",
+                "+timing.cdm_step=0.45,0.225,0.09",
+            ],
+        )
+        .unwrap();
+        assert_eq!(p.cells(), 6);
+        assert_eq!(p.coordinates(5), vec![1, 2, 2]);
+        let c = p.config(4).unwrap();
+        assert_eq!(
+            (c.robot.step, c.timing.cdm_steps_per_tick, c.timing.cdm_step),
+            (5.0, 2, 0.225)
+        );
+        assert!((c.timing.tick() - 0.45).abs() < 1e-12);
+        let d = dimensions(&p.axes);
+        assert_eq!(d.len(), 2);
+        assert_eq!(
+            dimension_name(d[1]),
+            "timing.cdm_steps_per_tick + timing.cdm_step"
+        );
+        assert_eq!(
+            dimension_labels(d[1]),
+            ["1 / 0.45", "2 / 0.225", "5 / 0.09"]
+        );
+        let m = plan(&[], &["robot.step=1,2", "+robot.wall_margin=5,10,15"])
+            .unwrap_err()
+            .to_string();
+        assert!(m.contains("--vary +robot.wall_margin: it moves with robot.step, so it needs as many values (2), got 3"), "{m}");
+        let m = plan(&[], &["+robot.step=1,2"]).unwrap_err().to_string();
+        assert!(m.contains("and there is none"), "{m}");
     }
 
     #[test]
