@@ -261,6 +261,19 @@ impl Plan {
                 "a sweep needs at least one --vary PATH=LO:HI:STEPS or PATH=a,b,c".into(),
             ));
         }
+        Plan::build(base, sets, vary)
+    }
+
+    /// `base` with the `--set` arguments `sets` (`PATH=VALUE`) applied and validated, as a
+    /// sweep applies them.
+    ///
+    /// # Errors
+    /// As [`Plan::new`].
+    pub fn with_sets(base: &Config, sets: &[String]) -> Result<Config, SimError> {
+        Ok(Plan::build(base, sets, &[])?.base)
+    }
+
+    fn build(base: &Config, sets: &[String], vary: &[String]) -> Result<Self, SimError> {
         let json = serde_json::to_value(base)
             .map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
         let mut seen: Vec<(String, &str)> = Vec::new();
@@ -490,6 +503,9 @@ mod tests {
         assert_eq!(p.config(19).unwrap().needs[0].control_threshold, None);
         assert_eq!(p.config(19).unwrap().robot.dwell_ticks, 20);
         assert_eq!(plan(&[], &["robot.step=5:5:1"]).unwrap().cells(), 1);
+        let c = Plan::with_sets(&Config::conflict(), &args(&["robot.step=4"])).unwrap();
+        assert_eq!(c.robot.step, 4.0);
+        assert!(Plan::with_sets(&Config::conflict(), &args(&["robot.x=4"])).is_err());
     }
 
     #[test]
