@@ -165,7 +165,8 @@ pub fn run_replicate(
     }
 }
 
-/// Runs `replicates` paired replicates of both arms in `model` and compares them.
+/// Runs `replicates` paired replicates of both arms in `model` and compares them; replicate
+/// 0 of each arm is recorded for the plots.
 ///
 /// # Errors
 /// A controller error, or statistics on degenerate data.
@@ -174,6 +175,22 @@ pub fn compare(
     experiment: &str,
     config: Config,
     opts: &Options,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Comparison, SimError> {
+    compare_with(model, experiment, config, opts, true, progress)
+}
+
+/// [`compare`], recording replicate 0 of each arm only if `record` (a sweep draws no
+/// paths: its [`Comparison::recorded`] runs then hold no trace).
+///
+/// # Errors
+/// As [`compare`].
+pub fn compare_with(
+    model: Model,
+    experiment: &str,
+    config: Config,
+    opts: &Options,
+    record: bool,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Comparison, SimError> {
     let world = World::new(&config);
@@ -186,14 +203,12 @@ pub fn compare(
         .par_iter()
         .map(|&(arm, i)| {
             let seed = replicate_seed(opts.seed, i);
-            let r = run_replicate(
-                model,
-                &config,
-                &world,
-                arm,
-                seed,
-                recording(i, opts.replays),
-            );
+            let rec = if record {
+                recording(i, opts.replays)
+            } else {
+                Recording::Off
+            };
+            let r = run_replicate(model, &config, &world, arm, seed, rec);
             progress();
             r
         })

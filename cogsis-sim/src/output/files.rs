@@ -54,6 +54,10 @@ pub const RESULT_FILES: &[&str] = &[
     "ablation.csv",
     "ablation.svg",
     "replay.html",
+    "sweep.csv",
+    "sweep.json",
+    "heatmap.svg",
+    "line.svg",
 ];
 
 /// The sub-folders a result set may hold: one per model (`published/`, `intended/`), as a
