@@ -132,6 +132,14 @@ enum Command {
         /// with `merge`).
         #[arg(long, value_name = "K/N")]
         shard: Option<String>,
+        /// Also write replay.html for cell CELL (its index in sweep.csv): the cell's
+        /// comparison run again with its first --replay-replicates replicates of each arm
+        /// recorded (the same seeds, so the same runs as its row).
+        #[arg(long, value_name = "CELL")]
+        replay: Option<usize>,
+        /// Replicates per arm the cell's replay.html replays (at most 10).
+        #[arg(long, value_name = "K", default_value_t = experiments::DEFAULT_REPLAYS)]
+        replay_replicates: usize,
     },
     /// Join the result folders of a sweep's shards into the whole sweep's outputs, the same
     /// bytes as the unsharded run writes.
@@ -407,6 +415,8 @@ fn main() -> ExitCode {
             out,
             jobs,
             shard,
+            replay,
+            replay_replicates,
         } => {
             let args = SweepArgs {
                 setup,
@@ -419,6 +429,8 @@ fn main() -> ExitCode {
                 out,
                 jobs,
                 shard,
+                replay,
+                replay_replicates,
             };
             match sweep(&signals, args) {
                 Ok(()) => ExitCode::SUCCESS,
@@ -552,6 +564,8 @@ struct SweepArgs {
     out: Option<PathBuf>,
     jobs: Option<usize>,
     shard: Option<String>,
+    replay: Option<usize>,
+    replay_replicates: usize,
 }
 
 /// A progress bar on a terminal's stderr, else nothing.
@@ -594,6 +608,9 @@ fn sweep(signals: &Signals, a: SweepArgs) -> Result<(), SimError> {
         shard: a.shard.as_deref().map(Shard::parse).transpose()?,
     };
     let plan = Plan::new(&base, &a.set, &a.vary)?;
+    if let Some(cell) = a.replay {
+        sweep::check_replay(&plan, &opts, cell, a.replay_replicates)?;
+    }
     let dir = a
         .out
         .unwrap_or_else(|| PathBuf::from("results").join("sweep"));
@@ -612,7 +629,11 @@ fn sweep(signals: &Signals, a: SweepArgs) -> Result<(), SimError> {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let files = output::render_sweep(&summary)?;
+    let mut files = output::render_sweep(&summary)?;
+    if let Some(cell) = a.replay {
+        let c = sweep::replay_cell(&plan, &opts, cell, a.replay_replicates, &|| {})?;
+        files.extend(output::cell_replay(&c, cell, &plan.values(cell))?);
+    }
     {
         let deferred = signals.defer();
         output::publish(&dir, &files, &|| deferred.received())?;

@@ -335,3 +335,53 @@ fn bad_input_exits_2_naming_the_path_and_writes_nothing() {
         "--setup",
     );
 }
+
+#[test]
+fn replay_of_one_cell() {
+    let dir = scratch("replay-cell");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    let args = [
+        "sweep",
+        "--setup",
+        "conflict",
+        "--vary",
+        "needs[1].zone_threshold=10:30:3",
+        "-n",
+        "3",
+        "--replay",
+        "1",
+        "--replay-replicates",
+        "1",
+        "-o",
+        o,
+    ];
+    let stdout = ok(&run(&args));
+    assert!(stdout.contains("replay.html"), "{stdout}");
+    let page = std::fs::read_to_string(out.join("replay.html")).unwrap();
+    assert!(
+        page.contains("replay of cell 1 (20"),
+        "the cell's values in the title"
+    );
+    // The cell's rows are the same runs with or without the replay.
+    let with = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let plain = dir.join("plain");
+    let mut args_plain: Vec<&str> = args[..7].to_vec();
+    args_plain.extend(["-o", plain.to_str().unwrap()]);
+    ok(&run(&args_plain));
+    assert_eq!(
+        with,
+        std::fs::read_to_string(plain.join("sweep.csv")).unwrap()
+    );
+    // A cell that does not exist: exit 2, one line, nothing written.
+    let bad = dir.join("bad");
+    let mut args_bad: Vec<&str> = args[..7].to_vec();
+    args_bad.extend(["--replay", "3", "-o", bad.to_str().unwrap()]);
+    let r = run(&args_bad);
+    assert_eq!(r.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("--replay 3: the sweep has 3 cells"), "{err}");
+    assert!(!bad.exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -347,6 +347,64 @@ pub fn run(
     })
 }
 
+/// Checks a `--replay CELL` request before the sweep runs: the cell exists and the number of
+/// replayed replicates is allowed.
+///
+/// # Errors
+/// [`SimErrorKind::Invalid`] naming `--replay` or `--replay-replicates`.
+pub fn check_replay(
+    plan: &Plan,
+    opts: &SweepOptions,
+    cell: usize,
+    replays: usize,
+) -> Result<(), SimError> {
+    if cell >= plan.cells() {
+        return Err(invalid(format!(
+            "--replay {cell}: the sweep has {} cells (0 to {})",
+            plan.cells(),
+            plan.cells().saturating_sub(1)
+        )));
+    }
+    if replays == 0 || replays > crate::experiments::MAX_REPLAYS || replays > opts.replicates {
+        return Err(invalid(format!(
+            "--replay-replicates must lie between 1 and {} (and at most --replicates), got {replays}",
+            crate::experiments::MAX_REPLAYS
+        )));
+    }
+    Ok(())
+}
+
+/// Cell `cell`'s comparison run again with its first `replays` replicates of each arm
+/// recorded for the replay page: the same configuration and seeds as its row, so the same
+/// runs.
+///
+/// # Errors
+/// A bad cell or count ([`check_replay`]), or a run's error.
+pub fn replay_cell(
+    plan: &Plan,
+    opts: &SweepOptions,
+    cell: usize,
+    replays: usize,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Comparison, SimError> {
+    check_replay(plan, opts, cell, replays)?;
+    let config = plan.config(cell)?;
+    let cell_opts = Options {
+        replicates: opts.replicates,
+        seed: cell_seed(opts.seed, cell),
+        jobs: opts.jobs,
+        config: None,
+        models: match opts.model {
+            Model::Intended => Models::Intended,
+            Model::Published => Models::Published,
+        },
+        replays,
+    };
+    check_options(&cell_opts)?;
+    let pool = pool(opts.jobs)?;
+    pool.install(|| compare_with(opts.model, "sweep", config, &cell_opts, true, progress))
+}
+
 /// Reads the `sweep.json` of the result folder `dir`: a regular file of at most
 /// [`SUMMARY_MAX_BYTES`].
 ///

@@ -178,6 +178,38 @@ fn ablation_files(a: &Ablation) -> Result<Vec<File>, SimError> {
     Ok(files)
 }
 
+/// `replay.html` of one sweep cell (`sweep --replay CELL`), its varied values in the title.
+///
+/// # Errors
+/// Encoding errors.
+pub fn cell_replay(
+    c: &Comparison,
+    cell: usize,
+    values: &[serde_json::Value],
+) -> Result<Option<File>, SimError> {
+    let s = &c.summary;
+    let shown: Vec<String> = values.iter().map(sweep::value_text).collect();
+    replay_file(
+        "",
+        &format!(
+            "sweep, {} model: replay of cell {cell} ({})",
+            s.model,
+            shown.join(", ")
+        ),
+        &format!(
+            "{} replicates per arm, cell seed {}; {}; p = {}, A = {:.2}",
+            s.replicates,
+            s.seed,
+            replayed_text(&c.replays, "of each arm"),
+            table::p_text(s.mann_whitney_p),
+            s.vargha_delaney_a,
+        ),
+        c.model,
+        &c.config,
+        &c.replays,
+    )
+}
+
 /// `replay.html` under `prefix` for `runs` (none if there are none to replay).
 fn replay_file(
     prefix: &str,
