@@ -66,7 +66,14 @@ fn homeostatic_variable_is_validated_on_deserialization() {
     ] {
         let err = serde_json::from_str::<HomeostaticVariable>(&doc)
             .expect_err(&format!("accepted {doc}"));
-        assert!(err.to_string().contains(what), "{doc}: {err}");
+        // A number beyond f32 is read as ∞ (and then refused by the validation) or, where a
+        // dependent enables serde_json's `float_roundtrip` (the workspace's simulator does),
+        // refused by the parser as out of range: refused either way.
+        let out_of_range = doc.contains("1e39") && err.to_string().contains("out of range");
+        assert!(
+            err.to_string().contains(what) || out_of_range,
+            "{doc}: {err}"
+        );
     }
     // The same fields with a valid state are accepted (failed latched at a low value).
     let v: HomeostaticVariable = serde_json::from_str(&variable_json(CHARGE, 0.05, true)).unwrap();
