@@ -5,7 +5,7 @@
 //! the lanes are [`wide::f32x8`] (SSE2/AVX on x86-64, NEON on aarch64, simd128 on wasm, plain
 //! arrays elsewhere); for `f64` they are plain arrays ([`Arr`]), which the compiler may or
 //! may not vectorise. Every operation is an exact IEEE operation (or, for
-//! [`Lanes::exp_fast`] and [`Lanes::bump_band`], the same sequence of them as the scalar
+//! `Lanes::exp_fast` and `Lanes::bump_band`, the same sequence of them as the scalar
 //! [`Real::exp_fast`] and [`Real::bump_band`]), never a fused multiply-add or an
 //! approximate reciprocal, so a lane gives bit for bit what the scalar code gives, on every
 //! target and with or without `std`, for every input the step produces (tested on the

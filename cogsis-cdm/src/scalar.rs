@@ -299,7 +299,7 @@ pub(crate) mod band32 {
 
 /// e^x in `f32` without branches (Cephes `expf`: x = n ln 2 + r, |r| ≤ ½ ln 2, degree-6
 /// polynomial for e^r, then the exponent bits of 2^n). The lane version
-/// ([`Lanes::exp_fast`](crate::lanes::Lanes::exp_fast)) is the same sequence of operations.
+/// (`Lanes::exp_fast`) is the same sequence of operations.
 #[inline(always)]
 fn exp_f32(x: f32) -> f32 {
     use exp32::*;
