@@ -67,8 +67,9 @@ fn main() {
                 "thinned trace: lower timing.cap"
             );
             for (k, (need, s)) in config.needs.iter().zip(&mut needs).enumerate() {
+                let zone = world.zones()[k];
                 let goal = |x: f64, y: f64| {
-                    let inside = World::in_zone(need, &world.light(x, y));
+                    let inside = World::in_zone(&zone, &world.light(x, y));
                     match need.polarity {
                         Polarity::Restore => inside,
                         Polarity::Avoid => !inside,
@@ -105,8 +106,8 @@ fn main() {
             for p in &r.trace {
                 ticks += 1;
                 let rgb = world.light(p.x, p.y);
-                for (z, need) in in_zone.iter_mut().zip(&config.needs) {
-                    *z += usize::from(World::in_zone(need, &rgb));
+                for (z, zone) in in_zone.iter_mut().zip(world.zones()) {
+                    *z += usize::from(World::in_zone(zone, &rgb));
                 }
                 behaviour[match p.behaviour {
                     Behaviour::Dwell => 0,

@@ -81,7 +81,7 @@ fn main() {
                 println!(
                     "traversal   walls {:<9} to the {} lamp: median {:.1} s, q3 {:.1} s",
                     format!("{wall_turn:?}"),
-                    cogsis_sim::config::channel_name(a.channel),
+                    a.channel,
                     a.quartiles[1],
                     a.quartiles[2]
                 );

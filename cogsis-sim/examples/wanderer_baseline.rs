@@ -26,7 +26,7 @@ fn main() {
             for i in 0..200 {
                 let seed = replicate_seed(1, i);
                 let dm = FixedDm::new(config.needs.len(), NeedSet::EMPTY);
-                let mut brain = CogsisBrain::with_urgencies(&config, dm, false).unwrap();
+                let mut brain = CogsisBrain::<_, 2>::with_urgencies(&config, dm, false).unwrap();
                 let spec = RunSpec {
                     record: true,
                     ..RunSpec::default()
@@ -37,7 +37,7 @@ fn main() {
                 in_zone += r
                     .trace
                     .iter()
-                    .filter(|p| World::in_zone(&config.needs[1], &world.light(p.x, p.y)))
+                    .filter(|p| World::in_zone(&world.zones()[1], &world.light(p.x, p.y)))
                     .count();
                 ticks += r.trace.len();
             }

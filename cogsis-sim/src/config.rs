@@ -22,40 +22,61 @@ use cogsis_sensors::{
 use serde::{Deserialize, Serialize};
 
 pub mod lab;
+pub mod triad;
 
-use crate::models::intended::cogsis::NEEDS;
 use crate::models::published::Mechanisms;
 
-/// A colour channel of the robot's RGB sensor: `cogsis_sensors`' channel (red 0, green 1,
-/// blue 2), written lower-case (`"red"`) in files.
-pub use cogsis_sensors::Channel;
+/// Most colour channels a configuration may name: the width of the robot's light sensor as
+/// the controller sees it (channels past a configuration's own are dark).
+pub const MAX_CHANNELS: usize = 8;
+/// Most needs a configuration may hold (the simulator's controllers are built for 1 to 8).
+pub const MAX_NEEDS: usize = 8;
+/// The light at a point, per channel in the order of the configuration's `channels`;
+/// entries past the configuration's channels are 0.
+pub type Light = [f64; MAX_CHANNELS];
 
-/// The lower-case name of a channel (`red`, `green`, `blue`), as in files and outputs.
-pub const fn channel_name(c: Channel) -> &'static str {
-    match c {
-        Channel::Red => "red",
-        Channel::Green => "green",
-        Channel::Blue => "blue",
-    }
+/// Red, green and blue light as a [`Light`] of the paper's channels (the rest dark).
+pub fn rgb_light(rgb: [f64; 3]) -> Light {
+    let mut l = [0.0; MAX_CHANNELS];
+    l[..3].copy_from_slice(&rgb);
+    l
 }
 
-/// The file format of a [`Channel`]: its lower-case name.
-pub(crate) mod channel_format {
-    use super::{Channel, channel_name};
-    use serde::{Deserialize, Deserializer, Serializer, de::Error};
+/// The paper's channels, `red`, `green`, `blue`: the default of [`Config::channels`].
+pub fn rgb_channels() -> Vec<String> {
+    vec!["red".into(), "green".into(), "blue".into()]
+}
 
-    #[allow(clippy::trivially_copy_pass_by_ref)] // the signature serde's `with` requires
-    pub(crate) fn serialize<S: Serializer>(c: &Channel, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(channel_name(*c))
+/// A colour channel: an index into the configuration's [`Config::channels`] (in files a
+/// channel is written by its name, `"red"`; [`Config::channel`] looks it up).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default, Serialize, Deserialize,
+)]
+#[serde(transparent)]
+pub struct Channel(u8);
+
+impl Channel {
+    /// Red, the first of the paper's channels.
+    pub const RED: Channel = Channel(0);
+    /// Green, the second.
+    pub const GREEN: Channel = Channel(1);
+    /// Blue, the third.
+    pub const BLUE: Channel = Channel(2);
+    /// The paper's channels in order (the published model's sensor).
+    pub const RGB: [Channel; 3] = [Channel::RED, Channel::GREEN, Channel::BLUE];
+
+    /// The channel at `index`, if it is below [`MAX_CHANNELS`].
+    pub const fn from_index(index: usize) -> Option<Channel> {
+        if index < MAX_CHANNELS {
+            Some(Channel(index as u8))
+        } else {
+            None
+        }
     }
 
-    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Channel, D::Error> {
-        // Owned: a `serde_json::Value` (a sweep's edited configuration) lends no `&str`.
-        let name = String::deserialize(d)?;
-        Channel::ALL
-            .into_iter()
-            .find(|&c| channel_name(c) == name)
-            .ok_or_else(|| D::Error::unknown_variant(&name, &["red", "green", "blue"]))
+    /// Its index in the configuration's channels (and in a [`Light`]).
+    pub const fn index(self) -> usize {
+        self.0 as usize
     }
 }
 
@@ -67,6 +88,9 @@ pub enum Setup {
     Homeostasis,
     /// One red lamp that both charges and heats; heat is a need to avoid.
     Conflict,
+    /// Three needs (the paper's discussion: more needs than two): charge under a blue lamp,
+    /// heat to avoid under a red one, repair under a green one ([`Config::triad`]).
+    Triad,
 }
 
 impl Setup {
@@ -75,6 +99,7 @@ impl Setup {
         match self {
             Setup::Homeostasis => "homeostasis",
             Setup::Conflict => "conflict",
+            Setup::Triad => "triad",
         }
     }
 }
@@ -91,14 +116,13 @@ pub struct Arena {
 
 /// A lamp: light I(d) = `peak` · exp(−d² / (2 `spread`²)) in its channel at distance d;
 /// the light of several lamps adds per channel.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Lamp {
     /// Position `[x, y]`, cm (may lie on a wall).
     pub position: [f64; 2],
-    /// The colour channel it lights.
-    #[serde(with = "channel_format")]
-    pub channel: Channel,
+    /// The name of the colour channel it lights (one of [`Config::channels`]).
+    pub channel: String,
     /// Light at the lamp itself. Reference 159.6.
     pub peak: f64,
     /// Gaussian spread σ, cm. Reference 50 (so 2σ² = 5000).
@@ -143,9 +167,9 @@ pub struct Need {
     /// Failure point, if the need has one.
     #[serde(with = "fail_format")]
     pub fail: Option<FailPoint>,
-    /// The zone: where the light of `zone_channel` exceeds `zone_threshold`.
-    #[serde(with = "channel_format")]
-    pub zone_channel: Channel,
+    /// The zone: where the light of the channel named `zone_channel` (one of
+    /// [`Config::channels`]) exceeds `zone_threshold`.
+    pub zone_channel: String,
     /// Light level above which the robot is in the zone.
     pub zone_threshold: f32,
     /// Restore a deficit or avoid an excess.
@@ -219,7 +243,10 @@ impl Need {
             min: variable.min,
             max: variable.max,
             fail: variable.fail,
-            zone_channel: Channel::from_index(zone.channel).unwrap_or(Channel::Red),
+            zone_channel: rgb_channels()
+                .into_iter()
+                .nth(zone.channel)
+                .unwrap_or_else(|| "red".into()),
             zone_threshold: zone.above,
             polarity,
             baseline,
@@ -247,10 +274,15 @@ impl Need {
         HomeostaticVariable::new(self.homeostatic())
     }
 
-    /// The need's zone: light in `zone_channel` above `zone_threshold`.
-    pub fn zone(&self) -> Zone {
+    /// The need's zone among `channels` (a configuration's [`Config::channels`]): light in
+    /// `zone_channel` above `zone_threshold`. A channel `channels` does not name (not in a
+    /// validated configuration) gives a zone the robot is never in.
+    pub fn zone(&self, channels: &[String]) -> Zone {
         Zone {
-            channel: self.zone_channel.index(),
+            channel: channels
+                .iter()
+                .position(|c| *c == self.zone_channel)
+                .unwrap_or(usize::MAX),
             above: self.zone_threshold,
         }
     }
@@ -381,13 +413,20 @@ pub struct Config {
     pub setup: Setup,
     /// The arena.
     pub arena: Arena,
+    /// The names of the colour channels of the robot's light sensor, in sensor order (1 to
+    /// [`MAX_CHANNELS`], distinct; default the paper's `red`, `green`, `blue`). Lamps, zones
+    /// and the memory's columns refer to them.
+    #[serde(default = "rgb_channels")]
+    pub channels: Vec<String>,
     /// The lamps.
     pub lamps: Vec<Lamp>,
-    /// The needs, in the CDM's attractor order (need 0 = temperature, need 1 = charge).
+    /// The needs (1 to [`MAX_NEEDS`]), in the CDM's attractor order (in the paper's setups
+    /// need 0 = temperature, need 1 = charge).
     pub needs: Vec<Need>,
-    /// The trained internal image, one row per need, columns red, green, blue: +1 where the
-    /// need is associated with the colour (the published simulation wrote these in by hand).
-    pub memory: Vec<[bool; 3]>,
+    /// The trained internal image, one row per need, one column per channel (in `channels`
+    /// order): `true` where the need is associated with the colour (the published simulation
+    /// wrote these in by hand).
+    pub memory: Vec<Vec<bool>>,
     /// Light level above which a colour counts as seen, for online learning.
     pub colour_event_threshold: f64,
     /// The robot.
@@ -528,12 +567,14 @@ impl Config {
         match setup {
             Setup::Homeostasis => Config::homeostasis(),
             Setup::Conflict => Config::conflict(),
+            Setup::Triad => Config::triad(),
         }
     }
 
-    fn base(setup: Setup, lamps: Vec<Lamp>, needs: Vec<Need>, memory: Vec<[bool; 3]>) -> Self {
+    fn base(setup: Setup, lamps: Vec<Lamp>, needs: Vec<Need>, memory: Vec<Vec<bool>>) -> Self {
         Config {
             setup,
+            channels: rgb_channels(),
             arena: Arena {
                 width: 224.0,
                 height: 108.0,
@@ -570,13 +611,13 @@ impl Config {
         let lamps = vec![
             Lamp {
                 position: [0.0, 98.0],
-                channel: Channel::Red,
+                channel: "red".into(),
                 peak: PEAK,
                 spread: SPREAD,
             },
             Lamp {
                 position: [224.0, 58.0],
-                channel: Channel::Blue,
+                channel: "blue".into(),
                 peak: PEAK,
                 spread: SPREAD,
             },
@@ -601,7 +642,7 @@ impl Config {
             Setup::Homeostasis,
             lamps,
             needs,
-            vec![[true, false, false], [false, false, true]],
+            vec![vec![true, false, false], vec![false, false, true]],
         )
     }
 
@@ -610,7 +651,7 @@ impl Config {
     pub fn conflict() -> Self {
         let lamps = vec![Lamp {
             position: [0.0, 98.0],
-            channel: Channel::Red,
+            channel: "red".into(),
             peak: PEAK,
             spread: SPREAD,
         }];
@@ -634,7 +675,7 @@ impl Config {
             Setup::Conflict,
             lamps,
             needs,
-            vec![[true, false, false], [true, false, false]],
+            vec![vec![true, false, false], vec![true, false, false]],
         )
     }
 
@@ -671,6 +712,7 @@ impl Config {
         }
         within("arena.width", self.arena.width, ARENA_MIN, ARENA_MAX)?;
         within("arena.height", self.arena.height, ARENA_MIN, ARENA_MAX)?;
+        self.validate_channels()?;
         if self.lamps.len() > LAMPS_MAX {
             return bad(format!(
                 "lamps must hold at most {LAMPS_MAX} lamps, got {}",
@@ -695,10 +737,11 @@ impl Config {
                 SPREAD_MIN,
                 SPREAD_MAX,
             )?;
+            self.named_channel(&format!("lamps[{i}].channel"), &l.channel)?;
         }
-        if self.needs.len() != NEEDS {
+        if !(1..=MAX_NEEDS).contains(&self.needs.len()) {
             return bad(format!(
-                "needs must hold exactly {NEEDS} needs (the CogSis controller's: temperature, charge), got {}",
+                "needs must hold 1 to {MAX_NEEDS} needs, got {}",
                 self.needs.len()
             ));
         }
@@ -709,8 +752,28 @@ impl Config {
                 self.memory.len()
             ));
         }
+        for (i, row) in self.memory.iter().enumerate() {
+            if row.len() != self.channels.len() {
+                return bad(format!(
+                    "memory[{i}] must have one entry per channel ({}: {}), got {}",
+                    self.channels.len(),
+                    self.channels.join(", "),
+                    row.len()
+                ));
+            }
+        }
         for (i, n) in self.needs.iter().enumerate() {
             let p = format!("needs[{i}]");
+            if n.name.trim().is_empty() {
+                return bad(format!("{p}.name must not be empty"));
+            }
+            if let Some(j) = self.needs[..i].iter().position(|m| m.name == n.name) {
+                return bad(format!(
+                    "{p}.name must differ from the other needs' names, got \"{}\" (also needs[{j}].name)",
+                    n.name
+                ));
+            }
+            self.named_channel(&format!("{p}.zone_channel"), &n.zone_channel)?;
             for (field, v) in [
                 ("start", n.start),
                 ("rise", n.rise),
@@ -842,6 +905,71 @@ impl Config {
             ));
         }
         Ok(())
+    }
+
+    /// Checks `channels`: 1 to [`MAX_CHANNELS`] distinct, non-empty names.
+    fn validate_channels(&self) -> Result<(), ConfigError> {
+        let bad = |msg: String| Err(ConfigError::new(ConfigErrorKind::Invalid, msg));
+        if !(1..=MAX_CHANNELS).contains(&self.channels.len()) {
+            return bad(format!(
+                "channels must name 1 to {MAX_CHANNELS} colour channels, got {}",
+                self.channels.len()
+            ));
+        }
+        for (i, c) in self.channels.iter().enumerate() {
+            if c.trim().is_empty() || c.len() > 32 {
+                return bad(format!(
+                    "channels[{i}] must be a name of 1 to 32 bytes, got \"{c}\""
+                ));
+            }
+            if self.channels[..i].contains(c) {
+                return bad(format!("channels[{i}] names \"{c}\" twice"));
+            }
+        }
+        Ok(())
+    }
+
+    /// `name` (the value of the field at `path`) must be one of `channels`.
+    fn named_channel(&self, path: &str, name: &str) -> Result<Channel, ConfigError> {
+        self.channel(name).ok_or_else(|| {
+            ConfigError::new(
+                ConfigErrorKind::Invalid,
+                format!(
+                    "{path} must name one of the channels ({}), got \"{name}\"",
+                    self.channels.join(", ")
+                ),
+            )
+        })
+    }
+
+    /// The channel called `name`, if [`Config::channels`] has it.
+    pub fn channel(&self, name: &str) -> Option<Channel> {
+        self.channels
+            .iter()
+            .position(|c| c == name)
+            .and_then(Channel::from_index)
+    }
+
+    /// The name of channel `c` (`"?"` for a channel this configuration does not have).
+    pub fn channel_name(&self, c: Channel) -> &str {
+        self.channels.get(c.index()).map_or("?", String::as_str)
+    }
+
+    /// The channel of lamp `lamp`'s light (`None` for a lamp it does not have or whose
+    /// channel it does not name; neither in a validated configuration).
+    pub fn lamp_channel(&self, lamp: usize) -> Option<Channel> {
+        self.lamps.get(lamp).and_then(|l| self.channel(&l.channel))
+    }
+
+    /// Need `need`'s zone ([`Need::zone`] among this configuration's channels).
+    pub fn zone(&self, need: usize) -> Option<Zone> {
+        self.needs.get(need).map(|n| n.zone(&self.channels))
+    }
+
+    /// Whether this is the paper's shape: two needs and the channels red, green, blue (what
+    /// the published model is written for).
+    pub fn is_paper_shape(&self) -> bool {
+        self.needs.len() == 2 && self.channels == rgb_channels()
     }
 
     /// The CDM steps one run of the intended model takes at most: the control ticks within
@@ -1003,13 +1131,13 @@ mod tests {
         let (heat, charge) = (&c.needs[0], &c.needs[1]);
         assert_eq!(heat.homeostatic(), presets::CONFLICT_TEMPERATURE);
         assert_eq!(charge.homeostatic(), presets::CONFLICT_CHARGE);
-        assert_eq!(heat.zone(), Zone::CONFLICT_HEATING);
-        assert_eq!(charge.zone(), Zone::CONFLICT_CHARGING);
+        assert_eq!(heat.zone(&rgb_channels()), Zone::CONFLICT_HEATING);
+        assert_eq!(charge.zone(&rgb_channels()), Zone::CONFLICT_CHARGING);
         let h = Config::homeostasis();
         assert_eq!(h.needs[0].homeostatic(), presets::HOMEOSTASIS_TEMPERATURE);
         assert_eq!(h.needs[1].homeostatic(), presets::HOMEOSTASIS_CHARGE);
-        assert_eq!(h.needs[0].zone(), Zone::HOMEOSTASIS_WARMING);
-        assert_eq!(h.needs[1].zone(), Zone::HOMEOSTASIS_CHARGING);
+        assert_eq!(h.needs[0].zone(&rgb_channels()), Zone::HOMEOSTASIS_WARMING);
+        assert_eq!(h.needs[1].zone(&rgb_channels()), Zone::HOMEOSTASIS_CHARGING);
         assert_eq!(heat.control_threshold, Some(25.0));
         assert_eq!(charge.control_threshold, Some(2.5));
         assert_eq!(h.needs[0].control_threshold, Some(20.0));
@@ -1225,14 +1353,41 @@ mod tests {
             ("robot.step", |c| c.robot.step = 1e-300),
             ("robot.wall_margin", |c| c.robot.wall_margin = 1e308),
             ("robot.proximity_range", |c| c.robot.proximity_range = 1e308),
-            ("needs must hold exactly 2", |c| {
-                c.needs.pop();
-                c.memory.pop();
+            ("needs must hold 1 to 8", |c| {
+                c.needs.clear();
+                c.memory.clear();
             }),
-            ("needs must hold exactly 2", |c| {
+            ("needs must hold 1 to 8", |c| {
+                for i in 0..7 {
+                    let mut n = c.needs[0].clone();
+                    n.name = format!("extra{i}");
+                    c.needs.push(n);
+                    c.memory.push(vec![false; 3]);
+                }
+            }),
+            ("needs[2].name must differ", |c| {
                 c.needs.push(c.needs[0].clone());
-                c.memory.push([false; 3]);
+                c.memory.push(vec![false; 3]);
             }),
+            (
+                "lamps[0].channel must name one of the channels (red, green, blue)",
+                |c| {
+                    c.lamps[0].channel = "ir".into();
+                },
+            ),
+            ("needs[1].zone_channel", |c| {
+                c.needs[1].zone_channel = "Red".into()
+            }),
+            (
+                "memory[1] must have one entry per channel (3: red, green, blue), got 2",
+                |c| {
+                    c.memory[1].pop();
+                },
+            ),
+            ("channels[3] names \"red\" twice", |c| {
+                c.channels.push("red".into())
+            }),
+            ("channels must name 1 to 8", |c| c.channels.clear()),
             ("needs[1].min", |c| {
                 c.needs[1].min = -1.0;
             }),
@@ -1251,7 +1406,7 @@ mod tests {
             }),
             ("needs[0].max", |c| c.needs[0].max = f32::MAX),
             ("lamps must hold at most 64", |c| {
-                c.lamps = vec![c.lamps[0]; 65];
+                c.lamps = vec![c.lamps[0].clone(); 65];
             }),
         ];
         for (field, edit) in cases {
@@ -1275,15 +1430,15 @@ mod tests {
         c.robot.wall_margin = limits::ARENA_MAX;
         c.needs[1].min = 0.0;
         c.validate().unwrap();
-        CogsisBrain::with_urgencies(&c, cdm(1).unwrap(), true).unwrap();
-        CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+        CogsisBrain::<_, 2>::with_urgencies(&c, cdm(1).unwrap(), true).unwrap();
+        CogsisBrain::<_, 2>::with_raw_values(&c, threshold::<2>(&c).unwrap()).unwrap();
         c.robot.probe_angle_deg = limits::PROBE_MIN_DEG;
         c.robot.step = limits::ARENA_MAX;
         c.timing.cdm_step = limits::CDM_STEP_MIN;
         c.timing.cap = 1.0;
         c.validate().unwrap();
-        CogsisBrain::with_urgencies(&c, cdm(1).unwrap(), false).unwrap();
-        CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+        CogsisBrain::<_, 2>::with_urgencies(&c, cdm(1).unwrap(), false).unwrap();
+        CogsisBrain::<_, 2>::with_raw_values(&c, threshold::<2>(&c).unwrap()).unwrap();
     }
 
     /// Issue 10, item 6: `/dev/zero` read without bound, a FIFO without a writer hung.

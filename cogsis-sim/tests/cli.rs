@@ -272,9 +272,11 @@ fn training_and_traversal_run() {
     assert_eq!(
         keys,
         [
+            "channels",
             "expected",
             "experiment",
             "learned",
+            "needs",
             "replicates",
             "success_rate"
         ]

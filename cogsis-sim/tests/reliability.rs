@@ -499,11 +499,20 @@ fn values_a_run_rejects_are_refused_with_their_path() {
         ("robot.wall_margin", |v| {
             v["robot"]["wall_margin"] = serde_json::json!(1e308);
         }),
-        ("needs must hold exactly 2", |v| {
-            v["needs"].as_array_mut().unwrap().pop();
+        ("needs must hold 1 to 8", |v| {
+            v["needs"] = serde_json::json!([]);
+            v["memory"] = serde_json::json!([]);
+        }),
+        ("memory must have one row per need", |v| {
             v["memory"].as_array_mut().unwrap().pop();
         }),
-        ("needs must hold exactly 2", |v| {
+        ("memory[0] must have one entry per channel", |v| {
+            v["memory"][0] = serde_json::json!([true]);
+        }),
+        ("lamps[0].channel must name one of the channels", |v| {
+            v["lamps"][0]["channel"] = serde_json::json!("ir");
+        }),
+        ("needs[2].name must differ", |v| {
             let n = v["needs"][0].clone();
             v["needs"].as_array_mut().unwrap().push(n);
             v["memory"]
@@ -613,7 +622,7 @@ fn configs_at_the_bounds_run_bounded_and_finite() {
             c.robot.probe_angle_deg = limits::PROBE_MIN_DEG;
         },
         |c| {
-            c.lamps = vec![c.lamps[0]; limits::LAMPS_MAX];
+            c.lamps = vec![c.lamps[0].clone(); limits::LAMPS_MAX];
             for (i, l) in c.lamps.iter_mut().enumerate() {
                 l.peak = limits::LIGHT_MAX;
                 l.spread = if i % 2 == 0 {

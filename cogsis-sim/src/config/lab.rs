@@ -77,8 +77,8 @@ mod tests {
             assert_eq!(lab.lamps.len(), reference.lamps.len());
             for (l, r) in lab.lamps.iter().zip(&reference.lamps) {
                 assert_eq!(
-                    (l.position, l.channel, l.peak),
-                    (r.position, r.channel, r.peak)
+                    (l.position, &l.channel, l.peak),
+                    (r.position, &r.channel, r.peak)
                 );
                 assert_eq!(l.spread, 16.0);
             }

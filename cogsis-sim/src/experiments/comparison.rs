@@ -23,19 +23,20 @@ pub struct PaperFigures {
 }
 
 impl PaperFigures {
-    /// The paper's simulated results for `setup`.
-    pub const fn of(setup: Setup) -> Self {
+    /// The paper's simulated results for `setup` (`None` for a setup the paper did not run).
+    pub const fn of(setup: Setup) -> Option<Self> {
         match setup {
-            Setup::Homeostasis => PaperFigures {
+            Setup::Homeostasis => Some(PaperFigures {
                 replicates: 25,
                 p: 0.005,
                 a: 0.73,
-            },
-            Setup::Conflict => PaperFigures {
+            }),
+            Setup::Conflict => Some(PaperFigures {
                 replicates: 26,
                 p: 0.002,
                 a: 0.74,
-            },
+            }),
+            Setup::Triad => None,
         }
     }
 }
@@ -124,8 +125,8 @@ pub struct ComparisonSummary {
     /// Percentile bootstrap 95 % interval of A (2,000 resamples, seeded by the experiment
     /// seed).
     pub a_ci95: [f64; 2],
-    /// The paper's figures for the setup.
-    pub paper: PaperFigures,
+    /// The paper's figures for the setup (`null` for a setup the paper did not run).
+    pub paper: Option<PaperFigures>,
 }
 
 /// A comparison's full outcome.

@@ -7,7 +7,7 @@ use crate::config::Config;
 use crate::error::SimError;
 use crate::experiments::{Options, Outcome, Replayed, split_recorded};
 use crate::models::RunResult;
-use crate::models::intended::cogsis::{self, CogsisBrain};
+use crate::models::intended::cogsis;
 use crate::models::intended::run::{RunSpec, run, start_pose};
 use crate::models::intended::world::World;
 use crate::seed::{flock_seed, replicate_seed};
@@ -19,12 +19,16 @@ pub struct TrainingSummary {
     pub experiment: String,
     /// Replicates.
     pub replicates: usize,
-    /// The learned internal image per replicate, in the paper's layout: rows charge,
-    /// temperature (the config's needs in reverse order for the two-need presets), columns
-    /// red, green, blue, entries 0/1.
-    pub learned: Vec<Vec<[u8; 3]>>,
+    /// The rows of the images below: the needs in the paper's layout, the configuration's
+    /// needs in reverse order (charge, temperature for the two-need presets).
+    pub needs: Vec<String>,
+    /// The columns: the configuration's channels, in order.
+    pub channels: Vec<String>,
+    /// The learned internal image per replicate, rows [`needs`](Self::needs), columns
+    /// [`channels`](Self::channels), entries 0/1.
+    pub learned: Vec<Vec<Vec<u8>>>,
     /// The expected image in the same layout.
-    pub expected: Vec<[u8; 3]>,
+    pub expected: Vec<Vec<u8>>,
     /// Share of replicates whose final image equals the expected one.
     pub success_rate: f64,
 }
@@ -67,7 +71,6 @@ pub(crate) fn training(
         .into_par_iter()
         .map(|i| {
             let seed = replicate_seed(opts.seed, i);
-            let dm = cogsis::cdm(flock_seed(seed))?;
             let spec = RunSpec {
                 record: i == 0 || i < opts.replays,
                 replay: i < opts.replays,
@@ -76,8 +79,11 @@ pub(crate) fn training(
                 ..RunSpec::default()
             };
             let pose = start_pose(&config, seed);
-            let mut b = CogsisBrain::with_flock(&config, dm, true)?;
-            let r = run(&config, &world, &mut b, pose, spec)?;
+            let decider = cogsis::Decider::Cdm {
+                flock_seed: flock_seed(seed),
+            };
+            let mut b = cogsis::brain(&config, decider, true)?;
+            let r = run(&config, &world, &mut *b, pose, spec)?;
             progress();
             Ok(r)
         })
@@ -113,6 +119,8 @@ pub(crate) fn training(
     let summary = TrainingSummary {
         experiment: "training".into(),
         replicates: opts.replicates,
+        needs: config.needs.iter().rev().map(|n| n.name.clone()).collect(),
+        channels: config.channels.clone(),
         learned,
         expected: paper_layout(&config.memory),
         success_rate: successes as f64 / opts.replicates as f64,
@@ -126,10 +134,11 @@ pub(crate) fn training(
     })))
 }
 
-/// The paper's layout: rows charge then temperature, i.e. the needs in reverse order.
-fn paper_layout(m: &[[bool; 3]]) -> Vec<[u8; 3]> {
+/// The paper's layout: the needs in reverse order (rows charge then temperature for the
+/// two-need presets), entries 0/1.
+fn paper_layout(m: &[Vec<bool>]) -> Vec<Vec<u8>> {
     m.iter()
         .rev()
-        .map(|r| [u8::from(r[0]), u8::from(r[1]), u8::from(r[2])])
+        .map(|r| r.iter().map(|&b| u8::from(b)).collect())
         .collect()
 }

@@ -4,12 +4,11 @@ use cogsis_cdm::NeedSet;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::config::{Channel, Config, Polarity, channel_name};
+use crate::config::{Config, Polarity};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::{Options, Outcome, Replayed, split_recorded};
 use crate::models::RunResult;
-use crate::models::intended::cogsis::CogsisBrain;
-use crate::models::intended::fixed::FixedDm;
+use crate::models::intended::cogsis;
 use crate::models::intended::run::{RunSpec, run};
 use crate::models::intended::world::{Pose, World};
 use crate::seed::{mix, replicate_seed, unit};
@@ -20,9 +19,8 @@ use crate::stats;
 pub struct TraversalArm {
     /// The need whose zone is the goal.
     pub need: String,
-    /// The lamp's colour.
-    #[serde(with = "crate::config::channel_format")]
-    pub channel: Channel,
+    /// The lamp's colour (its channel's name).
+    pub channel: String,
     /// Seconds to reach the zone per replicate (the cap when not reached).
     pub traversal_seconds: Vec<f64>,
     /// Replicates that reached the zone before the cap.
@@ -106,12 +104,12 @@ pub(crate) fn traversal(
                     SimErrorKind::Config,
                     format!(
                         "no need to restore has its zone in lamp {li}'s {} light",
-                        channel_name(lamp.channel)
+                        lamp.channel
                     ),
                 )
             })?;
         let from = config.lamps[(li + config.lamps.len() - 1) % config.lamps.len()].position;
-        targets.push((need, lamp.channel, from));
+        targets.push((need, lamp.channel.clone(), from));
     }
     let world = World::new(&config);
     let jobs: Vec<(usize, usize)> = (0..targets.len())
@@ -120,12 +118,11 @@ pub(crate) fn traversal(
     let results: Vec<Result<RunResult, SimError>> = jobs
         .par_iter()
         .map(|&(t, i)| {
-            let (need, _, from) = targets[t];
+            let (need, _, from) = targets[t].clone();
             let seed = replicate_seed(opts.seed, i);
             let mut set = NeedSet::new();
             set.insert(need);
-            let dm = FixedDm::new(config.needs.len(), set);
-            let mut b = CogsisBrain::with_urgencies(&config, dm, false)?;
+            let mut b = cogsis::brain(&config, cogsis::Decider::Fixed(set), false)?;
             let spec = RunSpec {
                 record: i == 0 || i < opts.replays,
                 goal_zone: Some(need),
@@ -136,7 +133,7 @@ pub(crate) fn traversal(
             let r = run(
                 &config,
                 &world,
-                &mut b,
+                &mut *b,
                 traversal_start(&config, from, seed),
                 spec,
             )?;
@@ -160,7 +157,7 @@ pub(crate) fn traversal(
         let (plotted, replayed) = split_recorded(i, opts.replays, r);
         if let Some(run) = replayed {
             replays.push(Replayed {
-                arm: format!("to {} ({name})", channel_name(targets[t].1)),
+                arm: format!("to {} ({name})", targets[t].1),
                 replicate: i,
                 seed: replicate_seed(opts.seed, i),
                 run,
@@ -177,12 +174,12 @@ pub(crate) fn traversal(
         targets: targets
             .iter()
             .zip(per)
-            .map(|(&(need, channel, _), (secs, reached))| TraversalArm {
+            .map(|(&(need, ref channel, _), (secs, reached))| TraversalArm {
                 need: config
                     .needs
                     .get(need)
                     .map_or(String::new(), |n| n.name.clone()),
-                channel,
+                channel: channel.clone(),
                 quartiles: stats::quartiles(&secs),
                 traversal_seconds: secs,
                 reached,

@@ -13,7 +13,7 @@ pub mod intended;
 pub mod published;
 pub mod record;
 
-use crate::config::{Channel, channel_name};
+use crate::config::Channel;
 
 /// The two arms of a comparison.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
@@ -44,21 +44,23 @@ impl Arm {
 pub enum Behaviour {
     /// Nothing to seek or flee: straight ahead.
     Wander,
-    /// Climbing the gradient of a colour.
-    Seek(#[serde(with = "crate::config::channel_format")] Channel),
+    /// Climbing the gradient of a colour (a channel of the configuration's `channels`).
+    Seek(Channel),
     /// Descending the gradient of a colour.
-    Flee(#[serde(with = "crate::config::channel_format")] Channel),
+    Flee(Channel),
     /// Stopped while a need is being met.
     Dwell,
 }
 
 impl Behaviour {
-    /// Short label for tables and legends.
-    pub fn label(self) -> String {
+    /// Short label for tables and legends, the channel named from `channels` (a
+    /// configuration's [`Config::channels`](crate::config::Config::channels)).
+    pub fn label(self, channels: &[String]) -> String {
+        let name = |c: Channel| channels.get(c.index()).map_or("?", String::as_str);
         match self {
             Behaviour::Wander => "wander".into(),
-            Behaviour::Seek(c) => format!("seek {}", channel_name(c)),
-            Behaviour::Flee(c) => format!("flee {}", channel_name(c)),
+            Behaviour::Seek(c) => format!("seek {}", name(c)),
+            Behaviour::Flee(c) => format!("flee {}", name(c)),
             Behaviour::Dwell => "dwell".into(),
         }
     }
@@ -137,8 +139,8 @@ pub struct RunResult {
     pub reached: bool,
     /// First time (s) the internal image equalled the configured memory, with learning on.
     pub learned_at: Option<f64>,
-    /// The internal image at the end.
-    pub memory: Vec<[bool; 3]>,
+    /// The internal image at the end, one row per need, one column per channel.
+    pub memory: Vec<Vec<bool>>,
     /// Per-tick trace (empty unless recorded), bounded: every tick of the plotted window,
     /// the rest thinned to a fixed number of points once it outgrows it
     /// ([`record::Recorder`]).

@@ -71,12 +71,13 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
         s.experiment, s.model, s.replicates
     );
     let sub = format!(
-        "p = {}, A = {:.2} (95% CI {:.2}–{:.2}), paper A = {:.2}; seed {}; dashed: cap",
+        "p = {}, A = {:.2} (95% CI {:.2}–{:.2}){}; seed {}; dashed: cap",
         table::p_text(s.mann_whitney_p),
         s.vargha_delaney_a,
         s.a_ci95[0],
         s.a_ci95[1],
-        s.paper.a,
+        s.paper
+            .map_or(String::new(), |p| format!(", paper A = {:.2}", p.a)),
         s.seed
     );
     let runs: Vec<(String, &RunResult)> = c
@@ -116,7 +117,7 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
                     let sensed = Light::new(&c.config);
                     let (cx, cy) = (c.config.arena.width / 2.0, c.config.arena.height / 2.0);
                     plot::trace_in(&title, &c.config, &runs, &|x, y| {
-                        sensed.read([x - cx, y - cy])
+                        crate::config::rgb_light(sensed.read([x - cx, y - cy]))
                     })?
                 }
             }
@@ -421,7 +422,7 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                 .iter()
                 .map(|a| {
                     (
-                        format!("to {} ({})", crate::config::channel_name(a.channel), a.need),
+                        format!("to {} ({})", a.channel, a.need),
                         a.traversal_seconds.as_slice(),
                     )
                 })

@@ -15,10 +15,11 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 
-use crate::config::{Channel, Config};
+use crate::config::{Channel, Config, Light};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::ablation::AblationRow;
 use crate::models::intended::world::World;
+use crate::models::intended::world::display_weights;
 use crate::models::record::{EXCERPT_LENGTH, EXCERPT_START};
 use crate::models::{Behaviour, RunResult, TracePoint};
 
@@ -58,12 +59,23 @@ fn bound(v: f64) -> f64 {
     if v.is_finite() && v > 0.0 { v } else { 1.0 }
 }
 
-pub(crate) fn channel_colour(c: Channel) -> RGBColor {
-    match c {
-        Channel::Red => DARK_RED,
-        Channel::Green => RGBColor(30, 150, 50),
-        Channel::Blue => DARK_BLUE,
+/// The colour channel `c` of `config` is drawn in: red, green and blue as themselves, any
+/// other channel in its display colour ([`display_weights`]).
+pub(crate) fn channel_colour(config: &Config, c: Channel) -> RGBColor {
+    match config.channel_name(c) {
+        "red" => DARK_RED,
+        "green" => RGBColor(30, 150, 50),
+        "blue" => DARK_BLUE,
+        name => {
+            let [r, g, b] = display_weights(name, c.index()).map(|w| (w * 220.0) as u8);
+            RGBColor(r, g, b)
+        }
     }
+}
+
+/// The colour of the channel named `name` ([`channel_colour`]).
+pub(crate) fn named_colour(config: &Config, name: &str) -> RGBColor {
+    channel_colour(config, config.channel(name).unwrap_or_default())
 }
 
 /// Box plots of survival minutes per arm with the replicates as dots.
@@ -343,13 +355,18 @@ pub fn excerpt(trace: &[TracePoint]) -> (f64, f64) {
     (start, (start + EXCERPT_LENGTH).min(end))
 }
 
-pub(crate) fn behaviour_colour(b: Behaviour) -> RGBColor {
+pub(crate) fn behaviour_colour(config: &Config, b: Behaviour) -> RGBColor {
     match b {
-        Behaviour::Seek(c) => channel_colour(c),
-        Behaviour::Flee(c) => match c {
-            Channel::Red => RGBColor(230, 140, 0),
-            Channel::Green => RGBColor(120, 200, 120),
-            Channel::Blue => RGBColor(120, 180, 255),
+        Behaviour::Seek(c) => channel_colour(config, c),
+        Behaviour::Flee(c) => match config.channel_name(c) {
+            "red" => RGBColor(230, 140, 0),
+            "green" => RGBColor(120, 200, 120),
+            "blue" => RGBColor(120, 180, 255),
+            _ => {
+                let RGBColor(r, g, b) = channel_colour(config, c);
+                let lighter = |v: u8| v / 2 + 120;
+                RGBColor(lighter(r), lighter(g), lighter(b))
+            }
         },
         Behaviour::Wander => GREY,
         Behaviour::Dwell => BLACK,
@@ -361,8 +378,9 @@ fn arena_panel(
     config: &Config,
     label: &str,
     run: &RunResult,
-    light: &dyn Fn(f64, f64) -> [f64; 3],
+    light: &dyn Fn(f64, f64) -> Light,
 ) -> Result<(), SimError> {
+    let world = World::new(config);
     let (w, h) = (bound(config.arena.width), bound(config.arena.height));
     let (t0, t1) = excerpt(&run.trace);
     let caption = format!(
@@ -394,7 +412,7 @@ fn arena_panel(
     for i in 0..nx {
         for j in 0..ny {
             let (x, y) = (i as f64 * cell, j as f64 * cell);
-            let rgb = light(x + cell / 2.0, y + cell / 2.0);
+            let rgb = world.display(&light(x + cell / 2.0, y + cell / 2.0));
             let f = |v: f64| (v / 160.0).clamp(0.0, 1.0);
             let (r, g, b) = (f(rgb[0]), f(rgb[1]), f(rgb[2]));
             let c = RGBColor(
@@ -410,20 +428,20 @@ fn arena_panel(
     }
     chart.draw_series(cells).map_err(err("trace"))?;
     // Zone edges.
-    for need in &config.needs {
+    for (need, zone) in config.needs.iter().zip(world.zones()) {
         let mut pts = Vec::new();
         for i in 0..=nx * 2 {
             for j in 0..=ny * 2 {
                 let (x, y) = (i as f64 * cell / 2.0, j as f64 * cell / 2.0);
-                let inside = World::in_zone(need, &light(x, y));
-                let right = World::in_zone(need, &light(x + cell / 2.0, y));
-                let up = World::in_zone(need, &light(x, y + cell / 2.0));
+                let inside = World::in_zone(zone, &light(x, y));
+                let right = World::in_zone(zone, &light(x + cell / 2.0, y));
+                let up = World::in_zone(zone, &light(x, y + cell / 2.0));
                 if inside != right || inside != up {
                     pts.push((x, y));
                 }
             }
         }
-        let colour = channel_colour(need.zone_channel);
+        let colour = named_colour(config, &need.zone_channel);
         chart
             .draw_series(
                 pts.into_iter()
@@ -439,7 +457,7 @@ fn arena_panel(
         .collect();
     for pair in pts.windows(2) {
         let (a, b) = (pair[0], pair[1]);
-        let colour = behaviour_colour(a.behaviour);
+        let colour = behaviour_colour(config, a.behaviour);
         let style = if a.behaviour == Behaviour::Wander {
             colour.stroke_width(1)
         } else {
@@ -493,7 +511,7 @@ fn arena_panel(
                     clip(lamp.position[1], 0.0, h),
                 ),
                 8,
-                channel_colour(lamp.channel).filled(),
+                named_colour(config, &lamp.channel).filled(),
             )))
             .map_err(err("trace"))?;
     }
@@ -538,7 +556,7 @@ pub fn trace_in(
     title: &str,
     config: &Config,
     runs: &[(String, &RunResult)],
-    light: &dyn Fn(f64, f64) -> [f64; 3],
+    light: &dyn Fn(f64, f64) -> Light,
 ) -> Result<String, SimError> {
     register();
     let panel_h = 330;
@@ -551,17 +569,7 @@ pub fn trace_in(
         top.draw_text(title, &(FAMILY, 18).into_font().color(&BLACK), (12, 10))
             .map_err(err("trace"))?;
         let (leg, body) = rest.split_vertically(24);
-        legend(
-            &leg,
-            &[
-                ("seek red".into(), DARK_RED),
-                ("seek blue".into(), DARK_BLUE),
-                ("flee red".into(), RGBColor(230, 140, 0)),
-                ("wander".into(), GREY),
-                ("dwell (circles)".into(), BLACK),
-                ("start".into(), RGBColor(20, 170, 60)),
-            ],
-        )?;
+        legend(&leg, &trace_legend(config))?;
         let panels = body.split_evenly((runs.len().max(1), 1));
         for (area, (label, run)) in panels.iter().zip(runs) {
             arena_panel(area, config, label, run, light)?;
@@ -569,6 +577,41 @@ pub fn trace_in(
         root.present().map_err(err("trace"))?;
     }
     Ok(svg)
+}
+
+/// The trace plot's legend: seek (and, for needs to avoid, flee) the colour of each need's
+/// zone, in need order without repeats, then wander, dwell and start.
+/// The paper's two-need setups keep their fixed legend (seek red, seek blue, flee red).
+fn trace_legend(config: &Config) -> Vec<(String, RGBColor)> {
+    let mut items: Vec<(String, RGBColor)> = Vec::new();
+    if config.is_paper_shape() {
+        items = vec![
+            ("seek red".into(), DARK_RED),
+            ("seek blue".into(), DARK_BLUE),
+            ("flee red".into(), RGBColor(230, 140, 0)),
+        ];
+    } else {
+        let mut behaviours = Vec::new();
+        for n in &config.needs {
+            let c = config.channel(&n.zone_channel).unwrap_or_default();
+            behaviours.push(Behaviour::Seek(c));
+            if n.polarity == crate::config::Polarity::Avoid {
+                behaviours.push(Behaviour::Flee(c));
+            }
+        }
+        for b in behaviours {
+            let label = b.label(&config.channels);
+            if !items.iter().any(|(l, _)| *l == label) {
+                items.push((label, behaviour_colour(config, b)));
+            }
+        }
+    }
+    items.extend([
+        ("wander".into(), GREY),
+        ("dwell (circles)".into(), BLACK),
+        ("start".into(), RGBColor(20, 170, 60)),
+    ]);
+    items
 }
 
 /// Each need's colour in the timeline (and the replay page): its zone's channel, except that
@@ -580,7 +623,7 @@ pub(crate) fn need_colours(config: &Config) -> Vec<RGBColor> {
         .map(|n| match n.name.as_str() {
             "temperature" => DARK_RED,
             "charge" => DARK_BLUE,
-            _ => channel_colour(n.zone_channel),
+            _ => named_colour(config, &n.zone_channel),
         })
         .collect()
 }
@@ -798,7 +841,7 @@ mod tests {
                     t: f64::from(k) * 0.45,
                     x: if k == 7 { big } else { 100.0 },
                     y: 50.0,
-                    behaviour: Behaviour::Seek(Channel::Red),
+                    behaviour: Behaviour::Seek(Channel::RED),
                     active: 1,
                 })
                 .collect();

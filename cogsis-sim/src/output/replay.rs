@@ -23,7 +23,7 @@
 
 use serde::Serialize;
 
-use crate::config::{Channel, Config, Polarity, channel_name};
+use crate::config::{Channel, Config, Polarity};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::{Model, Replayed, cause_name};
 use crate::models::intended::world::World;
@@ -57,29 +57,27 @@ pub const TRACE_COLUMNS: usize = 5;
 /// Columns of the timeline before the internal variables: time, active needs.
 pub const TIMELINE_COLUMNS: usize = 2;
 
-/// A behaviour as the page codes it: 0 wander, 1 dwell, 2 + channel seek, 5 + channel flee
-/// (channels red 0, green 1, blue 2).
-pub fn behaviour_code(b: Behaviour) -> i32 {
+/// A behaviour as the page codes it, for a configuration of `channels` channels: 0 wander,
+/// 1 dwell, 2 + channel seek, 2 + `channels` + channel flee (for the paper's red, green,
+/// blue: seek 2–4, flee 5–7).
+pub fn behaviour_code(b: Behaviour, channels: usize) -> i32 {
+    let c = |ch: Channel| ch.index() as i32;
     match b {
         Behaviour::Wander => 0,
         Behaviour::Dwell => 1,
-        Behaviour::Seek(c) => 2 + c.index() as i32,
-        Behaviour::Flee(c) => 5 + c.index() as i32,
+        Behaviour::Seek(ch) => 2 + c(ch),
+        Behaviour::Flee(ch) => 2 + channels as i32 + c(ch),
     }
 }
 
-/// The behaviours in code order ([`behaviour_code`]).
-pub fn behaviours() -> [Behaviour; 8] {
-    [
-        Behaviour::Wander,
-        Behaviour::Dwell,
-        Behaviour::Seek(Channel::Red),
-        Behaviour::Seek(Channel::Green),
-        Behaviour::Seek(Channel::Blue),
-        Behaviour::Flee(Channel::Red),
-        Behaviour::Flee(Channel::Green),
-        Behaviour::Flee(Channel::Blue),
-    ]
+/// The behaviours in code order ([`behaviour_code`]) for `channels` channels.
+pub fn behaviours(channels: usize) -> Vec<Behaviour> {
+    let chans = || (0..channels).filter_map(Channel::from_index);
+    [Behaviour::Wander, Behaviour::Dwell]
+        .into_iter()
+        .chain(chans().map(Behaviour::Seek))
+        .chain(chans().map(Behaviour::Flee))
+        .collect()
 }
 
 /// An `f32` as the `f64` its shortest decimal reads as (0.1, not 0.10000000149011612).
@@ -422,7 +420,7 @@ fn q(v: f64, scale: f64) -> i64 {
 }
 
 /// The trace's and the replay frames' columns of `run` ([`RunData::trace`]), unpacked.
-pub fn trace_columns(run: &RunResult) -> Vec<Vec<i64>> {
+pub fn trace_columns(run: &RunResult, channels: usize) -> Vec<Vec<i64>> {
     let width = run
         .replay
         .as_ref()
@@ -435,7 +433,7 @@ pub fn trace_columns(run: &RunResult) -> Vec<Vec<i64>> {
         cols[0].push(q(p.t, TIME_SCALE));
         cols[1].push(q(p.x, POSITION_SCALE));
         cols[2].push(q(p.y, POSITION_SCALE));
-        cols[3].push(i64::from(behaviour_code(p.behaviour)));
+        cols[3].push(i64::from(behaviour_code(p.behaviour, channels)));
         cols[4].push(i64::from(p.active));
         let row = run.replay.as_ref().and_then(|r| r.frame(i));
         for (k, col) in cols[TRACE_COLUMNS..].iter_mut().enumerate() {
@@ -474,7 +472,7 @@ fn decider(r: &Replayed) -> &'static str {
 /// A replayed run's data.
 pub fn run_data(config: &Config, r: &Replayed) -> RunData {
     let run = &r.run;
-    let trace = trace_columns(run);
+    let trace = trace_columns(run, config.channels.len());
     let timeline = timeline_columns(run, config.needs.len());
     RunData {
         arm: r.arm.clone(),
@@ -501,7 +499,8 @@ pub fn run_data(config: &Config, r: &Replayed) -> RunData {
 
 /// The arena's light grid (the trace plot's cells, at most [`MAX_CELLS`] a side) and each
 /// need's zone on a grid four times finer, under `light(x, y)`.
-fn grids(config: &Config, light: &dyn Fn(f64, f64) -> [f64; 3]) -> (Grid, Vec<Grid>) {
+fn grids(config: &Config, light: &dyn Fn(f64, f64) -> crate::config::Light) -> (Grid, Vec<Grid>) {
+    let world = World::new(config);
     let w = if config.arena.width > 0.0 {
         config.arena.width
     } else {
@@ -519,7 +518,7 @@ fn grids(config: &Config, light: &dyn Fn(f64, f64) -> [f64; 3]) -> (Grid, Vec<Gr
         .collect::<Vec<Vec<i64>>>();
     for j in 0..ny {
         for i in 0..nx {
-            let rgb = light((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell);
+            let rgb = world.display(&light((i as f64 + 0.5) * cell, (j as f64 + 0.5) * cell));
             for (c, col) in cols.iter_mut().enumerate() {
                 col.push(q(rgb[c], frame::LIGHT_SCALE));
             }
@@ -534,16 +533,16 @@ fn grids(config: &Config, light: &dyn Fn(f64, f64) -> [f64; 3]) -> (Grid, Vec<Gr
     };
     let fine = cell / 4.0;
     let (fx, fy) = ((w / fine).ceil() as usize, (h / fine).ceil() as usize);
-    let zones = config
-        .needs
+    let zones = world
+        .zones()
         .iter()
-        .map(|need| {
+        .map(|zone| {
             let mut runs = Vec::new();
             let (mut inside, mut len) = (false, 0i64);
             for j in 0..fy {
                 for i in 0..fx {
                     let rgb = light((i as f64 + 0.5) * fine, (j as f64 + 0.5) * fine);
-                    if World::in_zone(need, &rgb) != inside {
+                    if World::in_zone(zone, &rgb) != inside {
                         runs.push(len);
                         inside = !inside;
                         len = 0;
@@ -587,7 +586,9 @@ pub fn page_data(
         Model::Published => {
             let sensed = Light::new(config);
             let (cx, cy) = (config.arena.width / 2.0, config.arena.height / 2.0);
-            grids(config, &|x, y| sensed.read([x - cx, y - cy]))
+            grids(config, &|x, y| {
+                crate::config::rgb_light(sensed.read([x - cx, y - cy]))
+            })
         }
     };
     let colours = plot::need_colours(config);
@@ -606,7 +607,7 @@ pub fn page_data(
             .map(|(n, &c)| NeedInfo {
                 name: n.name.clone(),
                 colour: hex(c),
-                channel: channel_name(n.zone_channel).into(),
+                channel: n.zone_channel.clone(),
                 zone_threshold: f32_value(n.zone_threshold),
                 polarity: match n.polarity {
                     Polarity::Restore => "restore",
@@ -628,14 +629,14 @@ pub fn page_data(
             .iter()
             .map(|l| LampInfo {
                 position: l.position,
-                colour: hex(plot::channel_colour(l.channel)),
+                colour: hex(plot::named_colour(config, &l.channel)),
             })
             .collect(),
-        behaviours: behaviours()
+        behaviours: behaviours(config.channels.len())
             .into_iter()
             .map(|b| BehaviourStyle {
-                label: b.label(),
-                colour: hex(plot::behaviour_colour(b)),
+                label: b.label(&config.channels),
+                colour: hex(plot::behaviour_colour(config, b)),
             })
             .collect(),
         light,
@@ -728,7 +729,7 @@ mod tests {
                 assert_eq!(cols[0][i], (p.t * 1000.0).round() as i64);
                 assert_eq!(cols[1][i], (p.x * 10.0).round() as i64);
                 assert_eq!(cols[2][i], (p.y * 10.0).round() as i64);
-                assert_eq!(cols[3][i], i64::from(behaviour_code(p.behaviour)));
+                assert_eq!(cols[3][i], i64::from(behaviour_code(p.behaviour, 3)));
                 assert_eq!(cols[4][i], i64::from(p.active));
                 let f = replay.frame(i).unwrap();
                 for (c, &v) in f.raw().iter().enumerate() {

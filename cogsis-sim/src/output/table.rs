@@ -106,12 +106,13 @@ fn comparisons(out: &mut String, list: &[Comparison], secs: f64, jobs: &str) {
             }
         );
     }
-    let p = &s.paper;
-    let _ = writeln!(
-        out,
-        "  paper (published simulation), {} per arm: p = {}, A = {:.2}",
-        p.replicates, p.p, p.a
-    );
+    if let Some(p) = &s.paper {
+        let _ = writeln!(
+            out,
+            "  paper (published simulation), {} per arm: p = {}, A = {:.2}",
+            p.replicates, p.p, p.a
+        );
+    }
 }
 
 fn ablation(out: &mut String, a: &Ablation, secs: f64, jobs: &str) {
@@ -199,11 +200,7 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
                 let _ = writeln!(
                     out,
                     "  {:<22} {:>7.1} {:>7.1} {:>7.1} {:>4}/{}",
-                    format!(
-                        "{} lamp ({})",
-                        crate::config::channel_name(a.channel),
-                        a.need
-                    ),
+                    format!("{} lamp ({})", a.channel, a.need),
                     a.quartiles[0],
                     a.quartiles[1],
                     a.quartiles[2],

@@ -7,6 +7,7 @@
 
 use cogsis_cdm::NeedSet;
 
+use crate::config::Light;
 use crate::models::Behaviour;
 use crate::models::intended::cogsis::Cdm;
 use crate::models::intended::world::Motion;
@@ -14,8 +15,8 @@ use crate::models::intended::world::Motion;
 /// What the robot senses at the start of a control tick.
 #[derive(Debug, Clone, Copy)]
 pub struct Senses<'a> {
-    /// Light per channel (red, green, blue) at the robot.
-    pub rgb: [f64; 3],
+    /// Light per channel (the configuration's `channels`, in order) at the robot.
+    pub light: Light,
     /// Distances to the walls along [`crate::models::intended::world::PROXIMITY_ANGLES_DEG`], saturated at the
     /// sensor range.
     pub proximity: [f64; 8],
@@ -62,13 +63,26 @@ pub trait Brain {
     /// Whatever the controller reports; the run stops with it.
     fn tick(&mut self, senses: &Senses<'_>, now: f64) -> Result<Act, BrainError>;
 
-    /// The internal image's contents, one row per need, columns red, green, blue.
-    fn memory(&self) -> Vec<[bool; 3]>;
+    /// The internal image's contents, one row per need, one column per channel of the
+    /// configuration.
+    fn memory(&self) -> Vec<Vec<bool>>;
 
     /// The reference flock deciding for this controller, if it has one, for the replay
     /// ([`crate::models::record::Replay`]); `None` by default.
     fn flock(&self) -> Option<&Cdm> {
         None
+    }
+}
+
+impl<B: Brain + ?Sized> Brain for Box<B> {
+    fn tick(&mut self, senses: &Senses<'_>, now: f64) -> Result<Act, BrainError> {
+        B::tick(self, senses, now)
+    }
+    fn memory(&self) -> Vec<Vec<bool>> {
+        B::memory(self)
+    }
+    fn flock(&self) -> Option<&Cdm> {
+        B::flock(self)
     }
 }
 
@@ -79,8 +93,10 @@ pub(crate) fn test_senses<'a>(
     internals: &'a [f32],
     in_zone: &'a [bool],
 ) -> Senses<'a> {
+    let mut light = [0.0; crate::config::MAX_CHANNELS];
+    light[..3].copy_from_slice(&rgb);
     Senses {
-        rgb,
+        light,
         proximity: [30.0; 8],
         nearest_wall: None,
         internals,

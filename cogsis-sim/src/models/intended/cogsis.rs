@@ -11,8 +11,8 @@
 
 use core::time::Duration;
 
-use cogsis_cdm::{DecisionMaker, Flock, FlockConfig, NeedSet};
-use cogsis_cmm::FixedCmm;
+use cogsis_cdm::{DecisionMaker, Flock, FlockConfig, NeedSet, attractors_for};
+use cogsis_cmm::{FixedCmm, words_for};
 use cogsis_control::{
     Behaviour as CtlBehaviour, ChromotaxisConfig, CogsisController, Command, ControllerConfig,
     Goal, LastCommand, LearningConfig, NeedConfig, Obstacle, Polarity as CtlPolarity, Rule,
@@ -21,31 +21,35 @@ use cogsis_control::{
 use cogsis_sensors::UrgencyMapping;
 use rand_core::SeedableRng;
 
-use crate::config::{Channel, Config, Need, Polarity, WallTurn};
+use crate::config::{Channel, Config, MAX_CHANNELS, MAX_NEEDS, Need, Polarity, WallTurn};
 use crate::error::{SimError, SimErrorKind};
 use crate::models::Behaviour;
 use crate::models::intended::brain::{Act, Brain, BrainError, Senses};
+use crate::models::intended::fixed::FixedDm;
 use crate::models::intended::world::Motion;
 
-/// Needs the adapter serves (the paper's two).
-pub const NEEDS: usize = 2;
-/// Colour channels (red, green, blue).
-pub const COLOURS: usize = 3;
+/// Colour channels the controller reads: [`MAX_CHANNELS`]; a configuration's channels come
+/// first, the rest are dark and never cue (so a 3-channel configuration runs as before).
+pub const COLOURS: usize = MAX_CHANNELS;
 /// Agents in the CDM flock (the reference model).
 pub const AGENTS: usize = 15;
 
-/// The internal image: a 2 × 3 binary CMM in one word, no heap.
-pub type Image = FixedCmm<2>;
-/// The flocking CDM of the reference model, `f32`, 15 agents.
-pub type Cdm = Flock<f32, AGENTS>;
-/// The controller the simulator runs.
-pub type Controller<D> = CogsisController<D, Image, LastCommand, NEEDS, COLOURS>;
+/// The internal image: a binary CMM of up to [`MAX_NEEDS`] × [`COLOURS`] in one word, no
+/// heap (sized to the configuration's needs and channels).
+pub type Image = FixedCmm<{ words_for(MAX_NEEDS, COLOURS) }>;
+/// The flocking CDM of the reference model, `f32`, 15 agents, room for up to
+/// [`MAX_NEEDS`] needs' attractors (and the neutral one).
+pub type Cdm = Flock<f32, AGENTS, 0, { attractors_for(MAX_NEEDS) }>;
+/// The controller the simulator runs for `N` needs.
+pub type Controller<D, const N: usize> = CogsisController<D, Image, LastCommand, N, COLOURS>;
 
-/// A [`CogsisController`] driving the simulated robot.
+/// A [`CogsisController`] for `N` needs driving the simulated robot.
 #[derive(Debug, Clone)]
-pub struct CogsisBrain<D> {
-    ctl: Controller<D>,
-    polarity: [Polarity; NEEDS],
+pub struct CogsisBrain<D, const N: usize> {
+    ctl: Controller<D, N>,
+    polarity: [Polarity; N],
+    /// The configuration's channels (the memory's columns).
+    channels: usize,
     dt: Duration,
     /// The decision maker as the reference flock, if it is one ([`Brain::flock`]).
     flock: fn(&D) -> Option<&Cdm>,
@@ -59,23 +63,24 @@ fn bad(msg: impl Into<String>) -> SimError {
     SimError::new(SimErrorKind::Config, msg)
 }
 
-fn need_count(config: &Config) -> Result<(), SimError> {
-    if config.needs.len() == NEEDS {
+fn need_count<const N: usize>(config: &Config) -> Result<(), SimError> {
+    if config.needs.len() == N && config.channels.len() <= COLOURS {
         Ok(())
     } else {
         Err(bad(format!(
-            "the CogSis controller is built for {NEEDS} needs (temperature, charge); the config has {}",
-            config.needs.len()
+            "this controller is built for {N} needs and at most {COLOURS} channels; the config has {} needs and {} channels",
+            config.needs.len(),
+            config.channels.len()
         )))
     }
 }
 
-fn controller_config(
+fn controller_config<const N: usize>(
     config: &Config,
     mapping: impl Fn(&Need) -> UrgencyMapping,
     learning: bool,
     dwells: bool,
-) -> ControllerConfig<NEEDS, COLOURS> {
+) -> ControllerConfig<N, COLOURS> {
     let need = |i: usize| {
         let n = &config.needs[i];
         let polarity = match n.polarity {
@@ -84,9 +89,13 @@ fn controller_config(
         };
         NeedConfig::new(mapping(n), polarity)
     };
-    let cue = config.colour_event_threshold as f32;
+    // The dark channels past the configuration's never reach their cue level.
+    let mut cue_level = [f32::MAX; COLOURS];
+    for c in cue_level.iter_mut().take(config.channels.len()) {
+        *c = config.colour_event_threshold as f32;
+    }
     ControllerConfig {
-        needs: [need(0), need(1)],
+        needs: core::array::from_fn(need),
         decision_steps: config.timing.cdm_steps_per_tick,
         dwell_ticks: if dwells { config.robot.dwell_ticks } else { 0 },
         chromotaxis: ChromotaxisConfig {
@@ -100,14 +109,15 @@ fn controller_config(
         },
         learning: LearningConfig {
             enabled: learning,
-            cue_level: [cue; COLOURS],
+            cue_level,
             ..LearningConfig::DEFAULT
         },
     }
 }
 
 fn image(config: &Config, learning: bool) -> Result<Image, SimError> {
-    let mut img = Image::new(NEEDS, COLOURS).map_err(|e| bad(format!("internal image: {e}")))?;
+    let mut img =
+        Image::new(config.needs.len(), COLOURS).map_err(|e| bad(format!("internal image: {e}")))?;
     if !learning {
         for (i, row) in config.memory.iter().enumerate() {
             for (j, &on) in row.iter().enumerate() {
@@ -119,8 +129,13 @@ fn image(config: &Config, learning: bool) -> Result<Image, SimError> {
     Ok(img)
 }
 
-fn polarity(config: &Config) -> [Polarity; NEEDS] {
-    [config.needs[0].polarity, config.needs[1].polarity]
+fn polarity<const N: usize>(config: &Config) -> [Polarity; N] {
+    core::array::from_fn(|i| {
+        config
+            .needs
+            .get(i)
+            .map_or(Polarity::Restore, |n| n.polarity)
+    })
 }
 
 /// The control tick as a [`Duration`]; a tick no `Duration` holds (not in a validated
@@ -153,34 +168,53 @@ fn control_error<D: DecisionMaker>(
     }
 }
 
-/// The flocking CDM of the reference model, its agents placed by `seed`.
+/// The flocking CDM of the reference model for `needs` needs (the reference layout,
+/// [`FlockConfig::with_needs`]; for two needs exactly the reference flock), its agents
+/// placed by `seed`.
+///
+/// # Errors
+/// A need count the flock does not take (0 or more than [`MAX_NEEDS`]).
+pub fn cdm_for(needs: usize, seed: u64) -> Result<Cdm, SimError> {
+    let cfg = if needs == 2 {
+        FlockConfig::reference()
+    } else {
+        FlockConfig::with_needs(needs).map_err(|e| bad(format!("CDM: {e}")))?
+    };
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+    Cdm::new(&cfg, &mut rng).map_err(|e| bad(format!("CDM: {e}")))
+}
+
+/// The flocking CDM of the reference model (two needs), its agents placed by `seed`.
 ///
 /// # Errors
 /// The flock rejects its configuration (not expected for the reference).
 pub fn cdm(seed: u64) -> Result<Cdm, SimError> {
-    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
-    Cdm::new(&FlockConfig::reference(), &mut rng).map_err(|e| bad(format!("CDM: {e}")))
+    cdm_for(2, seed)
 }
 
-/// The paper's threshold control for `config`'s needs: a restore need is active below its
-/// control threshold, an avoid need above it; a need without a threshold never is.
-///
-/// # Errors
-/// A threshold the control rejects.
-pub fn threshold(config: &Config) -> Result<ThresholdControl<NEEDS>, SimError> {
-    need_count(config)?;
-    let rule = |i: usize| {
-        let n = &config.needs[i];
-        match (n.control_threshold, n.polarity) {
+/// The threshold rule of each need: a restore need is active below its control threshold,
+/// an avoid need above it; a need without a threshold never is.
+fn rules<const N: usize>(config: &Config) -> [Rule; N] {
+    core::array::from_fn(|i| match config.needs.get(i) {
+        Some(n) => match (n.control_threshold, n.polarity) {
             (Some(t), Polarity::Restore) => Rule::below(t),
             (Some(t), Polarity::Avoid) => Rule::above(t),
             (None, _) => Rule::below(f32::MIN),
-        }
-    };
-    ThresholdControl::new([rule(0), rule(1)]).map_err(|e| bad(format!("threshold control: {e}")))
+        },
+        None => Rule::below(f32::MIN),
+    })
 }
 
-impl<D: DecisionMaker> CogsisBrain<D> {
+/// The paper's threshold control for `config`'s `N` needs (see [`rules`]).
+///
+/// # Errors
+/// A threshold the control rejects, or a configuration without `N` needs.
+pub fn threshold<const N: usize>(config: &Config) -> Result<ThresholdControl<N>, SimError> {
+    need_count::<N>(config)?;
+    ThresholdControl::new(rules::<N>(config)).map_err(|e| bad(format!("threshold control: {e}")))
+}
+
+impl<D: DecisionMaker, const N: usize> CogsisBrain<D, N> {
     /// The controller for the CDM arm (or any decision maker fed urgencies): each need's
     /// urgency mapping from its polarity and baseline ([`Need::urgency_mapping`]); it dwells
     /// unless `robot.dwell_arms` leaves the CDM arm out.
@@ -188,17 +222,10 @@ impl<D: DecisionMaker> CogsisBrain<D> {
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_urgencies(config: &Config, dm: D, learning: bool) -> Result<Self, SimError> {
-        need_count(config)?;
+        need_count::<N>(config)?;
         let dwells = config.robot.dwell_arms.cdm();
-        let cfg = controller_config(config, Need::urgency_mapping, learning, dwells);
-        let ctl = CogsisController::new(dm, image(config, learning)?, LastCommand::default(), cfg)
-            .map_err(|e| bad(format!("controller: {e}")))?;
-        Ok(CogsisBrain {
-            ctl,
-            polarity: polarity(config),
-            dt: dt(config)?,
-            flock: no_flock::<D>,
-        })
+        let cfg = controller_config::<N>(config, Need::urgency_mapping, learning, dwells);
+        Self::build(config, dm, learning, cfg)
     }
 
     /// The controller for the threshold arm (or any decision maker fed raw values); it
@@ -207,26 +234,36 @@ impl<D: DecisionMaker> CogsisBrain<D> {
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_raw_values(config: &Config, dm: D) -> Result<Self, SimError> {
-        need_count(config)?;
+        need_count::<N>(config)?;
         let dwells = config.robot.dwell_arms.threshold();
-        let cfg = controller_config(config, |_| UrgencyMapping::Identity, false, dwells);
-        let ctl = CogsisController::new(dm, image(config, false)?, LastCommand::default(), cfg)
+        let cfg = controller_config::<N>(config, |_| UrgencyMapping::Identity, false, dwells);
+        Self::build(config, dm, false, cfg)
+    }
+
+    fn build(
+        config: &Config,
+        dm: D,
+        learning: bool,
+        cfg: ControllerConfig<N, COLOURS>,
+    ) -> Result<Self, SimError> {
+        let ctl = CogsisController::new(dm, image(config, learning)?, LastCommand::default(), cfg)
             .map_err(|e| bad(format!("controller: {e}")))?;
         Ok(CogsisBrain {
             ctl,
-            polarity: polarity(config),
+            polarity: polarity::<N>(config),
+            channels: config.channels.len(),
             dt: dt(config)?,
             flock: no_flock::<D>,
         })
     }
 
     /// The controller.
-    pub fn controller(&self) -> &Controller<D> {
+    pub fn controller(&self) -> &Controller<D, N> {
         &self.ctl
     }
 }
 
-impl CogsisBrain<Cdm> {
+impl<const N: usize> CogsisBrain<Cdm, N> {
     /// [`with_urgencies`](CogsisBrain::with_urgencies) with the reference flock, which
     /// [`Brain::flock`] then shows to the replay (the CDM arm).
     ///
@@ -240,20 +277,16 @@ impl CogsisBrain<Cdm> {
 }
 
 fn channel(i: usize) -> Channel {
-    Channel::from_index(i).unwrap_or(Channel::Blue)
+    Channel::from_index(i).unwrap_or_default()
 }
 
-impl<D: DecisionMaker> Brain for CogsisBrain<D> {
+impl<D: DecisionMaker, const N: usize> Brain for CogsisBrain<D, N> {
     fn tick(&mut self, senses: &Senses<'_>, _now: f64) -> Result<Act, BrainError> {
-        let mut internal = [0.0f32; NEEDS];
+        let mut internal = [0.0f32; N];
         for (d, &v) in internal.iter_mut().zip(senses.internals) {
             *d = v;
         }
-        let colour = [
-            senses.rgb[0] as f32,
-            senses.rgb[1] as f32,
-            senses.rgb[2] as f32,
-        ];
+        let colour = senses.light.map(|v| v as f32);
         let mut met = NeedSet::new();
         for (i, (&z, p)) in senses.in_zone.iter().zip(&self.polarity).enumerate() {
             let meeting = match p {
@@ -302,18 +335,109 @@ impl<D: DecisionMaker> Brain for CogsisBrain<D> {
         (self.flock)(self.ctl.decision())
     }
 
-    fn memory(&self) -> Vec<[bool; 3]> {
+    fn memory(&self) -> Vec<Vec<bool>> {
         let img = self.ctl.image();
-        (0..NEEDS)
+        (0..N)
             .map(|i| {
-                let mut row = [false; 3];
-                for (j, r) in row.iter_mut().enumerate() {
-                    *r = img.get(i, j).unwrap_or(false);
-                }
-                row
+                (0..self.channels)
+                    .map(|j| img.get(i, j).unwrap_or(false))
+                    .collect()
             })
             .collect()
     }
+}
+
+/// Which decision maker drives a [`brain`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Decider {
+    /// The reference flock for the configuration's needs, placed by this seed (the CDM arm).
+    Cdm {
+        /// The flock's seed ([`crate::seed::flock_seed`]).
+        flock_seed: u64,
+    },
+    /// The paper's thresholds (the threshold arm).
+    Threshold,
+    /// Always the same needs ([`FixedDm`]), fed urgencies (traversal, wandering).
+    Fixed(NeedSet),
+}
+
+/// Expands `$body` with `$n` bound as a `const` to the configuration's need count (1 to
+/// [`MAX_NEEDS`]): the one place the run-time count meets the controllers' const sizes.
+macro_rules! with_needs {
+    ($count:expr, $n:ident => $body:expr) => {
+        match $count {
+            1 => {
+                const $n: usize = 1;
+                $body
+            }
+            2 => {
+                const $n: usize = 2;
+                $body
+            }
+            3 => {
+                const $n: usize = 3;
+                $body
+            }
+            4 => {
+                const $n: usize = 4;
+                $body
+            }
+            5 => {
+                const $n: usize = 5;
+                $body
+            }
+            6 => {
+                const $n: usize = 6;
+                $body
+            }
+            7 => {
+                const $n: usize = 7;
+                $body
+            }
+            8 => {
+                const $n: usize = 8;
+                $body
+            }
+            n => Err(bad(format!(
+                "needs must hold 1 to {MAX_NEEDS} needs, got {n}"
+            ))),
+        }
+    };
+}
+
+/// A controller for `config`'s needs and channels, driven by `decider`, with online
+/// learning (the internal image starts empty) or the configured memory.
+///
+/// # Errors
+/// A configuration the controller rejects (more needs than [`MAX_NEEDS`] among them).
+pub fn brain(
+    config: &Config,
+    decider: Decider,
+    learning: bool,
+) -> Result<Box<dyn Brain + Send>, SimError> {
+    with_needs!(config.needs.len(), N => build::<N>(config, decider, learning))
+}
+
+fn build<const N: usize>(
+    config: &Config,
+    decider: Decider,
+    learning: bool,
+) -> Result<Box<dyn Brain + Send>, SimError> {
+    Ok(match decider {
+        Decider::Cdm { flock_seed } => {
+            let dm = cdm_for(N, flock_seed)?;
+            Box::new(CogsisBrain::<Cdm, N>::with_flock(config, dm, learning)?)
+        }
+        Decider::Threshold => Box::new(CogsisBrain::<_, N>::with_raw_values(
+            config,
+            threshold::<N>(config)?,
+        )?),
+        Decider::Fixed(set) => Box::new(CogsisBrain::<_, N>::with_urgencies(
+            config,
+            FixedDm::new(N, set),
+            learning,
+        )?),
+    })
 }
 
 #[cfg(test)]
@@ -324,12 +448,12 @@ mod tests {
     #[test]
     fn threshold_arm_seeks_blue_in_centimetres() {
         let c = Config::homeostasis();
-        let mut b = CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+        let mut b = CogsisBrain::<_, 2>::with_raw_values(&c, threshold::<2>(&c).unwrap()).unwrap();
         assert_eq!(b.memory(), c.memory);
         let act = b
             .tick(&senses([0.0, 0.0, 5.0], &[25.0, 2.0], &[false, false]), 0.0)
             .unwrap();
-        assert_eq!(act.behaviour, Behaviour::Seek(Channel::Blue));
+        assert_eq!(act.behaviour, Behaviour::Seek(Channel::BLUE));
         assert_eq!(act.active, NeedSet::from_bits(2));
         assert!((act.motion.forward - 5.0).abs() < 1e-5, "{:?}", act.motion);
         let act = b
@@ -347,7 +471,7 @@ mod tests {
     #[test]
     fn conflict_cue_cancels_and_bad_input_is_an_error() {
         let c = Config::conflict();
-        let mut b = CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+        let mut b = CogsisBrain::<_, 2>::with_raw_values(&c, threshold::<2>(&c).unwrap()).unwrap();
         let act = b
             .tick(&senses([15.0, 0.0, 0.0], &[30.0, 2.0], &[true, false]), 0.0)
             .unwrap();
@@ -366,14 +490,14 @@ mod tests {
     fn need_without_threshold_never_activates_and_counts_are_checked() {
         let mut c = Config::homeostasis();
         c.needs[0].control_threshold = None;
-        let mut t = threshold(&c).unwrap();
+        let mut t = threshold::<2>(&c).unwrap();
         let a = t.step(&[0.0, 0.0], Duration::from_millis(225)).unwrap();
         assert!(!a.contains(0) && a.contains(1));
         let mut one = Config::homeostasis();
         one.needs.pop();
         one.memory.pop();
-        assert!(threshold(&one).is_err());
-        assert!(CogsisBrain::with_urgencies(&one, cdm(1).unwrap(), false).is_err());
+        assert!(threshold::<2>(&one).is_err());
+        assert!(CogsisBrain::<_, 2>::with_urgencies(&one, cdm(1).unwrap(), false).is_err());
     }
 
     /// Issue 10, item 1: a tick no `Duration` holds panicked here.
@@ -381,12 +505,12 @@ mod tests {
     fn a_tick_no_duration_holds_is_an_error() {
         let mut c = Config::conflict();
         c.timing.cdm_step = 1e20;
-        let e = CogsisBrain::with_urgencies(&c, cdm(1).unwrap(), false).unwrap_err();
+        let e = CogsisBrain::<_, 2>::with_urgencies(&c, cdm(1).unwrap(), false).unwrap_err();
         assert!(
             e.to_string().contains("timing.cdm_step") && e.to_string().contains("2e20"),
             "{e}"
         );
-        assert!(CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).is_err());
+        assert!(CogsisBrain::<_, 2>::with_raw_values(&c, threshold::<2>(&c).unwrap()).is_err());
     }
 
     #[test]
@@ -406,14 +530,15 @@ mod tests {
             );
             let mut c = Config::homeostasis();
             c.robot.dwell_arms = arms;
-            let mut b = CogsisBrain::with_raw_values(&c, threshold(&c).unwrap()).unwrap();
+            let mut b =
+                CogsisBrain::<_, 2>::with_raw_values(&c, threshold::<2>(&c).unwrap()).unwrap();
             let act = b.tick(&met, 0.0).unwrap();
             assert_eq!(
                 act.behaviour == Behaviour::Dwell,
                 threshold_dwells,
                 "{arms:?}"
             );
-            let cdm_cfg = controller_config(&c, Need::urgency_mapping, false, arms.cdm());
+            let cdm_cfg = controller_config::<2>(&c, Need::urgency_mapping, false, arms.cdm());
             assert_eq!(
                 cdm_cfg.dwell_ticks,
                 if cdm_dwells { 10 } else { 0 },
@@ -431,7 +556,7 @@ mod tests {
     #[test]
     fn online_learning_starts_empty() {
         let c = Config::homeostasis();
-        let b = CogsisBrain::with_urgencies(&c, cdm(3).unwrap(), true).unwrap();
+        let b = CogsisBrain::<_, 2>::with_urgencies(&c, cdm(3).unwrap(), true).unwrap();
         assert_eq!(b.memory(), vec![[false; 3]; 2]);
     }
 }

@@ -37,17 +37,12 @@ pub fn run_arm(
         replay: record == Recording::Replay,
         ..RunSpec::default()
     };
-    let r = match arm {
-        Arm::Cdm => {
-            let dm = cogsis::cdm(flock_seed(seed))?;
-            let mut b = cogsis::CogsisBrain::with_flock(config, dm, false)?;
-            run(config, world, &mut b, pose, spec)?
-        }
-        Arm::Threshold => {
-            let dm = cogsis::threshold(config)?;
-            let mut b = cogsis::CogsisBrain::with_raw_values(config, dm)?;
-            run(config, world, &mut b, pose, spec)?
-        }
+    let decider = match arm {
+        Arm::Cdm => cogsis::Decider::Cdm {
+            flock_seed: flock_seed(seed),
+        },
+        Arm::Threshold => cogsis::Decider::Threshold,
     };
-    Ok(r)
+    let mut b = cogsis::brain(config, decider, false)?;
+    Ok(run(config, world, &mut *b, pose, spec)?)
 }

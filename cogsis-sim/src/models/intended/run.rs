@@ -51,7 +51,7 @@ pub fn start_pose(config: &Config, seed: u64) -> Pose {
 /// # Errors
 /// A controller error ends the run with it; invalid need parameters (not in a validated
 /// configuration) end it before it starts.
-pub fn run<B: Brain>(
+pub fn run<B: Brain + ?Sized>(
     config: &Config,
     world: &World,
     brain: &mut B,
@@ -94,10 +94,10 @@ pub fn run<B: Brain>(
     };
     for k in 0..=cap_ticks {
         let t = k as f64 * tick;
-        let rgb = world.light(pose.x, pose.y);
+        let light = world.light(pose.x, pose.y);
         let new_period = k > 0 && k % period == 0;
-        for (z, n) in in_zone.iter_mut().zip(&config.needs) {
-            *z = World::in_zone(n, &rgb);
+        for (z, zone) in in_zone.iter_mut().zip(world.zones()) {
+            *z = World::in_zone(zone, &light);
         }
         if new_period {
             let failed = internals.update(&in_zone);
@@ -121,7 +121,7 @@ pub fn run<B: Brain>(
             break;
         }
         let senses = Senses {
-            rgb,
+            light,
             proximity: world.proximity(&pose),
             nearest_wall: world.nearest_wall(&pose),
             internals: internals.values(),
@@ -141,7 +141,7 @@ pub fn run<B: Brain>(
                 active: act.active.bits(),
             };
             rec.tick_with(point, |row| {
-                frame::push(row, pose.heading, rgb, brain.flock());
+                frame::push(row, pose.heading, world.display(&light), brain.flock());
             });
             if new_period || k == 0 {
                 rec.period(TimelinePoint {

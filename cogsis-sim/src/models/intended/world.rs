@@ -5,9 +5,9 @@
 //! lamp light per colour channel at its position, and the distance to the walls along eight
 //! directions (a ring of proximity sensors, saturating at the configured range).
 
-use cogsis_sensors::{HomeostaticVariable, SensorError, Status};
+use cogsis_sensors::{HomeostaticVariable, SensorError, Status, Zone};
 
-use crate::config::{Config, Need};
+use crate::config::{Config, Light, MAX_CHANNELS, Need};
 
 /// Directions of the proximity sensors relative to the heading: 0°, ±45°, ±90°, ±135°, 180°
 /// (index 0 ahead, then counter-clockwise).
@@ -49,6 +49,26 @@ pub fn wrap_angle(a: f64) -> f64 {
     r
 }
 
+/// How channel `name` (at `index` in the configuration's channels) is shown, as weights of
+/// red, green and blue: `red`, `green` and `blue` as themselves, `ir` (infrared) as a dark
+/// magenta, any other name by its index in a colour of its own.
+pub fn display_weights(name: &str, index: usize) -> [f64; 3] {
+    const OTHERS: [[f64; 3]; 5] = [
+        [0.5, 0.0, 0.5],
+        [0.0, 0.5, 0.5],
+        [0.5, 0.5, 0.0],
+        [0.6, 0.3, 0.0],
+        [0.3, 0.3, 0.3],
+    ];
+    match name {
+        "red" => [1.0, 0.0, 0.0],
+        "green" => [0.0, 1.0, 0.0],
+        "blue" => [0.0, 0.0, 1.0],
+        "ir" => [0.5, 0.0, 0.5],
+        _ => OTHERS[index % OTHERS.len()],
+    }
+}
+
 /// The static world of one configuration, with precomputed lamp constants.
 #[derive(Debug, Clone)]
 pub struct World {
@@ -56,6 +76,11 @@ pub struct World {
     height: f64,
     /// (x, y, channel index, peak, 1 / (2 σ²)) per lamp.
     lamps: Vec<(f64, f64, usize, f64, f64)>,
+    /// Each need's zone, channels resolved.
+    zones: Vec<Zone>,
+    /// How much each channel adds to red, green and blue when the light is shown
+    /// ([`World::display`]).
+    display: [[f64; 3]; MAX_CHANNELS],
     proximity_range: f64,
     /// (cos, sin) of the proximity directions.
     ring: [(f64, f64); 8],
@@ -67,11 +92,12 @@ impl World {
         let lamps = config
             .lamps
             .iter()
-            .map(|l| {
+            .enumerate()
+            .map(|(i, l)| {
                 (
                     l.position[0],
                     l.position[1],
-                    l.channel.index(),
+                    config.lamp_channel(i).map_or(usize::MAX, |c| c.index()),
                     l.peak,
                     1.0 / (2.0 * l.spread * l.spread),
                 )
@@ -86,6 +112,16 @@ impl World {
             width: config.arena.width,
             height: config.arena.height,
             lamps,
+            zones: (0..config.needs.len())
+                .filter_map(|i| config.zone(i))
+                .collect(),
+            display: {
+                let mut d = [[0.0; 3]; MAX_CHANNELS];
+                for (i, (w, name)) in d.iter_mut().zip(&config.channels).enumerate() {
+                    *w = display_weights(name, i);
+                }
+                d
+            },
             proximity_range: config.robot.proximity_range,
             ring,
         }
@@ -101,9 +137,9 @@ impl World {
         self.height
     }
 
-    /// The light per channel (red, green, blue) at (x, y).
-    pub fn light(&self, x: f64, y: f64) -> [f64; 3] {
-        let mut rgb = [0.0; 3];
+    /// The light per channel (in the configuration's `channels` order) at (x, y).
+    pub fn light(&self, x: f64, y: f64) -> Light {
+        let mut rgb = [0.0; MAX_CHANNELS];
         for &(lx, ly, ch, peak, k) in &self.lamps {
             let d2 = (x - lx) * (x - lx) + (y - ly) * (y - ly);
             if let Some(v) = rgb.get_mut(ch) {
@@ -113,12 +149,32 @@ impl World {
         rgb
     }
 
-    /// Whether light `rgb` puts the robot in `need`'s zone ([`Need::zone`], compared in
-    /// `f32` as a robot's colour sensor reads it); a NaN reading is in no zone.
-    pub fn in_zone(need: &Need, rgb: &[f64; 3]) -> bool {
-        need.zone()
-            .contains(&rgb.map(|v| v as f32))
-            .unwrap_or(false)
+    /// The light as red, green and blue for the plots and the replay: the channels named
+    /// `red`, `green` and `blue` as themselves, any other channel in a colour of its own
+    /// ([`display_weights`]).
+    pub fn display(&self, light: &Light) -> [f64; 3] {
+        let mut rgb = [0.0; 3];
+        for (w, &v) in self.display.iter().zip(light) {
+            for (o, &k) in rgb.iter_mut().zip(w) {
+                if k != 0.0 {
+                    *o += k * v;
+                }
+            }
+        }
+        rgb
+    }
+
+    /// Each need's zone ([`Config::zone`]), in need order.
+    pub fn zones(&self) -> &[Zone] {
+        &self.zones
+    }
+
+    /// Whether light `light` puts the robot in `zone` (compared in `f32` as a robot's colour
+    /// sensor reads it); a NaN reading is in no zone.
+    pub fn in_zone(zone: &Zone, light: &Light) -> bool {
+        light
+            .get(zone.channel)
+            .is_some_and(|&v| (v as f32) > zone.above)
     }
 
     /// Distance from (x, y) along unit direction (dx, dy) to the nearest wall.
@@ -255,8 +311,8 @@ mod tests {
         let r = w.light(30.0, 58.0); // d^2 = 900 + 1600 = 2500
         assert!((r[0] - 159.6 * (-0.5f64).exp()).abs() < 1e-9);
         // Charging zone radius: blue > 30 where d < sqrt(5000 ln(159.6/30)) ≈ 91.4 cm.
-        assert!(World::in_zone(&c.needs[1], &w.light(224.0 - 91.0, 58.0)));
-        assert!(!World::in_zone(&c.needs[1], &w.light(224.0 - 92.0, 58.0)));
+        assert!(World::in_zone(&w.zones()[1], &w.light(224.0 - 91.0, 58.0)));
+        assert!(!World::in_zone(&w.zones()[1], &w.light(224.0 - 92.0, 58.0)));
     }
 
     #[test]
@@ -300,13 +356,14 @@ mod tests {
     fn internals_follow_table_and_fail() {
         let c = Config::conflict();
         let mut s = Internals::new(&c.needs).unwrap();
-        let zones = |rgb: &[f64; 3]| {
+        let w = World::new(&c);
+        let zones = |rgb: &Light| {
             [
-                World::in_zone(&c.needs[0], rgb),
-                World::in_zone(&c.needs[1], rgb),
+                World::in_zone(&w.zones()[0], rgb),
+                World::in_zone(&w.zones()[1], rgb),
             ]
         };
-        let dark = zones(&[0.0; 3]);
+        let dark = zones(&[0.0; MAX_CHANNELS]);
         assert_eq!(dark, [false, false]);
         // Charge 5.0 drains 0.1 per period and fails below 0.1 (in f32 after 49 periods).
         let mut periods = 0;
@@ -319,7 +376,9 @@ mod tests {
         assert_eq!(s.values()[0], 10.0); // clamped at the lower limit
         // Under the lamp: charge +0.3 - 0.1, temperature +1.3 - 0.8.
         let mut s = Internals::new(&c.needs).unwrap();
-        let lit = zones(&[159.6, 0.0, 0.0]);
+        let mut red = [0.0; MAX_CHANNELS];
+        red[0] = 159.6;
+        let lit = zones(&red);
         assert_eq!(lit, [true, true]);
         s.update(&lit);
         assert!((s.values()[1] - 5.2).abs() < 1e-6);

@@ -31,10 +31,11 @@ impl Light {
             lamps: config
                 .lamps
                 .iter()
-                .map(|l| {
+                .enumerate()
+                .map(|(i, l)| {
                     (
                         [l.position[0] - cx, l.position[1] - cy],
-                        l.channel.index(),
+                        config.lamp_channel(i).map_or(usize::MAX, |c| c.index()),
                         l.peak,
                         1.0 / (2.0 * l.spread * l.spread),
                     )

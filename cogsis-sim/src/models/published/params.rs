@@ -13,11 +13,31 @@ use crate::models::published::mechanisms::{
     Calibration, Clock, LOOP_SECONDS, Mechanisms, Schedule, StartValues,
 };
 
+/// The setups the published simulation has: the paper's two.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PaperSetup {
+    /// [`Setup::Homeostasis`].
+    Homeostasis,
+    /// [`Setup::Conflict`].
+    Conflict,
+}
+
+impl PaperSetup {
+    /// The published setup of `setup`, if it has one.
+    pub const fn of(setup: Setup) -> Option<PaperSetup> {
+        match setup {
+            Setup::Homeostasis => Some(PaperSetup::Homeostasis),
+            Setup::Conflict => Some(PaperSetup::Conflict),
+            Setup::Triad => None,
+        }
+    }
+}
+
 /// CDM steps per loop and forward step (cm) of the published loop (mechanism 3).
-pub const fn published_loop(setup: Setup) -> (u32, f64) {
+pub const fn published_loop(setup: PaperSetup) -> (u32, f64) {
     match setup {
-        Setup::Conflict => (2, 5.0),
-        Setup::Homeostasis => (5, 7.0),
+        PaperSetup::Conflict => (2, 5.0),
+        PaperSetup::Homeostasis => (5, 7.0),
     }
 }
 
@@ -27,10 +47,10 @@ pub const PUBLISHED_HOMEOSTASIS_START_TEMPERATURE: f32 = 30.0;
 
 /// The published calibration baselines (mechanism 5), per need of the two-need presets
 /// (temperature, charge).
-pub const fn published_baselines(setup: Setup) -> [f32; 2] {
+pub const fn published_baselines(setup: PaperSetup) -> [f32; 2] {
     match setup {
-        Setup::Conflict => [45.0, 20.0],
-        Setup::Homeostasis => [15.0, 5.0],
+        PaperSetup::Conflict => [45.0, 20.0],
+        PaperSetup::Homeostasis => [15.0, 5.0],
     }
 }
 
@@ -73,7 +93,7 @@ pub struct NeedParams {
 #[derive(Debug, Clone)]
 pub struct Params {
     /// The setup.
-    pub setup: Setup,
+    pub setup: PaperSetup,
     /// The switches.
     pub mechanisms: Mechanisms,
     /// Arena width and height, cm.
@@ -118,6 +138,19 @@ impl Params {
     /// A configuration the published model cannot run (not two needs).
     pub fn new(config: &Config) -> Result<Self, SimError> {
         let m = config.published;
+        let setup = PaperSetup::of(config.setup).ok_or_else(|| {
+            bad(format!(
+                "the published model runs the paper's two setups (homeostasis, conflict), not {}",
+                config.setup.name()
+            ))
+        })?;
+        if !config.is_paper_shape() {
+            return Err(bad(format!(
+                "the published model runs the paper's two needs and its channels red, green, blue; the config has {} needs and the channels {}",
+                config.needs.len(),
+                config.channels.join(", ")
+            )));
+        }
         let [t, c] = config.needs.as_slice() else {
             return Err(bad(format!(
                 "the published model runs the paper's two needs (temperature, charge); needs holds {}",
@@ -125,7 +158,7 @@ impl Params {
             )));
         };
         let (cdm_steps, step) = if m.schedule == Schedule::Loops {
-            published_loop(config.setup)
+            published_loop(setup)
         } else {
             (config.timing.cdm_steps_per_tick, config.robot.step)
         };
@@ -135,7 +168,7 @@ impl Params {
             u64::from(config.timing.cdm_steps_per_tick)
                 * u64::from(config.timing.ticks_per_sensor_period)
         };
-        let baselines = published_baselines(config.setup);
+        let baselines = published_baselines(setup);
         let need = |n: &crate::config::Need, i: usize| {
             let urgency = match (m.calibration, n.polarity) {
                 (Calibration::Reference, _) => n.urgency_mapping(),
@@ -152,7 +185,7 @@ impl Params {
                 fall: decimal(n.fall),
                 min: n.min,
                 max: n.max,
-                zone_channel: n.zone_channel.index(),
+                zone_channel: n.zone(&config.channels).channel,
                 zone_threshold: n.zone_threshold,
                 polarity: n.polarity,
                 urgency,
@@ -161,7 +194,7 @@ impl Params {
             }
         };
         let mut needs = [need(t, 0), need(c, 1)];
-        if m.start_values == StartValues::Published && config.setup == Setup::Homeostasis {
+        if m.start_values == StartValues::Published && setup == PaperSetup::Homeostasis {
             needs[0].start = PUBLISHED_HOMEOSTASIS_START_TEMPERATURE;
         }
         let (cap_loops, loop_seconds) = match m.clock {
@@ -177,7 +210,7 @@ impl Params {
             }
         };
         Ok(Params {
-            setup: config.setup,
+            setup,
             mechanisms: m,
             arena: [config.arena.width, config.arena.height],
             cdm_steps,

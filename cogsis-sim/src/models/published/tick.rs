@@ -15,7 +15,6 @@ use core::time::Duration;
 use cogsis_cdm::{DecisionMaker, FlockConfig, UpdateOrder};
 use rand_core::SeedableRng;
 
-use crate::config::Setup;
 use crate::config::{Channel, Config, Polarity};
 use crate::error::{SimError, SimErrorKind};
 use crate::models::intended::cogsis::Cdm;
@@ -25,6 +24,7 @@ use crate::models::published::light::Light;
 use crate::models::published::mechanisms::{
     Dwell, Failure, FlockOrder, Probing, Schedule, ThresholdConflict, ThresholdHomeostasis,
 };
+use crate::models::published::params::PaperSetup;
 use crate::models::published::params::{BRANCH_LENGTH, Params};
 use crate::models::{Arm, Behaviour};
 
@@ -125,15 +125,22 @@ impl<'a> Robot<'a> {
         pose: (f64, f64, f64),
         flock_seed: u64,
     ) -> Result<Self, SimError> {
+        let row = |r: &[bool]| <[bool; 3]>::try_from(r).ok();
         let memory = match config.memory.as_slice() {
-            [a, b] => [*a, *b],
-            _ => return Err(bad("the published model's memory is 2 × 3".into())),
-        };
+            [a, b] if config.is_paper_shape() => row(a).zip(row(b)).map(|(a, b)| [a, b]),
+            _ => None,
+        }
+        .ok_or_else(|| {
+            bad(
+                "the published model is the paper's: 2 needs and the channels red, green, blue"
+                    .into(),
+            )
+        })?;
         let m = p.mechanisms;
         let needs_flock = match arm {
             Arm::Cdm => true,
             Arm::Threshold => {
-                p.setup == Setup::Homeostasis
+                p.setup == PaperSetup::Homeostasis
                     && m.threshold_homeostasis == ThresholdHomeostasis::Published
             }
         };
@@ -298,11 +305,11 @@ impl<'a> Robot<'a> {
         let m = &self.p.mechanisms;
         match (self.arm, self.p.setup) {
             (Arm::Cdm, _) => Some(self.cdm_decisions),
-            (Arm::Threshold, Setup::Conflict) => match m.threshold_conflict {
+            (Arm::Threshold, PaperSetup::Conflict) => match m.threshold_conflict {
                 ThresholdConflict::Published => None,
                 ThresholdConflict::Intended => Some(self.threshold_decisions()),
             },
-            (Arm::Threshold, Setup::Homeostasis) => match m.threshold_homeostasis {
+            (Arm::Threshold, PaperSetup::Homeostasis) => match m.threshold_homeostasis {
                 ThresholdHomeostasis::Published => Some(self.cdm_decisions),
                 ThresholdHomeostasis::Intended => Some(self.threshold_decisions()),
             },
@@ -354,7 +361,7 @@ impl<'a> Robot<'a> {
     fn choose(&self) -> Target {
         match (self.arm, self.p.setup) {
             (Arm::Cdm, _) => self.recall(self.cdm_decisions),
-            (Arm::Threshold, Setup::Conflict)
+            (Arm::Threshold, PaperSetup::Conflict)
                 if self.p.mechanisms.threshold_conflict == ThresholdConflict::Intended =>
             {
                 self.recall(self.threshold_decisions())
@@ -523,12 +530,12 @@ impl<'a> Robot<'a> {
 
 /// The first channel to seek, else the first to flee.
 fn first(seek: impl Fn(Channel) -> bool, flee: impl Fn(Channel) -> bool) -> Target {
-    Channel::ALL
+    Channel::RGB
         .into_iter()
         .find(|&c| seek(c))
         .map(|c| (c, true))
         .or_else(|| {
-            Channel::ALL
+            Channel::RGB
                 .into_iter()
                 .find(|&c| flee(c))
                 .map(|c| (c, false))
@@ -573,7 +580,7 @@ mod tests {
         // P0 and P1 (now ≥ last: forward one 5 cm step north).
         assert_eq!(r.polls, 4);
         assert!(near(r.body.x, 0.0) && near(r.body.y, 5.0));
-        assert_eq!(r.behaviour, Behaviour::Seek(Channel::Red));
+        assert_eq!(r.behaviour, Behaviour::Seek(Channel::RED));
         // Heading west (270): red falls, so the next tick probes inside the tick.
         r.body.heading = 270.0;
         r.tick(); // forward west (the last reading was from the same spot)
@@ -690,7 +697,7 @@ mod tests {
         let mut r = seeker(&c, p, l, 0.0);
         r.internals.values[0] = 30.0;
         r.internals.in_zone = [false, true];
-        assert_eq!(r.choose(), Some((Channel::Red, true)));
+        assert_eq!(r.choose(), Some((Channel::RED, true)));
         r.tick();
         assert!(!r.sleeping);
         // With the switch off, the cues cancel (wander) and it can sleep.
@@ -708,7 +715,7 @@ mod tests {
         let ph = leak(Params::new(&h).unwrap());
         let mut r = Robot::new(&h, ph, l, Arm::Threshold, (0.0, 0.0, 0.0), 1).unwrap();
         r.internals.values = [15.0, 2.0];
-        assert_eq!(r.choose(), Some((Channel::Red, true)));
+        assert_eq!(r.choose(), Some((Channel::RED, true)));
         r.internals.in_zone = [true, false];
         assert!(
             !r.being_met(),
