@@ -6,6 +6,8 @@ use core::fmt;
 
 use cogsis_sensors::SensorError;
 
+use crate::ensemble::EnsembleConfigError;
+
 /// An invalid configuration given to a constructor of this crate;
 /// [`what`](ConfigError::what) says which parameter and what it must be, and, where the
 /// error is about a count or a number, [`expected`](ConfigError::expected),
@@ -114,7 +116,7 @@ impl From<SensorError> for ConfigError {
 
 /// Any error a robot's setup can meet building the CogSis parts: the flock's
 /// ([`cogsis_cdm::ConfigError`]), the memory's ([`cogsis_cmm::CmmError`]), a sensor's
-/// ([`SensorError`]) or this crate's ([`ConfigError`]). Each converts with `From`, so setup
+/// ([`SensorError`]) or this crate's ([`ConfigError`], [`EnsembleConfigError`]). Each converts with `From`, so setup
 /// code can `?` every constructor into it; [`source`](core::error::Error::source) gives the
 /// original.
 ///
@@ -142,8 +144,12 @@ pub enum SetupError {
     Memory(cogsis_cmm::CmmError),
     /// A sensor's configuration ([`cogsis_sensors::HomeostaticVariable::new`], ...).
     Sensor(SensorError),
-    /// A configuration of this crate (the controller, chromotaxis, threshold rules).
+    /// A configuration of this crate (the controller, chromotaxis, threshold rules, the
+    /// motivation selector).
     Control(ConfigError),
+    /// An ensemble's members or rule ([`Ensemble::new`](crate::Ensemble::new),
+    /// [`Combine::weighted`](crate::Combine::weighted)).
+    Ensemble(EnsembleConfigError),
 }
 
 impl fmt::Display for SetupError {
@@ -153,6 +159,7 @@ impl fmt::Display for SetupError {
             SetupError::Memory(e) => write!(f, "setup: internal image: {e}"),
             SetupError::Sensor(e) => write!(f, "setup: sensor: {e}"),
             SetupError::Control(e) => write!(f, "setup: {e}"),
+            SetupError::Ensemble(e) => write!(f, "setup: {e}"),
         }
     }
 }
@@ -164,6 +171,7 @@ impl core::error::Error for SetupError {
             SetupError::Memory(e) => e,
             SetupError::Sensor(e) => e,
             SetupError::Control(e) => e,
+            SetupError::Ensemble(e) => e,
         })
     }
 }
@@ -189,6 +197,12 @@ impl From<SensorError> for SetupError {
 impl From<ConfigError> for SetupError {
     fn from(e: ConfigError) -> Self {
         SetupError::Control(e)
+    }
+}
+
+impl From<EnsembleConfigError> for SetupError {
+    fn from(e: EnsembleConfigError) -> Self {
+        SetupError::Ensemble(e)
     }
 }
 

@@ -32,6 +32,7 @@ extern crate std;
 pub mod actuator;
 pub mod chromotaxis;
 pub mod controller;
+pub mod ensemble;
 pub mod error;
 pub mod paper;
 pub mod threshold;
@@ -43,6 +44,9 @@ pub use chromotaxis::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase, Ste
 pub use controller::{
     Behaviour, CogsisController, ControllerConfig, LearningConfig, NeedConfig, Polarity, TickInput,
     TickRecord,
+};
+pub use ensemble::{
+    Combine, Ensemble, EnsembleConfigError, EnsembleError, Members, OneOf2, OneOf3, OneOf4,
 };
 pub use error::{ConfigError, ControlError, ControlErrorKind, SetupError};
 pub use threshold::{Rule, ThresholdControl};
