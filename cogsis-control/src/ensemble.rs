@@ -540,7 +540,7 @@ impl<Ms: Members> Ensemble<Ms> {
         &self.members
     }
 
-    /// The members, mutably (e.g. to set a motivation selector's cues
+    /// The members, mutably (e.g. to set a [`MotivationWta`](crate::MotivationWta)'s cues
     /// before a step). A member replaced by one serving another number of needs makes the
     /// next step fail with [`EnsembleError::NeedsChanged`].
     pub fn members_mut(&mut self) -> &mut Ms {

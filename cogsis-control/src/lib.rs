@@ -34,6 +34,7 @@ pub mod chromotaxis;
 pub mod controller;
 pub mod ensemble;
 pub mod error;
+pub mod motivation;
 pub mod paper;
 pub mod threshold;
 
@@ -49,4 +50,5 @@ pub use ensemble::{
     Combine, Ensemble, EnsembleConfigError, EnsembleError, Members, OneOf2, OneOf3, OneOf4,
 };
 pub use error::{ConfigError, ControlError, ControlErrorKind, SetupError};
+pub use motivation::{CueError, MotivationConfig, MotivationWta};
 pub use threshold::{Rule, ThresholdControl};
