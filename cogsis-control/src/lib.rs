@@ -9,6 +9,16 @@
 //! [`DecisionMaker`]: cogsis_cdm::decision::DecisionMaker
 //! [`Rule`]: crate::threshold::Rule
 //! [`UrgencyMapping::Identity`]: cogsis_sensors::urgency::UrgencyMapping::Identity
+//! [`ensemble`]: crate::ensemble
+//! [`Ensemble`]: crate::ensemble::Ensemble
+//! [`Combine`]: crate::ensemble::Combine
+//! [`EnsembleConfigError`]: crate::ensemble::EnsembleConfigError
+//! [`EnsembleError`]: crate::ensemble::EnsembleError
+//! [`OneOf2`]: crate::ensemble::OneOf2
+//! [`motivation`]: crate::motivation
+//! [`MotivationWta`]: crate::motivation::MotivationWta
+//! [`MotivationWta::set_cues`]: crate::motivation::MotivationWta::set_cues
+//! [`MotivationConfig`]: crate::motivation::MotivationConfig
 //! [`chromotaxis`]: crate::chromotaxis
 //! [`Chromotaxis`]: crate::chromotaxis::Chromotaxis
 //! [`controller`]: crate::controller
