@@ -23,6 +23,23 @@ pub fn control_tick(
 }
 pub type CmmFixed2x3 = cogsis_cmm::FixedCmm<2>;
 
+/// Instantiates an ensemble step (the flock and the threshold arm, restored from a copy on a
+/// member's error) and a winner-take-all step so they link without std.
+pub fn ensemble_step(
+    e: &mut cogsis_control::Ensemble<(
+        cogsis_control::paper::CdmFlock,
+        cogsis_control::ThresholdControl<2>,
+    )>,
+    wta: &mut cogsis_control::MotivationWta<2>,
+    urgencies: &[f32; 2],
+) -> u32 {
+    use cogsis_cdm::DecisionMaker;
+    let dt = cogsis_control::paper::DECISION_STEP;
+    let a = e.step(urgencies, dt).map_or(0, |s| s.bits());
+    let b = wta.step(urgencies, dt).map_or(0, |s| s.bits());
+    a | b
+}
+
 #[panic_handler]
 fn panic(_: &PanicInfo<'_>) -> ! {
     loop {}
