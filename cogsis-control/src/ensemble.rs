@@ -40,7 +40,7 @@
 //! place, not stepped in place of the originals, so a successful step costs one copy of the
 //! members and a failing one a second move. *Cost:* one `clone` of all members per step, and
 //! as much stack while the step runs: for `(Flock<f32, 15>, ThresholdControl<2>)` about
-//! 1.2 KB of `memcpy`, small beside the flock's step. An ensemble of one member takes no copy
+//! 1.5 KB of `memcpy`, small beside the flock's step. An ensemble of one member takes no copy
 //! (the member's own contract already suffices).
 //!
 //! ```
@@ -470,7 +470,8 @@ one_of!(OneOf4, 4; 0 M0 E0 A, 1 M1 E1 B, 2 M2 E2 C, 3 M3 E3 D);
 /// Several decision makers as one (see the [module docs](self)): the members' decisions
 /// combined need by need by a [`Combine`] rule. No heap: the members are held by value
 /// (`Ms` is an array or a tuple, see [`Members`]), and the ensemble adds the rule, the
-/// decision and, per need, the last step's votes and mean support (about 270 bytes).
+/// decision and, per need, the last step's votes and mean support (280 bytes on a 64-bit
+/// target).
 ///
 /// ```
 /// use core::time::Duration;

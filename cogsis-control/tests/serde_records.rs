@@ -33,3 +33,34 @@ fn records_round_trip() {
     let rec_back: TickRecord<2, 3> = serde_json::from_str(&json).unwrap();
     assert_eq!(rec_back, rec);
 }
+
+#[test]
+fn ensemble_and_motivation_configs_round_trip() {
+    use cogsis_cdm::DecisionMaker;
+    use cogsis_control::{Combine, CueError, MotivationConfig, MotivationWta};
+
+    for rule in [
+        Combine::Any,
+        Combine::All,
+        Combine::Majority,
+        Combine::Weighted { threshold: 0.25 },
+    ] {
+        let json = serde_json::to_string(&rule).unwrap();
+        assert_eq!(serde_json::from_str::<Combine>(&json).unwrap(), rule);
+    }
+    let config = MotivationConfig::DEFAULT.with_alpha(2.0).with_margin(0.5);
+    let json = serde_json::to_string(&config).unwrap();
+    assert_eq!(
+        serde_json::from_str::<MotivationConfig>(&json).unwrap(),
+        config
+    );
+    let err = CueError::Negative { need: 1 };
+    let json = serde_json::to_string(&err).unwrap();
+    assert_eq!(serde_json::from_str::<CueError>(&json).unwrap(), err);
+    // The selector's state serializes (for records); it is built through `new`, not read back.
+    let mut wta = MotivationWta::<2>::new(config).unwrap();
+    wta.set_cues(&[0.5, 0.0]).unwrap();
+    wta.step(&[1.0, 1.0], paper::DECISION_STEP).unwrap();
+    let json = serde_json::to_string(&wta).unwrap();
+    assert!(json.contains("\"winner\":0"), "{json}");
+}
