@@ -9,6 +9,16 @@
 //! [`DecisionMaker`]: cogsis_cdm::decision::DecisionMaker
 //! [`Rule`]: crate::threshold::Rule
 //! [`UrgencyMapping::Identity`]: cogsis_sensors::urgency::UrgencyMapping::Identity
+//! [`ensemble`]: crate::ensemble
+//! [`Ensemble`]: crate::ensemble::Ensemble
+//! [`Combine`]: crate::ensemble::Combine
+//! [`EnsembleConfigError`]: crate::ensemble::EnsembleConfigError
+//! [`EnsembleError`]: crate::ensemble::EnsembleError
+//! [`OneOf2`]: crate::ensemble::OneOf2
+//! [`motivation`]: crate::motivation
+//! [`MotivationWta`]: crate::motivation::MotivationWta
+//! [`MotivationWta::set_cues`]: crate::motivation::MotivationWta::set_cues
+//! [`MotivationConfig`]: crate::motivation::MotivationConfig
 //! [`chromotaxis`]: crate::chromotaxis
 //! [`Chromotaxis`]: crate::chromotaxis::Chromotaxis
 //! [`controller`]: crate::controller
@@ -32,7 +42,9 @@ extern crate std;
 pub mod actuator;
 pub mod chromotaxis;
 pub mod controller;
+pub mod ensemble;
 pub mod error;
+pub mod motivation;
 pub mod paper;
 pub mod threshold;
 
@@ -44,5 +56,9 @@ pub use controller::{
     Behaviour, CogsisController, ControllerConfig, LearningConfig, NeedConfig, Polarity, TickInput,
     TickRecord,
 };
+pub use ensemble::{
+    Combine, Ensemble, EnsembleConfigError, EnsembleError, Members, OneOf2, OneOf3, OneOf4,
+};
 pub use error::{ConfigError, ControlError, ControlErrorKind, SetupError};
+pub use motivation::{CueError, MotivationConfig, MotivationWta};
 pub use threshold::{Rule, ThresholdControl};
