@@ -73,6 +73,7 @@ fn main() {
             }),
             models: Models::Intended,
             replays: 0,
+            arms: Vec::new(),
         };
         if let Outcome::Traversal(t) =
             cogsis_sim::experiments::run_experiment(Experiment::Traversal, &opts, &|| {}).unwrap()

@@ -15,6 +15,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use cogsis_sim::config::{Config, Setup};
 use cogsis_sim::error::SimError;
 use cogsis_sim::experiments::{self, Experiment, Models, Options, Outcome};
+use cogsis_sim::models::Arm;
 use cogsis_sim::output::{self, table};
 
 /// Simulate CogSis (Stovold, O'Keefe & Timmis 2022): a robot balancing charge and
@@ -35,10 +36,11 @@ enum Command {
     /// first --replay-replicates replicates of each arm) into the output folder, and prints
     /// a table.
     Experiment {
-        /// Which experiment: training (online learning in the homeostasis arena),
-        /// homeostasis or conflict (CDM arm vs threshold arm), traversal (time to reach
-        /// each lamp from the other), ablation (the published model with each mechanism
-        /// switched off alone; needs --setup).
+        /// Which experiment: training (online learning, in the homeostasis arena unless
+        /// --setup), homeostasis, conflict or triad (CDM arm vs threshold arm; triad: three
+        /// needs, intended model), traversal (time to reach each lamp from the other),
+        /// ablation (the published model with each mechanism switched off alone; needs
+        /// --setup).
         #[arg(value_enum)]
         experiment: ExperimentArg,
         /// Replicates per arm [default: 25 homeostasis, 26 conflict, 10 training, 50
@@ -64,9 +66,17 @@ enum Command {
         /// side by side.
         #[arg(long, value_enum, value_name = "M")]
         model: Option<ModelArg>,
-        /// Setup of the ablation: homeostasis or conflict.
+        /// Setup of the ablation (homeostasis or conflict), or the preset training and
+        /// traversal start from (homeostasis, conflict or triad) [default: homeostasis].
         #[arg(long, value_enum, value_name = "SETUP")]
         setup: Option<SetupArg>,
+        /// Arms of homeostasis, conflict and triad beside the paper's two (which always
+        /// run): a comma-separated list of cdm, threshold, ensemble (flock and threshold,
+        /// support-weighted), ensemble-majority, wta (motivation-based winner-take-all);
+        /// intended model only. With more than two arms every pair gets p (Holm-corrected)
+        /// and A.
+        #[arg(long, value_enum, value_name = "ARMS", value_delimiter = ',')]
+        arms: Vec<ArmArg>,
         /// Replicates per arm that replay.html replays (the first K; at most 10, and at
         /// most --replicates); 0 writes no replay.html. The ablation replays its row
         /// `none` (the published model as is).
@@ -76,8 +86,9 @@ enum Command {
     /// Write a preset configuration (the paper's setup, every parameter) to a JSON file, to
     /// edit and pass back with `experiment --config`.
     Preset {
-        /// Which preset: the paper's homeostasis or conflict setup, or the lab arena's
-        /// (lab: homeostasis with spot lamps, lab-conflict: the conflict setup with one).
+        /// Which preset: the paper's homeostasis or conflict setup, the three-need triad,
+        /// or the lab arena's (lab: homeostasis with spot lamps, lab-conflict: the conflict
+        /// setup with one).
         #[arg(value_enum)]
         setup: PresetArg,
         /// File to write.
@@ -158,6 +169,7 @@ enum Command {
 enum PresetArg {
     Homeostasis,
     Conflict,
+    Triad,
     Lab,
     LabConflict,
 }
@@ -167,6 +179,7 @@ impl PresetArg {
         match self {
             PresetArg::Homeostasis => Config::homeostasis(),
             PresetArg::Conflict => Config::conflict(),
+            PresetArg::Triad => Config::triad(),
             PresetArg::Lab => Config::lab(),
             PresetArg::LabConflict => Config::lab_conflict(),
         }
@@ -176,6 +189,7 @@ impl PresetArg {
         match self {
             PresetArg::Homeostasis => "homeostasis",
             PresetArg::Conflict => "conflict",
+            PresetArg::Triad => "triad",
             PresetArg::Lab => "lab",
             PresetArg::LabConflict => "lab-conflict",
         }
@@ -193,8 +207,30 @@ enum ExperimentArg {
     Training,
     Homeostasis,
     Conflict,
+    Triad,
     Traversal,
     Ablation,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum ArmArg {
+    Cdm,
+    Threshold,
+    Ensemble,
+    EnsembleMajority,
+    Wta,
+}
+
+impl From<ArmArg> for Arm {
+    fn from(a: ArmArg) -> Self {
+        match a {
+            ArmArg::Cdm => Arm::Cdm,
+            ArmArg::Threshold => Arm::Threshold,
+            ArmArg::Ensemble => Arm::Ensemble,
+            ArmArg::EnsembleMajority => Arm::EnsembleMajority,
+            ArmArg::Wta => Arm::Wta,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -208,6 +244,7 @@ enum ModelArg {
 enum SetupArg {
     Homeostasis,
     Conflict,
+    Triad,
 }
 
 impl From<SetupArg> for Setup {
@@ -215,28 +252,48 @@ impl From<SetupArg> for Setup {
         match s {
             SetupArg::Homeostasis => Setup::Homeostasis,
             SetupArg::Conflict => Setup::Conflict,
+            SetupArg::Triad => Setup::Triad,
         }
     }
 }
 
-/// The experiment named on the command line, with the options only some experiments take.
+/// The experiment named on the command line, with the options only some experiments take,
+/// and the preset `--setup` chose for training or traversal.
 fn experiment_of(
     e: ExperimentArg,
     model: Option<ModelArg>,
     setup: Option<SetupArg>,
-) -> Result<(Experiment, Models), String> {
-    let experiment = match (e, setup) {
-        (ExperimentArg::Ablation, Some(s)) => Experiment::Ablation(s.into()),
+) -> Result<(Experiment, Models, Option<Setup>), String> {
+    let (experiment, preset) = match (e, setup) {
+        (ExperimentArg::Ablation, Some(SetupArg::Triad)) => {
+            return Err(
+                "the ablation runs the published model, which has the paper's two setups: --setup homeostasis or --setup conflict"
+                    .into(),
+            );
+        }
+        (ExperimentArg::Ablation, Some(s)) => (Experiment::Ablation(s.into()), None),
         (ExperimentArg::Ablation, None) => {
             return Err("ablation needs --setup homeostasis or --setup conflict".into());
         }
-        (_, Some(_)) => return Err("--setup goes with the ablation experiment only".into()),
-        (ExperimentArg::Training, None) => Experiment::Training,
-        (ExperimentArg::Homeostasis, None) => Experiment::Homeostasis,
-        (ExperimentArg::Conflict, None) => Experiment::Conflict,
-        (ExperimentArg::Traversal, None) => Experiment::Traversal,
+        (ExperimentArg::Training, s) => (Experiment::Training, s.map(Setup::from)),
+        (ExperimentArg::Traversal, s) => (Experiment::Traversal, s.map(Setup::from)),
+        (_, Some(_)) => {
+            return Err(
+                "--setup goes with ablation, training and traversal (homeostasis, conflict and triad name their setup)"
+                    .into(),
+            );
+        }
+        (ExperimentArg::Homeostasis, None) => (Experiment::Homeostasis, None),
+        (ExperimentArg::Conflict, None) => (Experiment::Conflict, None),
+        (ExperimentArg::Triad, None) => (Experiment::Triad, None),
     };
     let models = match (experiment, model) {
+        (Experiment::Triad, Some(ModelArg::Published | ModelArg::Both)) => {
+            return Err(
+                "triad runs the intended model only (the published simulation has the paper's two setups)"
+                    .into(),
+            );
+        }
         (Experiment::Homeostasis | Experiment::Conflict, m) => match m {
             Some(ModelArg::Published) => Models::Published,
             Some(ModelArg::Intended) => Models::Intended,
@@ -254,7 +311,7 @@ fn experiment_of(
             ));
         }
     };
-    Ok((experiment, models))
+    Ok((experiment, models, preset))
 }
 
 fn fail(message: impl std::fmt::Display) -> ExitCode {
@@ -450,15 +507,27 @@ fn main() -> ExitCode {
             jobs,
             model,
             setup,
+            arms,
             replay_replicates,
         } => {
-            let (experiment, models) = match experiment_of(experiment, model, setup) {
+            let (experiment, models, preset) = match experiment_of(experiment, model, setup) {
                 Ok(x) => x,
                 Err(e) => return fail(e),
             };
+            if preset.is_some() && config.is_some() {
+                return fail("give --setup or --config, not both");
+            }
+            if !arms.is_empty() && !experiment.is_comparison() {
+                return fail(format!(
+                    "--arms goes with homeostasis, conflict and triad, not {}",
+                    experiment.name()
+                ));
+            }
             let settings = Settings {
                 experiment,
                 models,
+                preset,
+                arms: arms.into_iter().map(Arm::from).collect(),
                 replicates,
                 seed,
                 out,
@@ -479,6 +548,8 @@ fn main() -> ExitCode {
 struct Settings {
     experiment: Experiment,
     models: Models,
+    preset: Option<Setup>,
+    arms: Vec<Arm>,
     replicates: Option<usize>,
     seed: u64,
     out: Option<PathBuf>,
@@ -491,6 +562,8 @@ fn run(signals: &Signals, settings: Settings) -> Result<(), SimError> {
     let Settings {
         experiment,
         models,
+        preset,
+        arms,
         replicates,
         seed,
         out,
@@ -498,9 +571,14 @@ fn run(signals: &Signals, settings: Settings) -> Result<(), SimError> {
         jobs,
         replays,
     } = settings;
-    let config = config.map(|p| Config::load(&p)).transpose()?;
+    let config = match (config, preset) {
+        (Some(p), _) => Some(Config::load(&p)?),
+        (None, Some(s)) => Some(Config::preset(s)),
+        (None, None) => None,
+    };
     let replicates = replicates.unwrap_or(experiment.default_replicates());
     let opts = Options {
+        arms,
         replicates,
         seed,
         jobs: jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get())),

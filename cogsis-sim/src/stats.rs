@@ -338,6 +338,30 @@ pub fn quartiles(values: &[f64]) -> [f64; 3] {
     ]
 }
 
+/// Holm's step-down correction of `p` values for a family of tests (Holm 1979): sorted
+/// ascending, the k-th smallest (from 0) is multiplied by `m − k`, made monotone (never below
+/// the one before) and capped at 1; returned in the input's order. It controls the
+/// family-wise error rate at the nominal level, without assuming independence.
+///
+/// ```
+/// let adj = cogsis_sim::stats::holm(&[0.01, 0.04, 0.03]);
+/// let want = [0.03, 0.06, 0.06];
+/// assert!(adj.iter().zip(want).all(|(a, w)| (a - w).abs() < 1e-12));
+/// ```
+pub fn holm(p: &[f64]) -> Vec<f64> {
+    let m = p.len();
+    let mut order: Vec<usize> = (0..m).collect();
+    order.sort_by(|&a, &b| p[a].total_cmp(&p[b]));
+    let mut out = vec![0.0; m];
+    let mut running: f64 = 0.0;
+    for (k, &i) in order.iter().enumerate() {
+        let v = (p[i] * (m - k) as f64).min(1.0);
+        running = running.max(v);
+        out[i] = running;
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -496,5 +520,24 @@ mod tests {
             let b = vargha_delaney_a(&y, &x).unwrap();
             proptest::prop_assert!((a + b - 1.0).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn holm_adjusts_step_down_and_keeps_order() {
+        assert_eq!(holm(&[]), Vec::<f64>::new());
+        assert_eq!(holm(&[0.2]), vec![0.2]);
+        // Sorted 0.01, 0.03, 0.04 times 3, 2, 1: 0.03, 0.06, 0.04 → monotone 0.06.
+        let a = holm(&[0.01, 0.04, 0.03]);
+        assert!(
+            close(a[0], 0.03) && close(a[1], 0.06) && close(a[2], 0.06),
+            "{a:?}"
+        );
+        assert_eq!(holm(&[0.9, 0.8]), vec![1.0, 1.0]);
+        assert!(
+            holm(&[0.001, 0.5, 0.02, 0.04])
+                .iter()
+                .zip([0.001, 0.5, 0.02, 0.04])
+                .all(|(a, p)| *a >= p)
+        );
     }
 }

@@ -208,7 +208,42 @@ fn bad_models_and_mechanisms_are_refused() {
     );
     assert_refused(
         &run(&["experiment", "conflict", "--setup", "conflict", "-o", o]),
-        "--setup goes with the ablation",
+        "--setup goes with ablation, training and traversal",
+        &out_dir,
+    );
+    // The published model has the paper's two setups and arms only.
+    assert_refused(
+        &run(&["experiment", "triad", "--model", "published", "-o", o]),
+        "triad runs the intended model only",
+        &out_dir,
+    );
+    assert_refused(
+        &run(&["experiment", "ablation", "--setup", "triad", "-o", o]),
+        "the paper's two setups",
+        &out_dir,
+    );
+    assert_refused(
+        &run(&[
+            "experiment",
+            "conflict",
+            "--model",
+            "published",
+            "--arms",
+            "wta",
+            "-o",
+            o,
+        ]),
+        "the published model has the paper's arms cdm and threshold only, not wta",
+        &out_dir,
+    );
+    assert_refused(
+        &run(&["experiment", "training", "--arms", "wta", "-o", o]),
+        "--arms goes with homeostasis, conflict and triad",
+        &out_dir,
+    );
+    assert_refused(
+        &run(&["experiment", "conflict", "--arms", "cdm,oracle", "-o", o]),
+        "invalid value 'oracle'",
         &out_dir,
     );
     // An unknown mechanism value and an unknown mechanism name in a configuration.

@@ -117,6 +117,7 @@ pub(crate) fn ablation(
     // Only row `none` is replayed.
     let unreplayed = Options {
         replays: 0,
+        arms: Vec::new(),
         ..opts.clone()
     };
     for (name, mechanisms) in variants(config.published) {

@@ -4,7 +4,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::config::{Config, Setup};
-use crate::error::SimError;
+use crate::error::{SimError, SimErrorKind};
 use crate::experiments::{Model, Options, Replayed, cause_name, recording, split_recorded};
 use crate::models::intended::world::World;
 use crate::models::{Arm, Recording, RunResult, intended, published};
@@ -90,13 +90,61 @@ impl ArmSummary {
     }
 }
 
-/// Both arms in `summary.json`.
+/// The arms in `summary.json`: the paper's two always, the others when run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Arms {
     /// The CDM arm.
     pub cdm: ArmSummary,
     /// The threshold arm.
     pub threshold: ArmSummary,
+    /// The support-weighted ensemble of flock and threshold, if run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ensemble: Option<ArmSummary>,
+    /// The majority ensemble, if run.
+    #[serde(rename = "ensemble-majority", skip_serializing_if = "Option::is_none")]
+    pub ensemble_majority: Option<ArmSummary>,
+    /// The motivation-based winner-take-all, if run.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wta: Option<ArmSummary>,
+}
+
+impl Arms {
+    /// The summary of `arm`, if it was run.
+    pub fn get(&self, arm: Arm) -> Option<&ArmSummary> {
+        match arm {
+            Arm::Cdm => Some(&self.cdm),
+            Arm::Threshold => Some(&self.threshold),
+            Arm::Ensemble => self.ensemble.as_ref(),
+            Arm::EnsembleMajority => self.ensemble_majority.as_ref(),
+            Arm::Wta => self.wta.as_ref(),
+        }
+    }
+
+    /// The arms run, in report order, with their summaries.
+    pub fn list(&self) -> Vec<(Arm, &ArmSummary)> {
+        Arm::EVERY
+            .into_iter()
+            .filter_map(|a| self.get(a).map(|s| (a, s)))
+            .collect()
+    }
+}
+
+/// One pair of arms compared, for a comparison of more than the paper's two.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PairStats {
+    /// The arm whose survival is X in A (the earlier in report order).
+    pub x: String,
+    /// The other arm.
+    pub y: String,
+    /// Two-sided Mann–Whitney–Wilcoxon p, uncorrected.
+    pub p: f64,
+    /// p after Holm's step-down correction over every pair of the comparison
+    /// ([`stats::holm`]).
+    pub p_holm: f64,
+    /// Vargha–Delaney A, the probability that X outlives Y (ties half).
+    pub a: f64,
+    /// Percentile bootstrap 95 % interval of A.
+    pub a_ci95: [f64; 2],
 }
 
 /// `summary.json` of `homeostasis` and `conflict` (one per model).
@@ -127,6 +175,10 @@ pub struct ComparisonSummary {
     pub a_ci95: [f64; 2],
     /// The paper's figures for the setup (`null` for a setup the paper did not run).
     pub paper: Option<PaperFigures>,
+    /// With more than the paper's two arms: every pair's p (uncorrected and corrected by
+    /// Holm's method over all pairs) and A (absent with two arms).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pairs: Vec<PairStats>,
 }
 
 /// A comparison's full outcome.
@@ -146,6 +198,64 @@ pub struct Comparison {
     pub replays: Vec<Replayed>,
     /// Which statistical method gave p.
     pub method: stats::Method,
+}
+
+/// The arms a comparison in `model` runs for `--arms` `requested`: the paper's two always
+/// (first), the others in report order, each once.
+///
+/// # Errors
+/// The published model asked for an arm it does not have.
+pub fn arm_list(model: Model, requested: &[Arm]) -> Result<Vec<Arm>, SimError> {
+    let mut arms: Vec<Arm> = Arm::ALL.to_vec();
+    for &a in requested {
+        if !arms.contains(&a) {
+            arms.push(a);
+        }
+    }
+    arms.sort();
+    if model == Model::Published
+        && let Some(a) = arms.iter().find(|a| !a.in_published())
+    {
+        return Err(SimError::new(
+            SimErrorKind::Invalid,
+            format!(
+                "the published model has the paper's arms cdm and threshold only, not {} (run --model intended)",
+                a.name()
+            ),
+        ));
+    }
+    Ok(arms)
+}
+
+/// Every pair of the arms run: p, Holm's corrected p over all pairs, A and its interval.
+fn pair_stats(arms: &Arms, seed: u64) -> Result<Vec<PairStats>, SimError> {
+    let list = arms.list();
+    let mut pairs = Vec::new();
+    for (i, (xa, x)) in list.iter().enumerate() {
+        for (ya, y) in &list[i + 1..] {
+            let (xs, ys) = (&x.survival_minutes, &y.survival_minutes);
+            pairs.push(PairStats {
+                x: xa.name().into(),
+                y: ya.name().into(),
+                p: stats::mann_whitney(xs, ys)?.p,
+                p_holm: 0.0,
+                a: stats::vargha_delaney_a(xs, ys)?,
+                a_ci95: stats::bootstrap_a(
+                    xs,
+                    ys,
+                    Bootstrap {
+                        seed,
+                        ..Bootstrap::default()
+                    },
+                )?,
+            });
+        }
+    }
+    let p: Vec<f64> = pairs.iter().map(|q| q.p).collect();
+    for (q, h) in pairs.iter_mut().zip(stats::holm(&p)) {
+        q.p_holm = h;
+    }
+    Ok(pairs)
 }
 
 /// Runs one replicate of `arm` in `model`.
@@ -196,9 +306,10 @@ pub fn compare_with(
 ) -> Result<Comparison, SimError> {
     let world = World::new(&config);
     let n = opts.replicates;
-    let jobs: Vec<(Arm, usize)> = Arm::ALL
-        .into_iter()
-        .flat_map(|a| (0..n).map(move |i| (a, i)))
+    let arms = arm_list(model, &opts.arms)?;
+    let jobs: Vec<(Arm, usize)> = arms
+        .iter()
+        .flat_map(|&a| (0..n).map(move |i| (a, i)))
         .collect();
     let results: Vec<Result<RunResult, SimError>> = jobs
         .par_iter()
@@ -235,10 +346,28 @@ pub fn compare_with(
             .map(|(_, _, r)| r)
             .collect()
     };
+    let summary_of = |a: Arm| arms.contains(&a).then(|| ArmSummary::new(&of(a)));
     let (cdm, thr) = (
         ArmSummary::new(&of(Arm::Cdm)),
         ArmSummary::new(&of(Arm::Threshold)),
     );
+    let all = Arms {
+        cdm,
+        threshold: thr,
+        ensemble: summary_of(Arm::Ensemble),
+        ensemble_majority: summary_of(Arm::EnsembleMajority),
+        wta: summary_of(Arm::Wta),
+    };
+    let pairs = if arms.len() > 2 {
+        pair_stats(&all, opts.seed)?
+    } else {
+        Vec::new()
+    };
+    let Arms {
+        cdm,
+        threshold: thr,
+        ..
+    } = &all;
     let mw = stats::mann_whitney(&cdm.survival_minutes, &thr.survival_minutes)?;
     let a = stats::vargha_delaney_a(&cdm.survival_minutes, &thr.survival_minutes)?;
     let ci = stats::bootstrap_a(
@@ -268,14 +397,12 @@ pub fn compare_with(
         cap_minutes: cap_seconds / 60.0,
         cap_ticks,
         tick_seconds,
-        arms: Arms {
-            cdm,
-            threshold: thr,
-        },
         mann_whitney_p: mw.p,
         vargha_delaney_a: a,
         a_ci95: ci,
         paper: PaperFigures::of(config.setup),
+        pairs,
+        arms: all,
     };
     let mut recorded = Vec::new();
     let mut replays = Vec::new();

@@ -17,7 +17,7 @@ use serde::Serialize;
 
 use crate::config::{Config, Setup};
 use crate::error::{SimError, SimErrorKind};
-use crate::models::{Cause, Recording, RunResult};
+use crate::models::{Arm, Cause, Recording, RunResult};
 
 pub use ablation::Ablation;
 pub use comparison::{Comparison, Row};
@@ -35,6 +35,8 @@ pub enum Experiment {
     Homeostasis,
     /// CDM vs threshold in the conflict setup.
     Conflict,
+    /// CDM vs threshold in the three-need setup ([`Config::triad`]; intended model).
+    Triad,
     /// Time to reach each lamp from the other one (the paper's appendix figure).
     Traversal,
     /// The published model with each of its mechanisms switched off alone, in a setup.
@@ -48,6 +50,7 @@ impl Experiment {
             Experiment::Training => "training",
             Experiment::Homeostasis => "homeostasis",
             Experiment::Conflict => "conflict",
+            Experiment::Triad => "triad",
             Experiment::Traversal => "traversal",
             Experiment::Ablation(_) => "ablation",
         }
@@ -57,15 +60,25 @@ impl Experiment {
     pub const fn setup(self) -> Setup {
         match self {
             Experiment::Conflict => Setup::Conflict,
+            Experiment::Triad => Setup::Triad,
             Experiment::Ablation(s) => s,
             _ => Setup::Homeostasis,
         }
     }
 
-    /// The default number of replicates per arm (the paper's: 25 homeostasis, 26 conflict).
+    /// Whether it is a comparison of arms (`homeostasis`, `conflict`, `triad`).
+    pub const fn is_comparison(self) -> bool {
+        matches!(
+            self,
+            Experiment::Homeostasis | Experiment::Conflict | Experiment::Triad
+        )
+    }
+
+    /// The default number of replicates per arm (the paper's: 25 homeostasis, 26 conflict;
+    /// 25 triad).
     pub const fn default_replicates(self) -> usize {
         match self {
-            Experiment::Homeostasis => 25,
+            Experiment::Homeostasis | Experiment::Triad => 25,
             Experiment::Conflict => 26,
             Experiment::Training => 10,
             Experiment::Traversal => 50,
@@ -133,6 +146,9 @@ pub struct Options {
     /// Replicates per arm replayed on the replay page (the first ones; 0: no replay
     /// page), at most [`MAX_REPLAYS`].
     pub replays: usize,
+    /// Arms of a comparison beside the paper's two, which always run
+    /// ([`comparison::arm_list`]); empty or [`Arm::ALL`] for the paper's comparison.
+    pub arms: Vec<Arm>,
 }
 
 /// The most replicates per arm an experiment replays (`--replay-replicates`).
@@ -271,7 +287,7 @@ pub fn run_experiment(
     check_work(experiment, opts, &config)?;
     let pool = pool(opts.jobs)?;
     pool.install(|| match experiment {
-        Experiment::Homeostasis | Experiment::Conflict => opts
+        Experiment::Homeostasis | Experiment::Conflict | Experiment::Triad => opts
             .models
             .list()
             .iter()
@@ -295,13 +311,16 @@ pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) 
         Experiment::Training => replicates * intended,
         Experiment::Traversal => replicates * config.lamps.len() as u128 * intended,
         Experiment::Ablation(_) => replicates * 2 * ablation::rows() as u128 * published,
-        Experiment::Homeostasis | Experiment::Conflict => opts
+        Experiment::Homeostasis | Experiment::Conflict | Experiment::Triad => opts
             .models
             .list()
             .iter()
-            .map(|m| match m {
-                Model::Intended => 2 * replicates * intended,
-                Model::Published => 2 * replicates * published,
+            .map(|&m| {
+                let arms = comparison::arm_list(m, &opts.arms).map_or(2, |a| a.len()) as u128;
+                match m {
+                    Model::Intended => arms * replicates * intended,
+                    Model::Published => arms * replicates * published,
+                }
             })
             .sum(),
     }
@@ -333,7 +352,12 @@ pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
         Experiment::Training => 1,
         Experiment::Traversal => opts.config.as_ref().map_or(2, |c| c.lamps.len().max(1)),
         Experiment::Ablation(_) => 2 * ablation::rows(),
-        _ => 2 * opts.models.list().len(),
+        _ => opts
+            .models
+            .list()
+            .iter()
+            .map(|&m| comparison::arm_list(m, &opts.arms).map_or(2, |a| a.len()))
+            .sum(),
     };
     per * opts.replicates
 }
@@ -354,6 +378,7 @@ mod tests {
             config: Some(config.clone()),
             models: Models::Intended,
             replays: 0,
+            arms: Vec::new(),
         };
         let e = run_experiment(Experiment::Conflict, &opts(1_000_000), &|| {}).unwrap_err();
         assert_eq!(e.kind(), SimErrorKind::Config);

@@ -301,6 +301,7 @@ pub fn run(
     progress: &(dyn Fn() + Sync),
 ) -> Result<SweepSummary, SimError> {
     let experiment = Options {
+        arms: Vec::new(),
         replicates: opts.replicates,
         seed: opts.seed,
         jobs: opts.jobs,
@@ -390,6 +391,7 @@ pub fn replay_cell(
     check_replay(plan, opts, cell, replays)?;
     let config = plan.config(cell)?;
     let cell_opts = Options {
+        arms: Vec::new(),
         replicates: opts.replicates,
         seed: cell_seed(opts.seed, cell),
         jobs: opts.jobs,

@@ -15,26 +15,58 @@ pub mod record;
 
 use crate::config::Channel;
 
-/// The two arms of a comparison.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
+/// The arms of a comparison: the paper's two (CDM, threshold) and the baselines and
+/// ensembles beside them (intended model only).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Arm {
     /// The flocking CDM decides.
     Cdm,
     /// The paper's fixed thresholds decide.
     Threshold,
+    /// An ensemble of the flock and the threshold control, combined by the mean of their
+    /// supports (a need is active when the flock's share of agents at its attractor and the
+    /// threshold's 0/1 average to at least ½).
+    Ensemble,
+    /// An ensemble of the flock and the threshold control by majority (of two: both agree).
+    EnsembleMajority,
+    /// Motivation-based winner-take-all (deficit × cue, with hysteresis; Cañamero,
+    /// Avila-García): the field's standard action selection.
+    Wta,
 }
 
 impl Arm {
-    /// Both arms, CDM first.
+    /// The paper's two arms, CDM first (the default of a comparison).
     pub const ALL: [Arm; 2] = [Arm::Cdm, Arm::Threshold];
 
-    /// Lower-case name.
+    /// Every arm, in report order.
+    pub const EVERY: [Arm; 5] = [
+        Arm::Cdm,
+        Arm::Threshold,
+        Arm::Ensemble,
+        Arm::EnsembleMajority,
+        Arm::Wta,
+    ];
+
+    /// Lower-case name (as in `--arms` and the result files).
     pub const fn name(self) -> &'static str {
         match self {
             Arm::Cdm => "cdm",
             Arm::Threshold => "threshold",
+            Arm::Ensemble => "ensemble",
+            Arm::EnsembleMajority => "ensemble-majority",
+            Arm::Wta => "wta",
         }
+    }
+
+    /// The arm called `name`.
+    pub fn from_name(name: &str) -> Option<Arm> {
+        Arm::EVERY.into_iter().find(|a| a.name() == name)
+    }
+
+    /// Whether the published model has this arm (the paper's two only).
+    pub const fn in_published(self) -> bool {
+        matches!(self, Arm::Cdm | Arm::Threshold)
     }
 }
 

@@ -87,6 +87,9 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
             let label = match arm {
                 Arm::Cdm => "CDM, replicate 0",
                 Arm::Threshold => "threshold, replicate 0",
+                Arm::Ensemble => "ensemble (support-weighted), replicate 0",
+                Arm::EnsembleMajority => "ensemble (majority), replicate 0",
+                Arm::Wta => "winner-take-all, replicate 0",
             };
             (label.to_string(), r)
         })
@@ -99,10 +102,11 @@ fn comparison_files(c: &Comparison, prefix: &str) -> Result<Vec<File>, SimError>
             plot::boxplot(
                 &title,
                 &sub,
-                &[
-                    ("cdm", &s.arms.cdm.survival_minutes),
-                    ("threshold", &s.arms.threshold.survival_minutes),
-                ],
+                &s.arms
+                    .list()
+                    .into_iter()
+                    .map(|(a, arm)| (a.name(), arm.survival_minutes.as_slice()))
+                    .collect::<Vec<_>>(),
                 s.cap_minutes,
             )?,
         ),

@@ -35,7 +35,7 @@ fn arm_line(out: &mut String, model: &str, name: &str, arm: &ArmSummary, rows: &
     let q = stats::quartiles(m);
     let _ = writeln!(
         out,
-        "  {model:<10} {name:<10} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>8.0} {:>5}   {}",
+        "  {model:<10} {name:<17} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>7.2} {:>8.0} {:>5}   {}",
         m.iter().copied().fold(f64::INFINITY, f64::min),
         q[0],
         q[1],
@@ -60,13 +60,14 @@ fn comparisons(out: &mut String, list: &[Comparison], secs: f64, jobs: &str) {
     );
     let _ = writeln!(
         out,
-        "  {:<10} {:<10} {:>7} {:>7} {:>7} {:>7} {:>7} {:>8} {:>5}   end of run",
+        "  {:<10} {:<17} {:>7} {:>7} {:>7} {:>7} {:>7} {:>8} {:>5}   end of run",
         "model", "arm", "min", "q1", "median", "q3", "max", "ticks", "cap"
     );
     for c in list {
         let s = &c.summary;
-        arm_line(out, &s.model, "cdm", &s.arms.cdm, &c.rows);
-        arm_line(out, &s.model, "threshold", &s.arms.threshold, &c.rows);
+        for (arm, summary) in s.arms.list() {
+            arm_line(out, &s.model, arm.name(), summary, &c.rows);
+        }
     }
     let _ = writeln!(
         out,
@@ -105,6 +106,27 @@ fn comparisons(out: &mut String, list: &[Comparison], secs: f64, jobs: &str) {
                 String::new()
             }
         );
+    }
+    for c in list.iter().filter(|c| !c.summary.pairs.is_empty()) {
+        let _ = writeln!(
+            out,
+            "  {} model, every pair (A: X outlives Y; p Holm-corrected over the {} pairs):",
+            c.summary.model,
+            c.summary.pairs.len()
+        );
+        for q in &c.summary.pairs {
+            let _ = writeln!(
+                out,
+                "    {:<18} vs {:<18} A = {:.3} [{:.3}, {:.3}], p = {}, Holm p = {}",
+                q.x,
+                q.y,
+                q.a,
+                q.a_ci95[0],
+                q.a_ci95[1],
+                p_text(q.p),
+                p_text(q.p_holm)
+            );
+        }
     }
     if let Some(p) = &s.paper {
         let _ = writeln!(

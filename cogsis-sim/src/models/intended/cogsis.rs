@@ -14,9 +14,9 @@ use core::time::Duration;
 use cogsis_cdm::{DecisionMaker, Flock, FlockConfig, NeedSet, attractors_for};
 use cogsis_cmm::{FixedCmm, words_for};
 use cogsis_control::{
-    Behaviour as CtlBehaviour, ChromotaxisConfig, CogsisController, Command, ControllerConfig,
-    Goal, LastCommand, LearningConfig, NeedConfig, Obstacle, Polarity as CtlPolarity, Rule,
-    ThresholdControl, WallTurn as CtlWallTurn,
+    Behaviour as CtlBehaviour, ChromotaxisConfig, CogsisController, Combine, Command,
+    ControllerConfig, Ensemble, Goal, LastCommand, LearningConfig, MotivationConfig, MotivationWta,
+    NeedConfig, Obstacle, Polarity as CtlPolarity, Rule, ThresholdControl, WallTurn as CtlWallTurn,
 };
 use cogsis_sensors::UrgencyMapping;
 use rand_core::SeedableRng;
@@ -26,6 +26,7 @@ use crate::error::{SimError, SimErrorKind};
 use crate::models::Behaviour;
 use crate::models::intended::brain::{Act, Brain, BrainError, Senses};
 use crate::models::intended::fixed::FixedDm;
+use crate::models::intended::mapped::Mapped;
 use crate::models::intended::world::Motion;
 
 /// Colour channels the controller reads: [`MAX_CHANNELS`]; a configuration's channels come
@@ -50,9 +51,51 @@ pub struct CogsisBrain<D, const N: usize> {
     polarity: [Polarity; N],
     /// The configuration's channels (the memory's columns).
     channels: usize,
+    /// Light that counts as a full cue ([`Cues::full`]).
+    full: f64,
     dt: Duration,
     /// The decision maker as the reference flock, if it is one ([`Brain::flock`]).
     flock: fn(&D) -> Option<&Cdm>,
+    /// Readies the decision maker for a tick from what the robot senses (the
+    /// winner-take-all's cues); nothing by default.
+    prepare: fn(&mut D, &Cues<'_>) -> Result<(), BrainError>,
+}
+
+/// What a decision maker may read before a tick beyond the urgencies: the light at the
+/// robot, the internal image (which colours each need is associated with) and the light
+/// level that counts as a full cue.
+#[derive(Debug, Clone, Copy)]
+pub struct Cues<'a> {
+    /// The light per channel at the robot.
+    pub light: &'a crate::config::Light,
+    /// The internal image.
+    pub image: &'a Image,
+    /// The configuration's channel count.
+    pub channels: usize,
+    /// Light that counts as cue strength 1 (the brightest lamp's peak).
+    pub full: f64,
+}
+
+impl Cues<'_> {
+    /// The strength of need `need`'s cue: the brightest of the colours the image associates
+    /// with it, over [`Cues::full`], in `[0, 1]` (0 for a need associated with no colour).
+    pub fn strength(&self, need: usize) -> f32 {
+        let mut best = 0.0f64;
+        for (j, &v) in self.light.iter().enumerate().take(self.channels) {
+            if self.image.get(need, j).unwrap_or(false) && v > best {
+                best = v;
+            }
+        }
+        if self.full > 0.0 {
+            (best / self.full).clamp(0.0, 1.0) as f32
+        } else {
+            0.0
+        }
+    }
+}
+
+fn no_prepare<D>(_: &mut D, _: &Cues<'_>) -> Result<(), BrainError> {
+    Ok(())
 }
 
 fn no_flock<D>(_: &D) -> Option<&Cdm> {
@@ -252,8 +295,10 @@ impl<D: DecisionMaker, const N: usize> CogsisBrain<D, N> {
             ctl,
             polarity: polarity::<N>(config),
             channels: config.channels.len(),
+            full: config.lamps.iter().map(|l| l.peak).fold(0.0, f64::max),
             dt: dt(config)?,
             flock: no_flock::<D>,
+            prepare: no_prepare::<D>,
         })
     }
 
@@ -282,6 +327,15 @@ fn channel(i: usize) -> Channel {
 
 impl<D: DecisionMaker, const N: usize> Brain for CogsisBrain<D, N> {
     fn tick(&mut self, senses: &Senses<'_>, _now: f64) -> Result<Act, BrainError> {
+        // The image is copied out (one word): `prepare` borrows the decision maker mutably.
+        let image = *self.ctl.image();
+        let cues = Cues {
+            light: &senses.light,
+            image: &image,
+            channels: self.channels,
+            full: self.full,
+        };
+        (self.prepare)(self.ctl.decision_mut(), &cues)?;
         let mut internal = [0.0f32; N];
         for (d, &v) in internal.iter_mut().zip(senses.internals) {
             *d = v;
@@ -348,7 +402,7 @@ impl<D: DecisionMaker, const N: usize> Brain for CogsisBrain<D, N> {
 }
 
 /// Which decision maker drives a [`brain`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Decider {
     /// The reference flock for the configuration's needs, placed by this seed (the CDM arm).
     Cdm {
@@ -359,6 +413,17 @@ pub enum Decider {
     Threshold,
     /// Always the same needs ([`FixedDm`]), fed urgencies (traversal, wandering).
     Fixed(NeedSet),
+    /// The flock (on urgencies, [`Mapped`]) and the threshold control (on raw values) as one
+    /// [`Ensemble`] combined by `rule`; it dwells when the threshold arm does.
+    Ensemble {
+        /// The flock's seed.
+        flock_seed: u64,
+        /// The combination rule.
+        rule: Combine,
+    },
+    /// The motivation-based winner-take-all ([`MotivationWta`], defaults), on urgencies,
+    /// its cues the light of each need's associated colour ([`Cues::strength`]).
+    Wta,
 }
 
 /// Expands `$body` with `$n` bound as a `const` to the configuration's need count (1 to
@@ -437,6 +502,28 @@ fn build<const N: usize>(
             FixedDm::new(N, set),
             learning,
         )?),
+        Decider::Ensemble { flock_seed, rule } => {
+            let flock = Mapped::<_, N>::new(
+                cdm_for(N, flock_seed)?,
+                core::array::from_fn(|i| config.needs[i].urgency_mapping()),
+            );
+            let members = (flock, threshold::<N>(config)?);
+            let dm = Ensemble::new(members, rule).map_err(|e| bad(format!("ensemble: {e}")))?;
+            let mut b = CogsisBrain::<_, N>::with_raw_values(config, dm)?;
+            b.flock = |e| Some(e.members().0.inner());
+            Box::new(b)
+        }
+        Decider::Wta => {
+            let dm = MotivationWta::<N>::new(MotivationConfig::DEFAULT)
+                .map_err(|e| bad(format!("winner-take-all: {e}")))?;
+            let mut b = CogsisBrain::<_, N>::with_urgencies(config, dm, learning)?;
+            b.prepare = |wta, cues| {
+                let c: [f32; N] = core::array::from_fn(|i| cues.strength(i));
+                wta.set_cues(&c)
+                    .map_err(|e| BrainError(format!("winner-take-all cues: {e}")))
+            };
+            Box::new(b)
+        }
     })
 }
 

@@ -5,6 +5,7 @@
 pub mod brain;
 pub mod cogsis;
 pub mod fixed;
+pub mod mapped;
 pub mod run;
 pub mod world;
 
@@ -42,6 +43,15 @@ pub fn run_arm(
             flock_seed: flock_seed(seed),
         },
         Arm::Threshold => cogsis::Decider::Threshold,
+        Arm::Ensemble => cogsis::Decider::Ensemble {
+            flock_seed: flock_seed(seed),
+            rule: cogsis_control::Combine::Weighted { threshold: 0.5 },
+        },
+        Arm::EnsembleMajority => cogsis::Decider::Ensemble {
+            flock_seed: flock_seed(seed),
+            rule: cogsis_control::Combine::Majority,
+        },
+        Arm::Wta => cogsis::Decider::Wta,
     };
     let mut b = cogsis::brain(config, decider, false)?;
     Ok(run(config, world, &mut *b, pose, spec)?)

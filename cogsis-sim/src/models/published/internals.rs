@@ -11,7 +11,7 @@ use cogsis_sensors::{FailDirection, Urgency};
 
 use crate::config::Polarity;
 use crate::error::{SimError, SimErrorKind};
-use crate::models::Arm;
+use crate::models::published::PaperArm;
 use crate::models::published::params::NeedParams;
 
 /// The internal variables, temperature then charge, and whether the robot was in each
@@ -79,12 +79,12 @@ impl Internals {
     /// The first need past its fail point. With `published`, the published code's rule: the
     /// threshold arm fails at or below a "below" fail point (`charge <= 0.1`), the CDM arm
     /// strictly below it; otherwise the configuration's fail points for both arms.
-    pub fn failed(&self, needs: &[NeedParams; 2], arm: Arm, published: bool) -> Option<usize> {
+    pub fn failed(&self, needs: &[NeedParams; 2], arm: PaperArm, published: bool) -> Option<usize> {
         (0..2).find(|&i| {
             needs[i].fail.is_some_and(|f| {
                 let v = self.values[i];
                 match (published, arm, f.direction) {
-                    (true, Arm::Threshold, FailDirection::Below) => v <= f.value,
+                    (true, PaperArm::Threshold, FailDirection::Below) => v <= f.value,
                     _ => f.fails(v),
                 }
             })
@@ -104,7 +104,7 @@ mod tests {
         let mut s = Internals::new(&p.needs);
         let dark = [0.0; 3];
         let mut updates = 0;
-        while s.failed(&p.needs, Arm::Cdm, true).is_none() {
+        while s.failed(&p.needs, PaperArm::Cdm, true).is_none() {
             s.update(&p.needs, &dark);
             updates += 1;
             assert!(updates < 100);
@@ -118,7 +118,7 @@ mod tests {
             t.update(&p.needs, &dark);
         }
         assert!(t.values[1] > 0.1);
-        assert_eq!(t.failed(&p.needs, Arm::Threshold, true), None);
+        assert_eq!(t.failed(&p.needs, PaperArm::Threshold, true), None);
         assert_eq!(s.values[0], 10.0);
     }
 
@@ -148,10 +148,10 @@ mod tests {
         let c = Params::new(&Config::conflict()).unwrap();
         let mut s = Internals::new(&c.needs);
         s.values[0] = 55.0;
-        assert_eq!(s.failed(&c.needs, Arm::Cdm, true), Some(0));
+        assert_eq!(s.failed(&c.needs, PaperArm::Cdm, true), Some(0));
         let h = Params::new(&Config::homeostasis()).unwrap();
         let mut s = Internals::new(&h.needs);
         s.values[0] = 60.0;
-        assert_eq!(s.failed(&h.needs, Arm::Cdm, true), None);
+        assert_eq!(s.failed(&h.needs, PaperArm::Cdm, true), None);
     }
 }

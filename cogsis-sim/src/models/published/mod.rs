@@ -19,8 +19,28 @@ pub mod tick;
 pub use mechanisms::Mechanisms;
 
 use crate::config::Config;
-use crate::error::SimError;
+use crate::error::{SimError, SimErrorKind};
 use crate::models::{Arm, Recording, RunResult};
+
+/// The arms the published simulation has: the paper's two.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PaperArm {
+    /// [`Arm::Cdm`].
+    Cdm,
+    /// [`Arm::Threshold`].
+    Threshold,
+}
+
+impl PaperArm {
+    /// The published arm of `arm`, if it has one.
+    pub const fn of(arm: Arm) -> Option<PaperArm> {
+        match arm {
+            Arm::Cdm => Some(PaperArm::Cdm),
+            Arm::Threshold => Some(PaperArm::Threshold),
+            Arm::Ensemble | Arm::EnsembleMajority | Arm::Wta => None,
+        }
+    }
+}
 
 /// The cap (loops) and the seconds per loop of the published model under `config` (0 loops
 /// for a configuration it cannot run).
@@ -33,12 +53,22 @@ pub fn cap_and_tick(config: &Config) -> (u64, f64) {
 /// Runs one replicate of `arm` in the published model ([`run::run`]).
 ///
 /// # Errors
-/// A configuration the published model cannot run.
+/// A configuration the published model cannot run, or an arm it does not have (the paper's
+/// two only).
 pub fn run_arm(
     config: &Config,
     arm: Arm,
     seed: u64,
     record: impl Into<Recording>,
 ) -> Result<RunResult, SimError> {
+    let arm = PaperArm::of(arm).ok_or_else(|| {
+        SimError::new(
+            SimErrorKind::Config,
+            format!(
+                "the published model has the paper's arms cdm and threshold only, not {}",
+                arm.name()
+            ),
+        )
+    })?;
     run::run(config, arm, seed, record)
 }

@@ -10,12 +10,13 @@ use rand_pcg::Pcg64;
 
 use crate::config::Config;
 use crate::error::SimError;
+use crate::models::published::PaperArm;
 use crate::models::published::light::Light;
 use crate::models::published::mechanisms::StartPose;
 use crate::models::published::params::Params;
 use crate::models::published::tick::Robot;
 use crate::models::record::{FlockLayout, Recorder, frame};
-use crate::models::{Arm, Cause, Recording, RunResult, TimelinePoint, TracePoint};
+use crate::models::{Cause, Recording, RunResult, TimelinePoint, TracePoint};
 use crate::seed::{flock_seed, mix, unit};
 
 /// Streams that unpair the arms' start poses and flocks.
@@ -24,13 +25,13 @@ const ARM_STREAM: [u64; 2] = [0x0A11_CE5E_ED00_0001, 0x0A11_CE5E_ED00_0002];
 /// The start pose of `arm` in replicate `seed`: x uniform in ±`start_half[0]`, y in
 /// ±`start_half[1]` about the arena centre, logo heading uniform in [0, 360); the same for
 /// both arms when they are paired. Returns the pose and the flock's seed.
-pub fn start(p: &Params, arm: Arm, seed: u64) -> ((f64, f64, f64), u64) {
+pub fn start(p: &Params, arm: PaperArm, seed: u64) -> ((f64, f64, f64), u64) {
     let s = match p.mechanisms.start_pose {
         StartPose::Paired => seed,
         StartPose::Unpaired => {
             seed ^ ARM_STREAM[match arm {
-                Arm::Cdm => 0,
-                Arm::Threshold => 1,
+                PaperArm::Cdm => 0,
+                PaperArm::Threshold => 1,
             }]
         }
     };
@@ -51,7 +52,7 @@ pub fn start(p: &Params, arm: Arm, seed: u64) -> ((f64, f64, f64), u64) {
 /// A configuration the published model cannot run.
 pub fn run(
     config: &Config,
-    arm: Arm,
+    arm: PaperArm,
     seed: u64,
     record: impl Into<Recording>,
 ) -> Result<RunResult, SimError> {

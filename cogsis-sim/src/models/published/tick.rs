@@ -17,7 +17,9 @@ use rand_core::SeedableRng;
 
 use crate::config::{Channel, Config, Polarity};
 use crate::error::{SimError, SimErrorKind};
+use crate::models::Behaviour;
 use crate::models::intended::cogsis::Cdm;
+use crate::models::published::PaperArm;
 use crate::models::published::body::Body;
 use crate::models::published::internals::Internals;
 use crate::models::published::light::Light;
@@ -26,7 +28,6 @@ use crate::models::published::mechanisms::{
 };
 use crate::models::published::params::PaperSetup;
 use crate::models::published::params::{BRANCH_LENGTH, Params};
-use crate::models::{Arm, Behaviour};
 
 /// The CDM's time step (it does not depend on it).
 const CDM_DT: Duration = Duration::from_millis(225);
@@ -59,7 +60,7 @@ pub struct Robot<'a> {
     p: &'a Params,
     light: &'a Light,
     memory: [[bool; 3]; 2],
-    arm: Arm,
+    arm: PaperArm,
     /// Its body.
     pub body: Body,
     /// Its internal variables.
@@ -121,7 +122,7 @@ impl<'a> Robot<'a> {
         config: &Config,
         p: &'a Params,
         light: &'a Light,
-        arm: Arm,
+        arm: PaperArm,
         pose: (f64, f64, f64),
         flock_seed: u64,
     ) -> Result<Self, SimError> {
@@ -138,8 +139,8 @@ impl<'a> Robot<'a> {
         })?;
         let m = p.mechanisms;
         let needs_flock = match arm {
-            Arm::Cdm => true,
-            Arm::Threshold => {
+            PaperArm::Cdm => true,
+            PaperArm::Threshold => {
                 p.setup == PaperSetup::Homeostasis
                     && m.threshold_homeostasis == ThresholdHomeostasis::Published
             }
@@ -206,8 +207,8 @@ impl<'a> Robot<'a> {
     /// The needs the arm's decision maker has active (temperature need bit 0, charge bit 1).
     pub fn active(&self) -> [bool; 2] {
         match self.arm {
-            Arm::Cdm => self.cdm_decisions,
-            Arm::Threshold => self.threshold_decisions(),
+            PaperArm::Cdm => self.cdm_decisions,
+            PaperArm::Threshold => self.threshold_decisions(),
         }
     }
 
@@ -304,12 +305,12 @@ impl<'a> Robot<'a> {
     fn dwell_decisions(&self) -> Option<[bool; 2]> {
         let m = &self.p.mechanisms;
         match (self.arm, self.p.setup) {
-            (Arm::Cdm, _) => Some(self.cdm_decisions),
-            (Arm::Threshold, PaperSetup::Conflict) => match m.threshold_conflict {
+            (PaperArm::Cdm, _) => Some(self.cdm_decisions),
+            (PaperArm::Threshold, PaperSetup::Conflict) => match m.threshold_conflict {
                 ThresholdConflict::Published => None,
                 ThresholdConflict::Intended => Some(self.threshold_decisions()),
             },
-            (Arm::Threshold, PaperSetup::Homeostasis) => match m.threshold_homeostasis {
+            (PaperArm::Threshold, PaperSetup::Homeostasis) => match m.threshold_homeostasis {
                 ThresholdHomeostasis::Published => Some(self.cdm_decisions),
                 ThresholdHomeostasis::Intended => Some(self.threshold_decisions()),
             },
@@ -360,13 +361,13 @@ impl<'a> Robot<'a> {
 
     fn choose(&self) -> Target {
         match (self.arm, self.p.setup) {
-            (Arm::Cdm, _) => self.recall(self.cdm_decisions),
-            (Arm::Threshold, PaperSetup::Conflict)
+            (PaperArm::Cdm, _) => self.recall(self.cdm_decisions),
+            (PaperArm::Threshold, PaperSetup::Conflict)
                 if self.p.mechanisms.threshold_conflict == ThresholdConflict::Intended =>
             {
                 self.recall(self.threshold_decisions())
             }
-            (Arm::Threshold, _) => self.direct(self.threshold_decisions()),
+            (PaperArm::Threshold, _) => self.direct(self.threshold_decisions()),
         }
     }
 
@@ -434,7 +435,7 @@ impl<'a> Robot<'a> {
     /// inside this tick when the reading got worse (at once after a wandering tick, in the
     /// CDM arm).
     fn seek_in_tick(&mut self, c: Channel, invert: bool) {
-        if self.arm == Arm::Cdm && self.wandering {
+        if self.arm == PaperArm::Cdm && self.wandering {
             self.probe(c, invert);
             return;
         }
@@ -559,7 +560,7 @@ mod tests {
     /// A threshold robot in the conflict setup with a flat battery (seeks red), heading
     /// `h` at the centre, in `field`.
     fn seeker(config: &Config, p: &'static Params, l: &'static Light, h: f64) -> Robot<'static> {
-        let mut r = Robot::new(config, p, l, Arm::Threshold, (0.0, 0.0, h), 1).unwrap();
+        let mut r = Robot::new(config, p, l, PaperArm::Threshold, (0.0, 0.0, h), 1).unwrap();
         r.internals.values[1] = 2.0; // charge < 2.5
         r
     }
@@ -626,7 +627,7 @@ mod tests {
         let c = Config::conflict();
         let p = leak(Params::new(&c).unwrap());
         let l = leak(Light::scripted(&c, east));
-        let mut r = Robot::new(&c, p, l, Arm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
+        let mut r = Robot::new(&c, p, l, PaperArm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
         r.wandering = true;
         r.cdm_decisions = [false, true]; // wants charge: seek red
         let before = r.polls;
@@ -641,7 +642,7 @@ mod tests {
         let c = Config::conflict();
         let p = leak(Params::new(&c).unwrap());
         let l = leak(Light::scripted(&c, east));
-        let mut r = Robot::new(&c, p, l, Arm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
+        let mut r = Robot::new(&c, p, l, PaperArm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
         // Wants charge while charging: the tick sleeps 10 after its move.
         r.cdm_decisions = [false, true];
         r.internals.in_zone = [true, true];
@@ -666,7 +667,7 @@ mod tests {
             [30.0, 0.0, 0.0]
         }
         let l = leak(Light::scripted(&c, lit));
-        let mut r = Robot::new(&c, p, l, Arm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
+        let mut r = Robot::new(&c, p, l, PaperArm::Cdm, (0.0, 0.0, 0.0), 1).unwrap();
         // The first CDM step updates (C++ timestep 0), from the centre polls' reading.
         r.cdm_step().unwrap();
         assert!((r.internals.values[1] - 5.2).abs() < 1e-6);
@@ -713,7 +714,7 @@ mod tests {
         // Homeostasis: cold and flat seeks red (warmth first); its dwell reads the CDM.
         let h = Config::homeostasis();
         let ph = leak(Params::new(&h).unwrap());
-        let mut r = Robot::new(&h, ph, l, Arm::Threshold, (0.0, 0.0, 0.0), 1).unwrap();
+        let mut r = Robot::new(&h, ph, l, PaperArm::Threshold, (0.0, 0.0, 0.0), 1).unwrap();
         r.internals.values = [15.0, 2.0];
         assert_eq!(r.choose(), Some((Channel::RED, true)));
         r.internals.in_zone = [true, false];
