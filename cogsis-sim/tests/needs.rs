@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use cogsis_sim::config::{Config, Lamp, Need, Polarity};
+use cogsis_sim::config::{Config, Lamp, Need};
 use cogsis_sim::experiments::{Experiment, Models, Options, Outcome, run_experiment};
 use cogsis_sim::models::intended::world::World;
 use cogsis_sim::models::{Arm, Cause, intended};
@@ -202,7 +202,8 @@ fn training_on_the_triad_reports_its_three_by_three_image() {
 fn shapes_that_disagree_are_refused_naming_the_field() {
     let dir = scratch("bad");
     let out = dir.join("out");
-    let cases: &[(&str, fn(&mut Config))] = &[
+    type Edit = fn(&mut Config);
+    let cases: &[(&str, Edit)] = &[
         ("channels must name 1 to 8", |c| {
             c.channels = (0..9).map(|j| format!("c{j}")).collect();
         }),
