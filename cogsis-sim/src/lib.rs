@@ -14,6 +14,8 @@
 //! [`output::replay`]: crate::output::replay
 //! [`output::write_all`]: crate::output::files::write_all
 //! [`stats`]: crate::stats
+//! [`stats::holm`]: crate::stats::holm
+//! [`config::Config::validate`]: crate::config::Config::validate
 // End of README link targets.
 #![doc = include_str!("../README.md")]
 
