@@ -248,7 +248,8 @@ fn rules<const N: usize>(config: &Config) -> [Rule; N] {
     })
 }
 
-/// The paper's threshold control for `config`'s `N` needs (see [`rules`]).
+/// The paper's threshold control for `config`'s `N` needs: a restore need is active below
+/// its control threshold, an avoid need above it; a need without a threshold never is.
 ///
 /// # Errors
 /// A threshold the control rejects, or a configuration without `N` needs.
