@@ -494,7 +494,7 @@ fn arena_panel(
         );
         chart
             .draw_series([
-                Circle::new(s, 6, RGBColor(20, 170, 60).filled()),
+                Circle::new(s, 6, start_colour(config).filled()),
                 Circle::new(e, 6, WHITE.filled()),
             ])
             .map_err(err("trace"))?;
@@ -579,6 +579,15 @@ pub fn trace_in(
     Ok(svg)
 }
 
+/// The start marker's colour: green, or magenta where a channel is green (its seek colour).
+fn start_colour(config: &Config) -> RGBColor {
+    if config.channel("green").is_some() && !config.is_paper_shape() {
+        RGBColor(200, 0, 160)
+    } else {
+        RGBColor(20, 170, 60)
+    }
+}
+
 /// The trace plot's legend: seek (and, for needs to avoid, flee) the colour of each need's
 /// zone, in need order without repeats, then wander, dwell and start.
 /// The paper's two-need setups keep their fixed legend (seek red, seek blue, flee red).
@@ -609,7 +618,7 @@ fn trace_legend(config: &Config) -> Vec<(String, RGBColor)> {
     items.extend([
         ("wander".into(), GREY),
         ("dwell (circles)".into(), BLACK),
-        ("start".into(), RGBColor(20, 170, 60)),
+        ("start".into(), start_colour(config)),
     ]);
     items
 }

@@ -182,8 +182,10 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             let s = &t.summary;
             let _ = writeln!(
                 out,
-                "training: {} replicates ({secs:.2} s wall, {jobs}); memory rows charge, temperature; columns r g b",
-                s.replicates
+                "training: {} replicates ({secs:.2} s wall, {jobs}); memory rows {}; columns {}",
+                s.replicates,
+                s.needs.join(", "),
+                s.channels.join(", ")
             );
             let _ = writeln!(out, "  expected {:?}", s.expected);
             for (r, m) in t.rows.iter().zip(&s.learned) {
