@@ -301,7 +301,14 @@ fn boxplot_inner(
             let Some(b) = BoxStats::new(data) else {
                 continue;
             };
-            let colour = if i == 0 { DARK_BLUE } else { DARK_RED };
+            // The paper's two arms blue and red, the others a colour each.
+            let colour = [
+                DARK_BLUE,
+                DARK_RED,
+                RGBColor(0, 140, 110),
+                RGBColor(150, 100, 0),
+                RGBColor(130, 50, 160),
+            ][i % 5];
             let x = i as f64;
             let (w, cap) = (0.28, 0.12);
             let [q1, med, q3] = b.quartiles.map(|v| clip(v, 0.0, ymax));
