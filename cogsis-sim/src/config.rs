@@ -21,8 +21,11 @@ use cogsis_sensors::{
 };
 use serde::{Deserialize, Serialize};
 
+pub mod faults;
 pub mod lab;
 pub mod triad;
+
+pub use faults::{Faults, InternalFault, LightFault};
 
 use crate::models::published::Mechanisms;
 
@@ -437,6 +440,10 @@ pub struct Config {
     /// (`"published": {"sensing": "true_position"}`); the intended model ignores them.
     #[serde(default)]
     pub published: Mechanisms,
+    /// The robot's sensor faults (intended model; none by default, and then left out of
+    /// files): [`faults`].
+    #[serde(default, skip_serializing_if = "Faults::is_empty")]
+    pub faults: Faults,
 }
 
 /// What is wrong with a configuration or its file.
@@ -601,6 +608,7 @@ impl Config {
                 cap: 1740.0,
             },
             published: Mechanisms::PUBLISHED,
+            faults: Faults::default(),
         }
     }
 
@@ -810,6 +818,7 @@ impl Config {
                 magnitude(&format!("{p}.control_threshold"), wide(t), VALUE_MAX)?;
             }
         }
+        self.validate_faults()?;
         magnitude(
             "colour_event_threshold",
             self.colour_event_threshold,

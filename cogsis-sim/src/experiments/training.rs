@@ -76,6 +76,7 @@ pub(crate) fn training(
                 replay: i < opts.replays,
                 learning: true,
                 ignore_failures: true,
+                fault_seed: seed,
                 ..RunSpec::default()
             };
             let pose = start_pose(&config, seed);

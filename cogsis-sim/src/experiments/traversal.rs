@@ -129,6 +129,7 @@ pub(crate) fn traversal(
                 learning: false,
                 ignore_failures: true,
                 replay: i < opts.replays,
+                fault_seed: seed,
             };
             let r = run(
                 &config,

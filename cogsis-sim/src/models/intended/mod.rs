@@ -4,6 +4,7 @@
 
 pub mod brain;
 pub mod cogsis;
+pub mod faults;
 pub mod fixed;
 pub mod mapped;
 pub mod run;
@@ -36,6 +37,7 @@ pub fn run_arm(
     let spec = RunSpec {
         record: record != Recording::Off,
         replay: record == Recording::Replay,
+        fault_seed: seed,
         ..RunSpec::default()
     };
     let decider = match arm {

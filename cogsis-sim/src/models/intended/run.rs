@@ -6,6 +6,7 @@ use rand_pcg::Pcg64;
 
 use crate::config::Config;
 use crate::models::intended::brain::{Brain, BrainError, Senses};
+use crate::models::intended::faults::Sensors;
 use crate::models::intended::world::{Internals, Pose, World};
 use crate::models::record::{FlockLayout, Recorder, frame};
 use crate::models::{Cause, Recording, RunResult, TimelinePoint, TracePoint};
@@ -26,6 +27,8 @@ pub struct RunSpec {
     pub learning: bool,
     /// Keep running through failures (training roams the arena for the whole cap).
     pub ignore_failures: bool,
+    /// The replicate seed the sensor faults draw from ([`Sensors`]; unused without faults).
+    pub fault_seed: u64,
 }
 
 /// The start pose of `seed`: uniform in the centre box of the configuration, random heading.
@@ -64,6 +67,8 @@ pub fn run<B: Brain + ?Sized>(
     let mut internals = Internals::new(&config.needs)
         .map_err(|e| BrainError(format!("internal variables: {e}")))?;
     let mut in_zone = vec![false; config.needs.len()];
+    let mut sensors = Sensors::new(config, spec.fault_seed);
+    let mut read = vec![0.0f32; config.needs.len()];
     let recording = match (spec.record, spec.replay) {
         (false, _) => Recording::Off,
         (true, false) => Recording::Plots,
@@ -120,11 +125,13 @@ pub fn run<B: Brain + ?Sized>(
         if k == cap_ticks {
             break;
         }
+        let light = sensors.light(t, &light);
+        sensors.internals(t, internals.values(), &mut read);
         let senses = Senses {
             light,
             proximity: world.proximity(&pose),
             nearest_wall: world.nearest_wall(&pose),
-            internals: internals.values(),
+            internals: &read,
             in_zone: &in_zone,
             new_period,
         };
