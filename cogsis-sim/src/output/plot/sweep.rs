@@ -4,6 +4,7 @@
 //! its A in the heatmap, a filled dot on the line (a hollow dot where the interval holds
 //! 0.5). Blue means the CDM arm survives longer (A > 0.5), red the threshold arm.
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::{DARK_BLUE, DARK_RED, FAMILY, GREY, err, register};
@@ -53,6 +54,51 @@ fn category(labels: &[String]) -> impl Fn(&f64) -> String + '_ {
     }
 }
 
+/// `text` at the largest font size from `size` down to `min` whose width fits `width`
+/// pixels, cut with an ellipsis if it is still too wide at `min`: a sweep's title names its
+/// fields and outgrows the plot with two or more (linked) fields per axis.
+fn fitted<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    (size, min): (u32, u32),
+    width: u32,
+) -> (String, u32) {
+    let fits = |t: &str, s: u32| {
+        area.estimate_text_size(t, &(FAMILY, s).into_text_style(area))
+            .is_ok_and(|(w, _)| w <= width)
+    };
+    if let Some(s) = (min..=size).rev().find(|&s| fits(text, s)) {
+        return (text.to_string(), s);
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let mut n = chars.len();
+    while n > 0 {
+        let cut: String = chars[..n].iter().collect::<String>() + "…";
+        if fits(&cut, min) {
+            return (cut, min);
+        }
+        n -= 1;
+    }
+    (String::new(), min)
+}
+
+/// Draws a plot's title and subtitle into `top`, each fitted to `width` ([`fitted`]).
+fn header<DB: DrawingBackend>(
+    top: &DrawingArea<DB, Shift>,
+    title: &str,
+    subtitle: &str,
+    width: u32,
+    what: &'static str,
+) -> Result<(), SimError> {
+    let (t, ts) = fitted(top, title, (16, 10), width);
+    top.draw_text(&t, &(FAMILY, ts).into_font().color(&BLACK), (14, 6))
+        .map_err(err(what))?;
+    let (s, ss) = fitted(top, subtitle, (11, 8), width);
+    top.draw_text(&s, &(FAMILY, ss).into_font().color(&GREY), (14, 28))
+        .map_err(err(what))?;
+    Ok(())
+}
+
 /// A heatmap of A: `x` values across, `y` values up, `cells[i · |y| + j]` at (x i, y j).
 ///
 /// # Errors
@@ -73,10 +119,7 @@ pub fn heatmap(
         let root = SVGBackend::with_string(&mut svg, (760, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err("heatmap"))?;
         let (top, body) = root.split_vertically(50);
-        top.draw_text(title, &(FAMILY, 16).into_font().color(&BLACK), (14, 6))
-            .map_err(err("heatmap"))?;
-        top.draw_text(subtitle, &(FAMILY, 11).into_font().color(&GREY), (14, 28))
-            .map_err(err("heatmap"))?;
+        header(&top, title, subtitle, 760 - 28, "heatmap")?;
         let (plot, bar) = body.split_horizontally(680);
         let mut chart = ChartBuilder::on(&plot)
             .margin(12)
@@ -199,10 +242,7 @@ pub fn line(
         let root = SVGBackend::with_string(&mut svg, (720, 420)).into_drawing_area();
         root.fill(&WHITE).map_err(err("line plot"))?;
         let (top, body) = root.split_vertically(50);
-        top.draw_text(title, &(FAMILY, 16).into_font().color(&BLACK), (14, 6))
-            .map_err(err("line plot"))?;
-        top.draw_text(subtitle, &(FAMILY, 11).into_font().color(&GREY), (14, 28))
-            .map_err(err("line plot"))?;
+        header(&top, title, subtitle, 720 - 28, "line plot")?;
         let mut chart = ChartBuilder::on(&body)
             .margin(14)
             .x_label_area_size(44)
@@ -316,5 +356,40 @@ mod tests {
         // Degenerate input draws.
         line("t", "s", "x", &[], None, &[]).unwrap();
         heatmap("t", "s", ("x", &[]), ("y", &[]), &[]).unwrap();
+    }
+
+    #[test]
+    fn long_titles_shrink_to_fit_the_plot() {
+        let labels = |v: &[&str]| v.iter().map(|s| (*s).to_string()).collect::<Vec<_>>();
+        let cells = [e(0.8, 0.7, 0.9), e(0.5, 0.4, 0.6)];
+        // The font size of the text element that holds `text` (plotters writes each on a
+        // line of its own, scaled from the requested size by the same factor for all).
+        let size_of = |svg: &str, text: &str| -> f64 {
+            let at = svg.find(&format!(">\n{text}\n<")).unwrap_or_else(|| panic!("{text}: {svg}"));
+            let open = &svg[svg[..at].rfind("<text").unwrap()..at];
+            let s = &open[open.find("font-size=\"").unwrap() + 11..];
+            s[..s.find('"').unwrap()].parse::<f64>().unwrap()
+        };
+        let short = "conflict, intended model: A";
+        let long = "homeostasis, intended model: A (CDM vs threshold) over needs[0].zone_threshold + needs[1].zone_threshold × lamps[0].spread + lamps[1].spread";
+        for (short_svg, long_svg) in [
+            (
+                heatmap(short, "s", ("x", &labels(&["a", "b"])), ("y", &labels(&["1"])), &cells),
+                heatmap(long, "s", ("x", &labels(&["a", "b"])), ("y", &labels(&["1"])), &cells),
+            ),
+            (
+                line(short, "s", "x", &labels(&["1", "2"]), None, &cells),
+                line(long, "s", "x", &labels(&["1", "2"]), None, &cells),
+            ),
+        ] {
+            let (short_svg, long_svg) = (short_svg.unwrap(), long_svg.unwrap());
+            let (full, fitted) = (size_of(&short_svg, short), size_of(&long_svg, long));
+            assert!(fitted < full && fitted >= full * 10.0 / 16.0 - 1e-9, "{fitted} {full}");
+        }
+        // Longer than fits at the smallest size: cut with an ellipsis.
+        let huge = "x".repeat(400);
+        let svg = heatmap(&huge, "s", ("x", &labels(&["a"])), ("y", &labels(&["1"])), &cells[..1])
+            .unwrap();
+        assert!(!svg.contains(&huge) && svg.contains("x…\n<"), "{svg}");
     }
 }
