@@ -18,7 +18,7 @@
 set -euo pipefail
 
 cd "$(dirname "$0")/../.."
-cargo build --release -p cogsis-sim --example arm_diagnostics
+cargo build --release -p cogsis-sim --bin cogsis-sim --example arm_diagnostics
 BIN=target/release/cogsis-sim
 DIAG=target/release/examples/arm_diagnostics
 ATLAS=docs/atlas
@@ -69,6 +69,13 @@ run() {
         sweep "$1" --setup conflict \
             --vary 'needs[0].baseline=15:65:6' --vary 'needs[0].control_threshold=15:40:6'
         ;;
+    # The heat calibration again in a hot arena: the conflict zone-spread grid's cell with
+    # spread 60 and thresholds 10 / 5 (heating reaches 158 cm, most of the arena).
+    conflict-heat-calibration-hot)
+        sweep "$1" --setup conflict \
+            --set 'lamps[0].spread=60' --set 'needs[0].zone_threshold=5' --set 'needs[1].zone_threshold=10' \
+            --vary 'needs[0].baseline=15:65:6' --vary 'needs[0].control_threshold=15:40:6'
+        ;;
     conflict-charge-calibration)
         sweep "$1" --setup conflict \
             --vary 'needs[1].baseline=10:35:6' --vary 'needs[1].control_threshold=0.5:5.5:6'
@@ -103,6 +110,24 @@ run() {
         sweep "$1" --setup homeostasis \
             --vary 'timing.cdm_steps_per_tick=1,2,5,10' --vary '+timing.cdm_step=0.45,0.225,0.09,0.045' \
             --vary 'robot.step=2.5,5,7.5,10'
+        ;;
+    # The same calibration and dwell grids in the lab arenas (spot lamps, spread 16 cm),
+    # where the reference-world grids above leave nearly every run at the cap.
+    lab-conflict-charge-calibration)
+        sweep "$1" --setup lab-conflict \
+            --vary 'needs[1].baseline=10:35:6' --vary 'needs[1].control_threshold=0.5:5.5:6'
+        ;;
+    lab-homeostasis-warmth-calibration)
+        sweep "$1" --setup lab \
+            --vary 'needs[0].baseline=15:65:6' --vary 'needs[0].control_threshold=10:35:6'
+        ;;
+    lab-conflict-dwell)
+        sweep "$1" --setup lab-conflict \
+            --vary 'robot.dwell_ticks=0,5,10,20,40' --vary 'robot.dwell_arms=both,cdm,threshold,none'
+        ;;
+    lab-homeostasis-dwell)
+        sweep "$1" --setup lab \
+            --vary 'robot.dwell_ticks=0,5,10,20,40' --vary 'robot.dwell_arms=both,cdm,threshold,none'
         ;;
     # The wall rule: mirror reflection (reference) or turning to face directly away.
     conflict-walls)
@@ -147,6 +172,16 @@ run() {
         diag conflict-spread20 conflict --set 'lamps[0].spread=20'
         diag conflict-face-away conflict --set robot.wall_turn=face_away
         diag homeostasis-face-away homeostasis --set robot.wall_turn=face_away
+        diag homeostasis-spread30 homeostasis --set 'lamps[0].spread=30' --set 'lamps[1].spread=30'
+        diag conflict-fast-flock-slow-robot conflict --set timing.cdm_steps_per_tick=10 \
+            --set timing.cdm_step=0.045 --set robot.step=2.5
+        diag conflict-no-dwell conflict --set robot.dwell_arms=none
+        diag conflict-hot conflict --set 'lamps[0].spread=60' --set 'needs[0].zone_threshold=5' \
+            --set 'needs[1].zone_threshold=10'
+        diag lab-conflict-dwell40 lab-conflict --set robot.dwell_ticks=40
+        diag lab-conflict-charge-baseline35 lab-conflict --set 'needs[1].baseline=35'
+        diag lab-homeostasis-warmth-threshold10 lab --set 'needs[0].control_threshold=10'
+        diag lab-homeostasis-warmth-baseline15 lab --set 'needs[0].baseline=15'
         ;;
     *)
         echo "unknown part: $1" >&2
@@ -156,9 +191,11 @@ run() {
 }
 
 ALL=(conflict-zone-spread homeostasis-zone-spread
-    conflict-heat-calibration conflict-charge-calibration
+    conflict-heat-calibration conflict-heat-calibration-hot conflict-charge-calibration
     homeostasis-warmth-calibration homeostasis-charge-calibration
-    conflict-dwell homeostasis-dwell conflict-speed homeostasis-speed
+    lab-conflict-charge-calibration lab-homeostasis-warmth-calibration
+    conflict-dwell homeostasis-dwell lab-conflict-dwell lab-homeostasis-dwell
+    conflict-speed homeostasis-speed
     conflict-walls homeostasis-walls published-conflict published-homeostasis
     lab diagnostics)
 if [ $# -eq 0 ]; then
