@@ -365,7 +365,9 @@ mod tests {
         // The font size of the text element that holds `text` (plotters writes each on a
         // line of its own, scaled from the requested size by the same factor for all).
         let size_of = |svg: &str, text: &str| -> f64 {
-            let at = svg.find(&format!(">\n{text}\n<")).unwrap_or_else(|| panic!("{text}: {svg}"));
+            let at = svg
+                .find(&format!(">\n{text}\n<"))
+                .unwrap_or_else(|| panic!("{text}: {svg}"));
             let open = &svg[svg[..at].rfind("<text").unwrap()..at];
             let s = &open[open.find("font-size=\"").unwrap() + 11..];
             s[..s.find('"').unwrap()].parse::<f64>().unwrap()
@@ -374,8 +376,20 @@ mod tests {
         let long = "homeostasis, intended model: A (CDM vs threshold) over needs[0].zone_threshold + needs[1].zone_threshold × lamps[0].spread + lamps[1].spread";
         for (short_svg, long_svg) in [
             (
-                heatmap(short, "s", ("x", &labels(&["a", "b"])), ("y", &labels(&["1"])), &cells),
-                heatmap(long, "s", ("x", &labels(&["a", "b"])), ("y", &labels(&["1"])), &cells),
+                heatmap(
+                    short,
+                    "s",
+                    ("x", &labels(&["a", "b"])),
+                    ("y", &labels(&["1"])),
+                    &cells,
+                ),
+                heatmap(
+                    long,
+                    "s",
+                    ("x", &labels(&["a", "b"])),
+                    ("y", &labels(&["1"])),
+                    &cells,
+                ),
             ),
             (
                 line(short, "s", "x", &labels(&["1", "2"]), None, &cells),
@@ -384,12 +398,21 @@ mod tests {
         ] {
             let (short_svg, long_svg) = (short_svg.unwrap(), long_svg.unwrap());
             let (full, fitted) = (size_of(&short_svg, short), size_of(&long_svg, long));
-            assert!(fitted < full && fitted >= full * 10.0 / 16.0 - 1e-9, "{fitted} {full}");
+            assert!(
+                fitted < full && fitted >= full * 10.0 / 16.0 - 1e-9,
+                "{fitted} {full}"
+            );
         }
         // Longer than fits at the smallest size: cut with an ellipsis.
         let huge = "x".repeat(400);
-        let svg = heatmap(&huge, "s", ("x", &labels(&["a"])), ("y", &labels(&["1"])), &cells[..1])
-            .unwrap();
+        let svg = heatmap(
+            &huge,
+            "s",
+            ("x", &labels(&["a"])),
+            ("y", &labels(&["1"])),
+            &cells[..1],
+        )
+        .unwrap();
         assert!(!svg.contains(&huge) && svg.contains("x…\n<"), "{svg}");
     }
 }
