@@ -2,7 +2,7 @@
 # Regenerates the sensitivity atlas (docs/sensitivity.md): every sweep, the lab experiments
 # and the per-arm diagnostics the atlas quotes.
 #
-#   bash docs/atlas/run.sh            # everything (about 15 minutes on 2 cores)
+#   bash docs/atlas/run.sh            # everything (about 20 minutes on 2 shared cores)
 #   bash docs/atlas/run.sh conflict-zone-spread lab   # only the named parts
 #   N=50 bash docs/atlas/run.sh       # fewer replicates per arm and cell (default 200)
 #
