@@ -9,6 +9,7 @@
 
 pub mod ablation;
 pub mod comparison;
+pub mod faults;
 pub mod sweep;
 pub mod training;
 pub mod traversal;
@@ -41,6 +42,9 @@ pub enum Experiment {
     Traversal,
     /// The published model with each of its mechanisms switched off alone, in a setup.
     Ablation(Setup),
+    /// Both arms under each kind of sensor fault at growing sizes (intended model), in the
+    /// homeostasis setup unless given a configuration.
+    Faults,
 }
 
 impl Experiment {
@@ -53,6 +57,7 @@ impl Experiment {
             Experiment::Triad => "triad",
             Experiment::Traversal => "traversal",
             Experiment::Ablation(_) => "ablation",
+            Experiment::Faults => "faults",
         }
     }
 
@@ -83,6 +88,7 @@ impl Experiment {
             Experiment::Training => 10,
             Experiment::Traversal => 50,
             Experiment::Ablation(_) => 200,
+            Experiment::Faults => 100,
         }
     }
 }
@@ -213,6 +219,8 @@ pub enum Outcome {
     Traversal(Box<Traversal>),
     /// `ablation`.
     Ablation(Box<Ablation>),
+    /// `faults`.
+    Faults(Box<faults::Faults>),
 }
 
 /// The name of a run's end in the result tables: `survived` or the failing need's name.
@@ -297,6 +305,7 @@ pub fn run_experiment(
         Experiment::Training => training::training(config, opts, progress),
         Experiment::Traversal => traversal::traversal(config, opts, progress),
         Experiment::Ablation(_) => ablation::ablation(config, opts, progress),
+        Experiment::Faults => faults::faults(config, opts, progress),
     })
 }
 
@@ -311,6 +320,7 @@ pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) 
         Experiment::Training => replicates * intended,
         Experiment::Traversal => replicates * config.lamps.len() as u128 * intended,
         Experiment::Ablation(_) => replicates * 2 * ablation::rows() as u128 * published,
+        Experiment::Faults => faults::runs(opts.replicates) as u128 * intended,
         Experiment::Homeostasis | Experiment::Conflict | Experiment::Triad => opts
             .models
             .list()
@@ -352,6 +362,7 @@ pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
         Experiment::Training => 1,
         Experiment::Traversal => opts.config.as_ref().map_or(2, |c| c.lamps.len().max(1)),
         Experiment::Ablation(_) => 2 * ablation::rows(),
+        Experiment::Faults => faults::runs(1),
         _ => opts
             .models
             .list()

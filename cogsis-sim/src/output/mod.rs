@@ -183,6 +183,36 @@ fn ablation_files(a: &Ablation) -> Result<Vec<File>, SimError> {
     Ok(files)
 }
 
+fn faults_files(f: &crate::experiments::faults::Faults) -> Result<Vec<File>, SimError> {
+    use crate::experiments::faults::LEVELS;
+    use plot::sweep::{Estimate, line};
+    let s = &f.summary;
+    let mut files = vec![json("summary.json", s)?, csv("faults.csv", &s.rows)?];
+    for (kind, desc, _) in LEVELS {
+        let rows: Vec<_> = s.rows.iter().filter(|r| r.fault == kind).collect();
+        let sizes: Vec<f64> = rows.iter().map(|r| r.size).collect();
+        let labels: Vec<String> = sizes.iter().map(|&v| num(v)).collect();
+        let cells: Vec<Estimate> = rows
+            .iter()
+            .map(|r| Estimate {
+                a: r.a,
+                lo: r.a_lo,
+                hi: r.a_hi,
+            })
+            .collect();
+        let title = format!("faults, {} setup, intended model: {kind}", s.setup);
+        let sub = format!(
+            "A (CDM vs threshold) with its 95% interval; {} replicates per arm and size, seed {}",
+            s.replicates, s.seed
+        );
+        files.push(svg(
+            &format!("faults-{kind}.svg"),
+            line(&title, &sub, desc, &labels, Some(&sizes), &cells)?,
+        ));
+    }
+    Ok(files)
+}
+
 /// `replay.html` of one sweep cell (`sweep --replay CELL`), its varied values in the title.
 ///
 /// # Errors
@@ -390,6 +420,7 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
             Ok(files)
         }
         Outcome::Ablation(a) => ablation_files(a),
+        Outcome::Faults(f) => faults_files(f),
         Outcome::Training(t) => {
             let runs = vec![("training, replicate 0".to_string(), &t.recorded)];
             Ok([

@@ -178,6 +178,35 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
     match outcome {
         Outcome::Comparison(list) => comparisons(&mut out, list, secs, &jobs),
         Outcome::Ablation(a) => ablation(&mut out, a, secs, &jobs),
+        Outcome::Faults(f) => {
+            let s = &f.summary;
+            let _ = writeln!(
+                out,
+                "faults, {}: intended model, {} replicates per arm and size, seed {} ({secs:.2} s wall, {jobs})",
+                s.setup, s.replicates, s.seed
+            );
+            let _ = writeln!(
+                out,
+                "  {:<8} {:>6} {:>9} {:>9} {:>9} {:>6} {:>15} {:>6} {:>6}",
+                "fault", "size", "cdm med", "thr med", "p", "A", "A 95% CI", "cap c", "cap t"
+            );
+            for r in &s.rows {
+                let _ = writeln!(
+                    out,
+                    "  {:<8} {:>6} {:>9.2} {:>9.2} {:>9} {:>6.3} {:>15} {:>6} {:>6}",
+                    r.fault,
+                    crate::config::num(r.size),
+                    r.cdm_median_minutes,
+                    r.threshold_median_minutes,
+                    p_text(r.p),
+                    r.a,
+                    format!("[{:.3}, {:.3}]", r.a_lo, r.a_hi),
+                    r.censored_cdm,
+                    r.censored_threshold
+                );
+            }
+            let _ = writeln!(out, "  (medians in minutes; cap: runs alive at the cap)");
+        }
         Outcome::Training(t) => {
             let s = &t.summary;
             let _ = writeln!(
