@@ -27,7 +27,7 @@ impl Brain for Forward {
             active: Default::default(),
         })
     }
-    fn memory(&self) -> Vec<[bool; 3]> {
+    fn memory(&self) -> Vec<Vec<bool>> {
         Vec::new()
     }
 }

@@ -21,10 +21,12 @@ use cogsis_sensors::{
 };
 use serde::{Deserialize, Serialize};
 
+pub mod events;
 pub mod faults;
 pub mod lab;
 pub mod triad;
 
+pub use events::{Change, Event};
 pub use faults::{Faults, InternalFault, LightFault};
 
 use crate::models::published::Mechanisms;
@@ -175,6 +177,11 @@ pub struct Need {
     pub zone_channel: String,
     /// Light level above which the robot is in the zone.
     pub zone_threshold: f32,
+    /// The zone tied to one lamp instead of a channel: where lamp `zone_lamp`'s own light
+    /// (whatever its colour) exceeds `zone_threshold` (intended model; `None`, the default
+    /// and left out of files: the channel's light). See [`events`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub zone_lamp: Option<usize>,
     /// Restore a deficit or avoid an excess.
     pub polarity: Polarity,
     /// Calibration baseline of the urgency mapping (45 for temperature, 20 for charge).
@@ -251,6 +258,7 @@ impl Need {
                 .nth(zone.channel)
                 .unwrap_or_else(|| "red".into()),
             zone_threshold: zone.above,
+            zone_lamp: None,
             polarity,
             baseline,
             control_threshold: Some(control_threshold),
@@ -444,6 +452,10 @@ pub struct Config {
     /// files): [`faults`].
     #[serde(default, skip_serializing_if = "Faults::is_empty")]
     pub faults: Faults,
+    /// Changes of the arena during a run (intended model; none by default, and then left
+    /// out of files): [`events`].
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<Event>,
 }
 
 /// What is wrong with a configuration or its file.
@@ -609,6 +621,7 @@ impl Config {
             },
             published: Mechanisms::PUBLISHED,
             faults: Faults::default(),
+            events: Vec::new(),
         }
     }
 
@@ -721,32 +734,7 @@ impl Config {
         within("arena.width", self.arena.width, ARENA_MIN, ARENA_MAX)?;
         within("arena.height", self.arena.height, ARENA_MIN, ARENA_MAX)?;
         self.validate_channels()?;
-        if self.lamps.len() > LAMPS_MAX {
-            return bad(format!(
-                "lamps must hold at most {LAMPS_MAX} lamps, got {}",
-                self.lamps.len()
-            ));
-        }
-        for (i, l) in self.lamps.iter().enumerate() {
-            magnitude(
-                &format!("lamps[{i}].position[0]"),
-                l.position[0],
-                COORDINATE_MAX,
-            )?;
-            magnitude(
-                &format!("lamps[{i}].position[1]"),
-                l.position[1],
-                COORDINATE_MAX,
-            )?;
-            magnitude(&format!("lamps[{i}].peak"), l.peak, LIGHT_MAX)?;
-            within(
-                &format!("lamps[{i}].spread"),
-                l.spread,
-                SPREAD_MIN,
-                SPREAD_MAX,
-            )?;
-            self.named_channel(&format!("lamps[{i}].channel"), &l.channel)?;
-        }
+        self.validate_lamps()?;
         if !(1..=MAX_NEEDS).contains(&self.needs.len()) {
             return bad(format!(
                 "needs must hold 1 to {MAX_NEEDS} needs, got {}",
@@ -782,6 +770,14 @@ impl Config {
                 ));
             }
             self.named_channel(&format!("{p}.zone_channel"), &n.zone_channel)?;
+            if let Some(k) = n.zone_lamp
+                && k >= self.lamps.len()
+            {
+                return bad(format!(
+                    "{p}.zone_lamp must index one of the {} lamps, got {k}",
+                    self.lamps.len()
+                ));
+            }
             for (field, v) in [
                 ("start", n.start),
                 ("rise", n.rise),
@@ -819,6 +815,7 @@ impl Config {
             }
         }
         self.validate_faults()?;
+        self.validate_events()?;
         magnitude(
             "colour_event_threshold",
             self.colour_event_threshold,
@@ -916,6 +913,57 @@ impl Config {
         Ok(())
     }
 
+    /// Checks `lamps`: at most [`limits::LAMPS_MAX`], positions, peaks and spreads in range,
+    /// channels by name.
+    fn validate_lamps(&self) -> Result<(), ConfigError> {
+        use limits::*;
+        fn bad(msg: String) -> Result<(), ConfigError> {
+            Err(ConfigError::new(ConfigErrorKind::Invalid, msg))
+        }
+        fn within(name: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+            if v.is_finite() && (lo..=hi).contains(&v) {
+                Ok(())
+            } else {
+                bad(format!(
+                    "{name} must lie in [{}, {}], got {}",
+                    num(lo),
+                    num(hi),
+                    num(v)
+                ))
+            }
+        }
+        fn magnitude(name: &str, v: f64, max: f64) -> Result<(), ConfigError> {
+            within(name, v, -max, max)
+        }
+        if self.lamps.len() > LAMPS_MAX {
+            return bad(format!(
+                "lamps must hold at most {LAMPS_MAX} lamps, got {}",
+                self.lamps.len()
+            ));
+        }
+        for (i, l) in self.lamps.iter().enumerate() {
+            magnitude(
+                &format!("lamps[{i}].position[0]"),
+                l.position[0],
+                COORDINATE_MAX,
+            )?;
+            magnitude(
+                &format!("lamps[{i}].position[1]"),
+                l.position[1],
+                COORDINATE_MAX,
+            )?;
+            magnitude(&format!("lamps[{i}].peak"), l.peak, LIGHT_MAX)?;
+            within(
+                &format!("lamps[{i}].spread"),
+                l.spread,
+                SPREAD_MIN,
+                SPREAD_MAX,
+            )?;
+            self.named_channel(&format!("lamps[{i}].channel"), &l.channel)?;
+        }
+        Ok(())
+    }
+
     /// Checks `channels`: 1 to [`MAX_CHANNELS`] distinct, non-empty names.
     fn validate_channels(&self) -> Result<(), ConfigError> {
         let bad = |msg: String| Err(ConfigError::new(ConfigErrorKind::Invalid, msg));
@@ -979,6 +1027,14 @@ impl Config {
     /// the published model is written for).
     pub fn is_paper_shape(&self) -> bool {
         self.needs.len() == 2 && self.channels == rgb_channels()
+    }
+
+    /// Whether it uses what only the intended model has: sensor faults, environment
+    /// events, zones tied to a lamp.
+    pub fn uses_intended_only(&self) -> bool {
+        !self.faults.is_empty()
+            || !self.events.is_empty()
+            || self.needs.iter().any(|n| n.zone_lamp.is_some())
     }
 
     /// The CDM steps one run of the intended model takes at most: the control ticks within

@@ -435,7 +435,11 @@ fn arena_panel(
     }
     chart.draw_series(cells).map_err(err("trace"))?;
     // Zone edges.
-    for (need, zone) in config.needs.iter().zip(world.zones()) {
+    for (i, (need, zone)) in config.needs.iter().zip(world.zones()).enumerate() {
+        // A zone tied to a lamp (which events may move) has no fixed edge to draw.
+        if world.zone_is_lamp(i) {
+            continue;
+        }
         let mut pts = Vec::new();
         for i in 0..=nx * 2 {
             for j in 0..=ny * 2 {

@@ -536,7 +536,14 @@ fn grids(config: &Config, light: &dyn Fn(f64, f64) -> crate::config::Light) -> (
     let zones = world
         .zones()
         .iter()
-        .map(|zone| {
+        .enumerate()
+        .map(|(i, zone)| {
+            // A zone tied to a lamp (which events may move) is drawn as no zone.
+            let never = cogsis_sensors::Zone {
+                channel: usize::MAX,
+                above: 0.0,
+            };
+            let zone = if world.zone_is_lamp(i) { &never } else { zone };
             let mut runs = Vec::new();
             let (mut inside, mut len) = (false, 0i64);
             for j in 0..fy {

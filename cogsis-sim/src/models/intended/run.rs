@@ -68,6 +68,11 @@ pub fn run<B: Brain + ?Sized>(
         .map_err(|e| BrainError(format!("internal variables: {e}")))?;
     let mut in_zone = vec![false; config.needs.len()];
     let mut sensors = Sensors::new(config, spec.fault_seed);
+    // Environment events change a copy of the world, in time order.
+    let mut events: Vec<&crate::config::Event> = config.events.iter().collect();
+    events.sort_by(|a, b| a.at.total_cmp(&b.at));
+    let mut next_event = 0;
+    let mut changed: Option<World> = None;
     let mut read = vec![0.0f32; config.needs.len()];
     let recording = match (spec.record, spec.replay) {
         (false, _) => Recording::Off,
@@ -99,11 +104,18 @@ pub fn run<B: Brain + ?Sized>(
     };
     for k in 0..=cap_ticks {
         let t = k as f64 * tick;
+        while let Some(e) = events.get(next_event)
+            && e.at <= t
+        {
+            changed
+                .get_or_insert_with(|| world.clone())
+                .apply_change(config, &e.change);
+            next_event += 1;
+        }
+        let world = changed.as_ref().unwrap_or(world);
         let light = world.light(pose.x, pose.y);
         let new_period = k > 0 && k % period == 0;
-        for (z, zone) in in_zone.iter_mut().zip(world.zones()) {
-            *z = World::in_zone(zone, &light);
-        }
+        world.zone_flags(pose.x, pose.y, &light, &mut in_zone);
         if new_period {
             let failed = internals.update(&in_zone);
             if let (Some(need), None, false) = (failed, spec.goal_zone, spec.ignore_failures) {

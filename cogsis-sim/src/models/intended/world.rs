@@ -7,7 +7,7 @@
 
 use cogsis_sensors::{HomeostaticVariable, SensorError, Status, Zone};
 
-use crate::config::{Config, Light, MAX_CHANNELS, Need};
+use crate::config::{Change, Config, Light, MAX_CHANNELS, Need};
 
 /// Directions of the proximity sensors relative to the heading: 0°, ±45°, ±90°, ±135°, 180°
 /// (index 0 ahead, then counter-clockwise).
@@ -78,6 +78,8 @@ pub struct World {
     lamps: Vec<(f64, f64, usize, f64, f64)>,
     /// Each need's zone, channels resolved.
     zones: Vec<Zone>,
+    /// Per need, the lamp its zone is tied to (`None`: its channel's light).
+    zone_lamps: Vec<Option<usize>>,
     /// How much each channel adds to red, green and blue when the light is shown
     /// ([`World::display`]).
     display: [[f64; 3]; MAX_CHANNELS],
@@ -115,6 +117,7 @@ impl World {
             zones: (0..config.needs.len())
                 .filter_map(|i| config.zone(i))
                 .collect(),
+            zone_lamps: config.needs.iter().map(|n| n.zone_lamp).collect(),
             display: {
                 let mut d = [[0.0; 3]; MAX_CHANNELS];
                 for (i, (w, name)) in d.iter_mut().zip(&config.channels).enumerate() {
@@ -162,6 +165,70 @@ impl World {
             }
         }
         rgb
+    }
+
+    /// Whether the robot at (x, y), where the light is `light` (the world's own,
+    /// [`World::light`]), is in each need's zone, into `in_zone` (need order): a channel
+    /// zone by its channel's light, a zone tied to a lamp by that lamp's light alone.
+    pub fn zone_flags(&self, x: f64, y: f64, light: &Light, in_zone: &mut [bool]) {
+        for (i, z) in in_zone.iter_mut().enumerate() {
+            let Some(zone) = self.zones.get(i) else {
+                *z = false;
+                continue;
+            };
+            *z = match self.zone_lamps.get(i).copied().flatten() {
+                None => World::in_zone(zone, light),
+                Some(k) => self.lamps.get(k).is_some_and(|&(lx, ly, _, peak, w)| {
+                    let d2 = (x - lx) * (x - lx) + (y - ly) * (y - ly);
+                    ((peak * (-d2 * w).exp()) as f32) > zone.above
+                }),
+            };
+        }
+    }
+
+    /// Whether need `need`'s zone is tied to a lamp (the plots then draw no edge for it).
+    pub fn zone_is_lamp(&self, need: usize) -> bool {
+        self.zone_lamps.get(need).copied().flatten().is_some()
+    }
+
+    /// Applies an environment event of `config` ([`crate::config::events`]): a lamp moves,
+    /// changes colour, goes out, or a new one appears (and may become a need's zone).
+    pub fn apply_change(&mut self, config: &Config, change: &Change) {
+        match change {
+            Change::MoveLamp { lamp, to } => {
+                if let Some(l) = self.lamps.get_mut(*lamp) {
+                    l.0 = to[0];
+                    l.1 = to[1];
+                }
+            }
+            Change::Recolour { lamp, channel } => {
+                if let (Some(l), Some(c)) = (self.lamps.get_mut(*lamp), config.channel(channel)) {
+                    l.2 = c.index();
+                }
+            }
+            Change::LampOff { lamp } => {
+                if let Some(l) = self.lamps.get_mut(*lamp) {
+                    l.3 = 0.0;
+                }
+            }
+            Change::AddLamp { lamp, zone_of } => {
+                self.lamps.push((
+                    lamp.position[0],
+                    lamp.position[1],
+                    config
+                        .channel(&lamp.channel)
+                        .map_or(usize::MAX, |c| c.index()),
+                    lamp.peak,
+                    1.0 / (2.0 * lamp.spread * lamp.spread),
+                ));
+                if let Some(need) = zone_of
+                    && let Some(i) = config.needs.iter().position(|n| n.name == *need)
+                    && let Some(z) = self.zone_lamps.get_mut(i)
+                {
+                    *z = Some(self.lamps.len() - 1);
+                }
+            }
+        }
     }
 
     /// Each need's zone ([`Config::zone`]), in need order.

@@ -144,6 +144,11 @@ impl Params {
                 config.setup.name()
             ))
         })?;
+        if config.uses_intended_only() {
+            return Err(bad(
+                "the published model has no sensor faults, environment events or zones tied to a lamp (faults, events, needs[].zone_lamp): run the intended model".into(),
+            ));
+        }
         if !config.is_paper_shape() {
             return Err(bad(format!(
                 "the published model runs the paper's two needs and its channels red, green, blue; the config has {} needs and the channels {}",
