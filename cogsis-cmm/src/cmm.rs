@@ -83,6 +83,7 @@ pub struct CmmBase<S> {
 /// |---|---|
 /// | make one (`inputs × ⌈outputs / 64⌉ ≤ W` words) | [`FixedCmm::new`](CmmBase::new), [`FixedCmm::from_memory`](CmmBase::from_memory) |
 /// | learn an association (one-shot, `M \|= outer(input, output)`) | [`InternalImage::learn`](crate::InternalImage::learn), [`train`](CmmBase::train) (any [`Pattern`](crate::Pattern)) |
+/// | forget an association (`M &= !outer(input, output)`) | [`InternalImage::forget`](crate::InternalImage::forget), [`untrain`](CmmBase::untrain) (any [`Pattern`](crate::Pattern)) |
 /// | recall with the Willshaw threshold | [`InternalImage::recall`](crate::InternalImage::recall) |
 /// | recall with a chosen [`Threshold`] (Willshaw, fixed θ, L-max) | [`recall_with`](CmmBase::recall_with) |
 /// | signed recall (+1 approach, −1 avoid; seek/flee per cue) | [`InternalImage::recall_signed`](crate::InternalImage::recall_signed), [`recall_seek_flee`](CmmBase::recall_seek_flee), [`recall_signed_into`](CmmBase::recall_signed_into) |
@@ -1202,6 +1203,62 @@ impl<S: StorageMut> CmmBase<S> {
         Ok(())
     }
 
+    /// Forgets an association: `M &= !outer(input, output)`, the inverse of
+    /// [`train`](Self::train). Clears the weight of every (active input, active output)
+    /// pair and nothing else: never sets a bit, idempotent, order-independent, and a pair
+    /// never trained (or a pattern with no active position) leaves the memory unchanged.
+    /// This is [`InternalImage::forget`] for any [`Pattern`].
+    ///
+    /// ```
+    /// use cogsis_cmm::{FixedCmm, InternalImage};
+    ///
+    /// let mut m = FixedCmm::<2>::new(2, 3)?;
+    /// m.train(&[true, true], &[true, false, true])?;
+    /// m.untrain(&[false, true], &[false, false, true])?; // only bit (1, 2)
+    /// assert_eq!(m.to_string(), "1 0 1\n1 0 0");
+    /// # Ok::<(), cogsis_cmm::CmmError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`CmmError::InputLength`], [`CmmError::OutputLength`] (the memory is then unchanged).
+    pub fn untrain<P, Q>(&mut self, input: &P, output: &Q) -> Result<(), CmmError>
+    where
+        P: Pattern + ?Sized,
+        Q: Pattern + ?Sized,
+    {
+        self.check_input(input)?;
+        if !output.fits_len(self.outputs) {
+            return Err(CmmError::OutputLength {
+                expected: self.outputs,
+                found: output.reported_len(),
+            });
+        }
+        let (inputs, outputs, wpr) = (self.inputs, self.outputs, self.wpr);
+        let words = self.used_mut();
+        // Pack the output 1024 bits at a time (bits past the last output read as zero, so
+        // the padding stays zero), then clear the block from every active row.
+        let mut w0 = 0;
+        while w0 < wpr {
+            let bw = AND_BLOCK_WORDS.min(wpr - w0);
+            let mut buf = [0u64; AND_BLOCK_WORDS];
+            for (k, b) in buf.iter_mut().take(bw).enumerate() {
+                *b = output.word(w0 + k, outputs);
+            }
+            if buf.iter().any(|&b| b != 0) {
+                for_each_one(input, inputs, |i| {
+                    let at = i * wpr + w0;
+                    if let Some(row) = words.get_mut(at..at + bw) {
+                        for (r, &b) in row.iter_mut().zip(&buf) {
+                            *r &= !b;
+                        }
+                    }
+                });
+            }
+            w0 += bw;
+        }
+        Ok(())
+    }
+
     /// Sets or clears the weight between input `i` and output `j`.
     ///
     /// # Errors
@@ -1342,6 +1399,14 @@ impl<S: StorageMut> InternalImage for CmmBase<S> {
 
     fn recall_signed(&self, motive: &[i8], context: &mut [i8]) -> Result<(), CmmError> {
         self.recall_signed_into(motive, 1, context)
+    }
+
+    fn forget(&mut self, motive: &[bool], context: &[bool]) -> Result<(), CmmError> {
+        self.untrain(motive, context)
+    }
+
+    fn can_forget(&self) -> bool {
+        true
     }
 }
 

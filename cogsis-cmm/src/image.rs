@@ -107,6 +107,54 @@ pub trait InternalImage: ErrorType {
     /// same colour, one approached and one avoided, leave that colour at `0`. A value outside
     /// {−1, 0, +1} in `motive` is an error of kind [`ErrorKind::InvalidCue`].
     fn recall_signed(&self, motive: &[i8], context: &mut [i8]) -> Result<(), Self::Error>;
+
+    /// Forgets that `motive` and `context` go together: the inverse of
+    /// [`learn`](InternalImage::learn), used to drop a *stale* association (the charger was
+    /// moved or recoloured, so the colour the image recalls for a need no longer meets it).
+    ///
+    /// For a binary CMM this is `M &= !outer(motive, context)`: every weight between an
+    /// active motive entry and an active context entry is cleared, nothing else changes. It
+    /// never sets a weight, is idempotent, and forgetting a pair never learned (or with an
+    /// empty side) changes nothing. Because the weights are shared, forgetting
+    /// `(need i, colour c)` also removes that bit from any other pair that stored it; a
+    /// binary memory cannot tell who wrote a bit.
+    ///
+    /// An implementation checks lengths as in `learn`: a wrong length is an error of kind
+    /// [`ErrorKind::DimensionMismatch`] and the memory is then unchanged.
+    ///
+    /// **Default: does nothing** and returns `Ok(())`, with
+    /// [`can_forget`](InternalImage::can_forget) `false`, so memories written before this
+    /// method existed keep compiling and keep everything they learned. (The default cannot
+    /// return a "not supported" error: the trait's error type is the implementor's own and
+    /// generic code has no way to build one.) An implementation that forgets overrides both
+    /// methods; callers that rely on forgetting check `can_forget` first, as
+    /// `cogsis_control::CogsisController::new` does.
+    ///
+    /// ```
+    /// use cogsis_cmm::{FixedCmm, InternalImage};
+    ///
+    /// let mut ii = FixedCmm::<2>::new(2, 3)?;
+    /// ii.learn(&[false, true], &[false, false, true])?; // charge -> blue
+    /// ii.learn(&[true, false], &[true, false, false])?; // warmth -> red
+    /// assert!(ii.can_forget());
+    /// ii.forget(&[false, true], &[false, false, true])?; // blue no longer charges
+    /// let mut colour = [false; 3];
+    /// ii.recall(&[false, true], &mut colour)?;
+    /// assert_eq!(colour, [false; 3]); // nothing recalled for charge
+    /// ii.recall(&[true, false], &mut colour)?;
+    /// assert_eq!(colour, [true, false, false]); // warmth -> red untouched
+    /// # Ok::<(), cogsis_cmm::CmmError>(())
+    /// ```
+    fn forget(&mut self, motive: &[bool], context: &[bool]) -> Result<(), Self::Error> {
+        let _ = (motive, context);
+        Ok(())
+    }
+
+    /// Whether [`forget`](InternalImage::forget) really clears associations. Default `false`
+    /// (the default `forget` does nothing); every memory of this crate returns `true`.
+    fn can_forget(&self) -> bool {
+        false
+    }
 }
 
 impl<T: InternalImage + ?Sized> InternalImage for &mut T {
@@ -124,6 +172,12 @@ impl<T: InternalImage + ?Sized> InternalImage for &mut T {
     }
     fn recall_signed(&self, motive: &[i8], context: &mut [i8]) -> Result<(), Self::Error> {
         T::recall_signed(self, motive, context)
+    }
+    fn forget(&mut self, motive: &[bool], context: &[bool]) -> Result<(), Self::Error> {
+        T::forget(self, motive, context)
+    }
+    fn can_forget(&self) -> bool {
+        T::can_forget(self)
     }
 }
 
@@ -143,5 +197,11 @@ impl<T: InternalImage + ?Sized> InternalImage for alloc::boxed::Box<T> {
     }
     fn recall_signed(&self, motive: &[i8], context: &mut [i8]) -> Result<(), Self::Error> {
         T::recall_signed(self, motive, context)
+    }
+    fn forget(&mut self, motive: &[bool], context: &[bool]) -> Result<(), Self::Error> {
+        T::forget(self, motive, context)
+    }
+    fn can_forget(&self) -> bool {
+        T::can_forget(self)
     }
 }

@@ -153,6 +153,30 @@ fn length_mismatches_leave_memory_unchanged() {
         m.recall_signed(&[1, 1], &mut sctx).unwrap_err().kind(),
         ErrorKind::DimensionMismatch
     );
+
+    // Forgetting checks lengths as learning does, and changes nothing on a mismatch.
+    assert_eq!(
+        m.forget(&[true; 2], &[true; 70]).unwrap_err(),
+        CmmError::InputLength {
+            expected: 3,
+            found: 2
+        }
+    );
+    assert_eq!(
+        m.forget(&[true; 3], &[true; 71]).unwrap_err(),
+        CmmError::OutputLength {
+            expected: 70,
+            found: 71
+        }
+    );
+    assert_eq!(
+        m.untrain(&[1u64][..], &[!0u64][..]).unwrap_err(),
+        CmmError::OutputLength {
+            expected: 70,
+            found: 64
+        }
+    );
+    assert_eq!(m, before);
 }
 
 #[test]
@@ -314,11 +338,65 @@ fn trait_forwarding_through_mut_and_box() {
     let forwarded: &mut FixedCmm<2> = &mut a;
     assert_eq!(InternalImage::motive_len(&forwarded), 2);
     assert_eq!(InternalImage::context_len(&forwarded), 3);
+
+    // forget forwards too, errors included.
+    let mut forwarded = &mut a;
+    assert!(InternalImage::can_forget(&forwarded));
+    InternalImage::forget(&mut forwarded, &[true, false], &[true, false, false]).unwrap();
+    assert_eq!(a.to_string(), "0 0 1\n0 0 0");
+    assert_eq!(
+        boxed.forget(&[true; 2], &[true; 2]).unwrap_err().kind(),
+        ErrorKind::DimensionMismatch
+    );
+    assert!(boxed.can_forget());
+}
+
+/// A memory written before `forget` existed: it inherits the defaults.
+#[derive(Debug, Default)]
+struct Remembers([[bool; 2]; 1]);
+
+impl cogsis_cmm::image::ErrorType for Remembers {
+    type Error = ErrorKind;
+}
+
+impl InternalImage for Remembers {
+    fn motive_len(&self) -> usize {
+        1
+    }
+    fn context_len(&self) -> usize {
+        2
+    }
+    fn learn(&mut self, motive: &[bool], context: &[bool]) -> Result<(), ErrorKind> {
+        for (w, &c) in self.0[0].iter_mut().zip(context) {
+            *w |= motive.first() == Some(&true) && c;
+        }
+        Ok(())
+    }
+    fn recall(&self, _: &[bool], context: &mut [bool]) -> Result<(), ErrorKind> {
+        context.copy_from_slice(&self.0[0]);
+        Ok(())
+    }
+    fn recall_signed(&self, _: &[i8], _: &mut [i8]) -> Result<(), ErrorKind> {
+        Ok(())
+    }
+}
+
+#[test]
+fn default_forget_does_nothing_and_says_so() {
+    let mut m = Remembers::default();
+    m.learn(&[true], &[false, true]).unwrap();
+    assert!(!m.can_forget());
+    assert_eq!(m.forget(&[true], &[true, true]), Ok(()));
+    assert_eq!(m.0, [[false, true]]);
+    let mut boxed: Box<dyn InternalImage<Error = ErrorKind>> = Box::new(m);
+    assert!(!boxed.can_forget());
+    assert_eq!(boxed.forget(&[true], &[true, true]), Ok(()));
 }
 
 #[derive(Debug, Clone)]
 enum Op {
     Train(usize, usize, u64),
+    Forget(usize, usize, u64),
     TrainWords(usize, usize),
     Recall(usize, usize, u8, u32),
     Signed(Vec<i8>, usize, u32),
@@ -332,6 +410,7 @@ fn op() -> impl Strategy<Value = Op> {
     let len = prop_oneof![0usize..140, Just(usize::MAX)];
     prop_oneof![
         (len.clone(), len.clone(), any::<u64>()).prop_map(|(a, b, s)| Op::Train(a, b, s)),
+        (len.clone(), len.clone(), any::<u64>()).prop_map(|(a, b, s)| Op::Forget(a, b, s)),
         (0usize..4, 0usize..4).prop_map(|(a, b)| Op::TrainWords(a, b)),
         (0usize..140, 0usize..140, any::<u8>(), any::<u32>())
             .prop_map(|(a, b, t, v)| Op::Recall(a, b, t, v)),
@@ -380,6 +459,12 @@ proptest! {
                 Op::Train(a, b, s) => {
                     let r = cmm.train(&bools(a, s)[..], &bools(b, !s)[..]);
                     prop_assert_eq!(r.is_ok(), a == n && b == m);
+                }
+                Op::Forget(a, b, s) => {
+                    let before = cmm.count_ones();
+                    let r = cmm.forget(&bools(a, s), &bools(b, !s));
+                    prop_assert_eq!(r.is_ok(), a == n && b == m);
+                    prop_assert!(cmm.count_ones() <= before);
                 }
                 Op::TrainWords(a, b) => {
                     let (i, o) = (vec![!0u64; a], vec![!0u64; b]);

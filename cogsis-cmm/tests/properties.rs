@@ -333,3 +333,125 @@ fn fp_models_agree_with_hand_values() {
     assert!((fp_independence(256, 256, 4, 4, 2000) - 5.6150).abs() < 1e-3);
     assert!((fp_exact(256, 256, 4, 4, 2000) - 6.0842).abs() < 1e-3);
 }
+
+/// A random (input, output) pair of shape `n × m` (each bit set with probability 0.3).
+fn pair(n: usize, m: usize) -> impl Strategy<Value = (Vec<bool>, Vec<bool>)> {
+    (
+        prop::collection::vec(prop::bool::weighted(0.3), n),
+        prop::collection::vec(prop::bool::weighted(0.3), m),
+    )
+}
+
+/// A memory trained with up to 10 pairs, and one more pair of its shape (the pair to forget).
+fn memory_and_pair() -> impl Strategy<Value = (usize, usize, Pairs, (Vec<bool>, Vec<bool>))> {
+    shape_and_pairs(10).prop_flat_map(|(n, m, pairs)| (Just(n), Just(m), Just(pairs), pair(n, m)))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    /// Forgetting: learn a pair then forget it, and no weight of its outer product is left,
+    /// so neither recall of its input finds any of its outputs; everything else is as
+    /// before the pair was learned, minus that outer product.
+    #[test]
+    fn forget_after_learn_leaves_no_association((n, m, pairs, (fi, fo)) in memory_and_pair()) {
+        let mut cmm = trained(n, m, &pairs);
+        let before = cmm.clone();
+        cmm.learn(&fi, &fo).unwrap();
+        cmm.forget(&fi, &fo).unwrap();
+        for (r, &fr) in fi.iter().enumerate() {
+            for (c, &fc) in fo.iter().enumerate() {
+                let want = before.get(r, c).unwrap() && !(fr && fc);
+                prop_assert_eq!(cmm.get(r, c), Some(want), "bit ({}, {})", r, c);
+            }
+        }
+        if fi.contains(&true) {
+            let mut out = vec![false; m];
+            cmm.recall(&fi, &mut out).unwrap();
+            prop_assert!(out.iter().zip(&fo).all(|(&r, &o)| !(r && o)), "a forgotten output is recalled");
+            let cue: Vec<i8> = fi.iter().map(|&b| i8::from(b)).collect();
+            let mut signed = vec![0i8; m];
+            cmm.recall_signed(&cue, &mut signed).unwrap();
+            prop_assert!(signed.iter().zip(&fo).all(|(&s, &o)| !(s != 0 && o)));
+        }
+    }
+
+    /// Forgetting never sets a bit, clears exactly `outer(input, output)` (rows of inactive
+    /// inputs and columns of inactive outputs untouched), and is idempotent.
+    #[test]
+    fn forget_only_clears_its_outer_product((n, m, pairs, (fi, fo)) in memory_and_pair()) {
+        let mut cmm = trained(n, m, &pairs);
+        let before = cmm.clone();
+        cmm.forget(&fi, &fo).unwrap();
+        for (&b, &a) in before.as_words().iter().zip(cmm.as_words()) {
+            prop_assert_eq!(a & !b, 0, "a bit was set");
+        }
+        for (r, &fr) in fi.iter().enumerate() {
+            if !fr {
+                prop_assert_eq!(cmm.row(r), before.row(r), "row {} of an inactive input changed", r);
+            }
+            for (c, &fc) in fo.iter().enumerate() {
+                if !fc {
+                    prop_assert_eq!(cmm.get(r, c), before.get(r, c), "column {} of an inactive output changed", c);
+                }
+            }
+        }
+        let once = cmm.clone();
+        cmm.forget(&fi, &fo).unwrap();
+        prop_assert_eq!(&cmm, &once, "not idempotent");
+        // An empty side forgets nothing.
+        let mut empty = before.clone();
+        empty.forget(&vec![false; n], &fo).unwrap();
+        empty.forget(&fi, &vec![false; m]).unwrap();
+        prop_assert_eq!(&empty, &before);
+    }
+
+    /// Forgetting a pair never learned leaves the memory unchanged: each stored pair shares
+    /// rows or columns with the forgotten one, but never an (input, output) weight.
+    #[test]
+    fn forget_of_a_pair_never_learned_changes_nothing(
+        (n, m, pairs, (fi, fo)) in memory_and_pair(), sides in prop::collection::vec(any::<bool>(), 10)
+    ) {
+        // Make every stored pair miss the forgotten outer product, by its input or its output.
+        let pairs: Pairs = pairs
+            .into_iter()
+            .zip(&sides)
+            .map(|((mut i, mut o), &by_input)| {
+                if by_input {
+                    i.iter_mut().zip(&fi).for_each(|(x, &f)| *x &= !f);
+                } else {
+                    o.iter_mut().zip(&fo).for_each(|(x, &f)| *x &= !f);
+                }
+                (i, o)
+            })
+            .collect();
+        let mut cmm = trained(n, m, &pairs);
+        let before = cmm.clone();
+        cmm.forget(&fi, &fo).unwrap();
+        prop_assert_eq!(&cmm, &before);
+    }
+
+    /// `forget` is the same through every storage, pattern kind and forwarding impl.
+    #[test]
+    fn forget_agrees_across_storages((n, m, pairs, (fi, fo)) in memory_and_pair()) {
+        use bitvec::prelude::*;
+        let to_bits = |p: &[bool]| p.iter().copied().collect::<BitVec<u64, Lsb0>>();
+        let mut heap = trained(n, m, &pairs);
+        let mut fixed = FixedCmm::<{ 80 * 3 }>::from_memory(&heap).unwrap();
+        let mut words = heap.clone();
+        let mut boxed: Box<dyn InternalImage<Error = cogsis_cmm::CmmError>> = Box::new(heap.clone());
+        heap.forget(&fi, &fo).unwrap();
+        InternalImage::forget(&mut &mut fixed, &fi, &fo).unwrap(); // the `&mut T` forwarding
+        words.as_view_mut().untrain(to_bits(&fi).as_raw_slice(), to_bits(&fo).as_raw_slice()).unwrap();
+        boxed.forget(&fi, &fo).unwrap();
+        prop_assert!(boxed.can_forget());
+        prop_assert_eq!(&fixed, &heap);
+        prop_assert_eq!(&words, &heap);
+        if fi.contains(&true) {
+            let (mut a, mut b) = (vec![false; m], vec![false; m]);
+            heap.recall(&fi, &mut a).unwrap();
+            boxed.recall(&fi, &mut b).unwrap();
+            prop_assert_eq!(a, b);
+        }
+    }
+}
