@@ -19,7 +19,8 @@
 //!    [`dwell_ticks`](ControllerConfig::dwell_ticks) ticks (default 10) instead of moving.
 //! 7. **Chromotaxis** toward the target ([`Chromotaxis`]), one motion per tick.
 //! 8. **Learning** (when switched on): coincident internal and external events train the
-//!    image.
+//!    image; a need left unmet at its recalled colour for
+//!    [`forget_after`](LearningConfig::forget_after) ticks forgets that colour.
 //! 9. **Actuator.** The command (a [`Motion`] or a stop) goes to the [`Actuator`].
 //!
 //! The call returns a [`TickRecord`] with everything a simulator or a log wants to plot.
@@ -54,6 +55,79 @@
 //!
 //! The detectors run on every tick, learning on or off, so switching learning on mid-run
 //! starts from the current state.
+//!
+//! # Forgetting
+//!
+//! A binary memory never forgets: when the charger is moved away or recoloured, the robot
+//! keeps seeking the old colour and is never charged (a *stale* association). With
+//! [`LearningConfig::forget_after`] `= Some(n)` the controller drops it. Each need `i` has a
+//! counter ([`stale_ticks`](CogsisController::stale_ticks)), run once per tick after the
+//! learning step:
+//!
+//! - it **counts** a tick when learning is on, need `i` is active (after the tick's last
+//!   decision step), the image recalls at least one colour for `i` alone (unsigned
+//!   [`InternalImage::recall`] of the one-hot motive `i`: for a binary CMM, row `i`), the
+//!   robot is *at* those colours (every one of them is an external event: its cue detector is
+//!   active, above [`cue_level`](LearningConfig::cue_level) and not yet fallen back by the
+//!   hysteresis), and `i` had no internal event this tick;
+//! - it is **reset to 0** on any other tick: an internal event of `i` (its value rose by
+//!   `internal_rise[i]`, so the place works), `i` not active, the robot not at (one of) the
+//!   colours, nothing recalled for `i`, or learning off;
+//! - when it **reaches `n`**, the controller calls
+//!   [`image.forget(one-hot i, those colours)`](InternalImage::forget), sets the counter back
+//!   to 0 and reports `i` in [`TickRecord::forgot`]. The association is gone on the `n`-th such
+//!   tick in a row; the next tick recalls nothing for `i`, so the robot wanders, and learns
+//!   the new colour when `i` next rises under it (learning stays on).
+//!
+//! The counter runs whatever the robot does, dwelling included: stopped at a stale charger is
+//! exactly the failure it is there for. Needs are independent; a need forgotten and a need
+//! learned in the same tick touch different rows. Both polarities use the same rule, as
+//! learning does: the image holds the cue of the place that *raises* the value, so an avoided
+//! need (heat) forgets a colour under which its value stops rising.
+//!
+//! Learning off (the paper's experiments, or [`set_learning(false)`](CogsisController::set_learning))
+//! means no forgetting either: a hand-written memory is left as it is, and the counters stay
+//! at 0. `forget_after: None` (the default) runs none of this: no extra recall, every record
+//! and command bit for bit as without the option. `Some(0)` is refused by
+//! [`new`](CogsisController::new) ([`ConfigError`]), as is `Some(_)` with an image whose
+//! [`can_forget`](InternalImage::can_forget) is `false` (a memory whose `forget` is the
+//! trait's do-nothing default).
+//!
+//! Choosing `n`: it counts control ticks, and must exceed the longest stretch a *working*
+//! association legitimately spends in its colour's light without a rise, or the robot forgets
+//! a good lamp (and relearns it at the next rise, having wandered meanwhile). That stretch is
+//! the approach through the band between the cue level and the zone where the need is met,
+//! plus the ticks between internal-sensor updates (the paper's sensors update every
+//! [`TICKS_PER_SENSOR_PERIOD`](crate::paper::TICKS_PER_SENSOR_PERIOD) = 5 ticks). In the
+//! paper's homeostasis arena (lamps as intended, cue level 10) blue passes the cue level within
+//! 117 cm of the charger and charges within 91 cm, red passes it within 117 cm and warms within
+//! 102 cm; with probing the robot can take ten ticks and more to cross such a band. Measured in
+//! that arena with the threshold arm (`tests/forgetting.rs`): `n = 10` forgets a working
+//! warmth lamp; `n = 20` and `n = 40` keep both working lamps for 29 minutes from five starts;
+//! `n = 40` (18 s) forgets a dead charger well before the flat battery fails (it lasts 54 s
+//! below the control threshold).
+//!
+//! ```
+//! use cogsis_control::{paper, CogsisController, Goal, LastCommand, TickInput};
+//!
+//! // Threshold arm, homeostasis: warmth -> red, charge -> blue. The blue lamp has stopped
+//! // charging: the robot sits in its light, needing charge, and the charge does not rise.
+//! let mut config = paper::homeostasis_threshold_config();
+//! config.learning.enabled = true;
+//! config.learning.forget_after = Some(3);
+//! let image = paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS))?;
+//! let mut ctl = CogsisController::new(paper::homeostasis_threshold(), image, LastCommand::default(), config)?;
+//! let at_blue = TickInput::new([22.0, 2.0], [0.0, 0.0, 50.0], paper::TICK);
+//! for _ in 0..2 {
+//!     let rec = ctl.tick(&at_blue)?;
+//!     assert_eq!((rec.goal, rec.forgot.is_empty()), (Goal::Seek(2), true));
+//! }
+//! let rec = ctl.tick(&at_blue)?; // the third tick in a row: forget charge -> blue
+//! assert!(rec.forgot.contains(paper::CHARGE));
+//! assert_eq!(ctl.image().to_string(), "1 0 0\n0 0 0"); // warmth -> red is kept
+//! assert_eq!(ctl.tick(&at_blue)?.goal, Goal::Wander);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 //!
 //! ```
 //! use core::time::Duration;
@@ -146,18 +220,25 @@ pub struct LearningConfig<const NEEDS: usize, const COLOURS: usize> {
     pub cue_level: [f32; COLOURS],
     /// Per colour: how far (`≥ 0`) below its level the channel must fall to re-arm.
     pub cue_hysteresis: [f32; COLOURS],
+    /// Forget a stale association after this many consecutive ticks (`≥ 1`) at the need's
+    /// recalled colours without an internal event; `None` (the default) never forgets. Runs
+    /// only while learning is on. See the [module docs](self#forgetting).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub forget_after: Option<u32>,
 }
 
 impl<const NEEDS: usize, const COLOURS: usize> LearningConfig<NEEDS, COLOURS> {
     /// Learning off, with the defaults: internal rise 0.15 (below the smallest net rise of
     /// the paper's variables under their lamps, 0.2 for conflict charge, and above float
     /// noise), cue level 10 with hysteresis 2 (the lowest zone threshold of the published
-    /// simulation, red > 10 for heating, in its light units).
+    /// simulation, red > 10 for heating, in its light units), never forgetting
+    /// (`forget_after: None`).
     pub const DEFAULT: Self = LearningConfig {
         enabled: false,
         internal_rise: [0.15; NEEDS],
         cue_level: [10.0; COLOURS],
         cue_hysteresis: [2.0; COLOURS],
+        forget_after: None,
     };
 }
 
@@ -294,6 +375,10 @@ pub struct TickRecord<const NEEDS: usize, const COLOURS: usize> {
     pub learned_needs: NeedSet,
     /// The colours they were associated with this tick.
     pub learned_colours: [bool; COLOURS],
+    /// The needs whose stale association was forgotten this tick (see the
+    /// [module docs](self#forgetting)); always empty with `forget_after: None`.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub forgot: NeedSet,
 }
 
 /// The CogSis controller (see the [module docs](self)).
@@ -313,6 +398,10 @@ pub struct CogsisController<D, I, A, const NEEDS: usize, const COLOURS: usize> {
     chromotaxis: Chromotaxis,
     internal_events: [ChangeDetector; NEEDS],
     cue_detectors: [ThresholdDetector; COLOURS],
+    /// `forget_after`, 0 for never.
+    forget_after: u32,
+    /// Per need: consecutive ticks at its recalled colours without an internal event.
+    stale_ticks: [u32; NEEDS],
     previous: Option<[f32; NEEDS]>,
     improving: NeedSet,
     dwell_left: u32,
@@ -327,7 +416,9 @@ where
 {
     /// Builds a controller. Checks that the decision maker serves `NEEDS` needs, the image
     /// has `NEEDS` motive inputs and `COLOURS` context outputs, `NEEDS ≤ MAX_NEEDS`,
-    /// `decision_steps ≥ 1`, and the chromotaxis and learning parameters.
+    /// `decision_steps ≥ 1`, and the chromotaxis and learning parameters: with
+    /// [`forget_after`](LearningConfig::forget_after) `Some(n)`, `n ≥ 1` and an image that
+    /// can forget ([`InternalImage::can_forget`]).
     pub fn new(
         decision: D,
         image: I,
@@ -369,6 +460,22 @@ where
         }
         let chromotaxis = Chromotaxis::new(config.chromotaxis)?;
         let lc = &config.learning;
+        let forget_after = match lc.forget_after {
+            None => 0,
+            Some(0) => {
+                return Err(ConfigError::counts(
+                    "forget_after must be at least 1 tick (None never forgets)",
+                    1,
+                    0,
+                ));
+            }
+            Some(_) if !image.can_forget() => {
+                return Err(ConfigError::new(
+                    "forget_after needs an internal image that can forget (InternalImage::can_forget)",
+                ));
+            }
+            Some(n) => n,
+        };
         let mut internal_events = [ChangeDetector::new(1.0)?; NEEDS];
         for (d, &rise) in internal_events.iter_mut().zip(&lc.internal_rise) {
             *d = ChangeDetector::new(rise)?;
@@ -392,6 +499,8 @@ where
             chromotaxis,
             internal_events,
             cue_detectors,
+            forget_after,
+            stale_ticks: [0; NEEDS],
             previous: None,
             improving: NeedSet::EMPTY,
             dwell_left: 0,
@@ -526,6 +635,13 @@ where
                 .collect();
             learned_colours = context;
         }
+        // 8b. Forgetting a stale association.
+        let forgot = if self.forget_after > 0 {
+            self.forget_stale(active, &events, &context)
+                .map_err(ControlError::Image)?
+        } else {
+            NeedSet::EMPTY
+        };
         // 9. Act.
         command
             .send(&mut self.actuator)
@@ -542,14 +658,65 @@ where
             command,
             learned_needs,
             learned_colours,
+            forgot,
         };
         self.ticks += 1;
         Ok(record)
     }
 
-    /// Switches online learning on or off.
+    /// Step 8b (only with `forget_after` set): runs each need's stale-association counter
+    /// and forgets the association of every need whose counter reaches `forget_after`.
+    fn forget_stale(
+        &mut self,
+        active: NeedSet,
+        events: &[bool; NEEDS],
+        context: &[bool; COLOURS],
+    ) -> Result<NeedSet, I::Error> {
+        let mut forgot = NeedSet::EMPTY;
+        for (i, (count, &event)) in self.stale_ticks.iter_mut().zip(events).enumerate() {
+            let mut motive = [false; NEEDS];
+            motive[i] = true;
+            let mut recalled = [false; COLOURS];
+            let at_colour = if self.learning && active.contains(i) && !event {
+                self.image.recall(&motive, &mut recalled)?;
+                recalled.iter().any(|&r| r) && recalled.iter().zip(context).all(|(&r, &c)| c || !r)
+            } else {
+                false
+            };
+            if !at_colour {
+                *count = 0;
+                continue;
+            }
+            *count = count.saturating_add(1);
+            if *count >= self.forget_after {
+                self.image.forget(&motive, &recalled)?;
+                *count = 0;
+                forgot.insert(i);
+            }
+        }
+        Ok(forgot)
+    }
+
+    /// Switches online learning on or off. Forgetting runs only while learning is on; switching
+    /// learning off stops the stale-association counters (they restart from 0).
     pub fn set_learning(&mut self, on: bool) {
         self.learning = on;
+    }
+
+    /// The forgetting delay in ticks ([`LearningConfig::forget_after`]); `None` never forgets.
+    pub const fn forget_after(&self) -> Option<u32> {
+        if self.forget_after == 0 {
+            None
+        } else {
+            Some(self.forget_after)
+        }
+    }
+
+    /// Per need: the consecutive ticks it has been active at its recalled colours without an
+    /// internal event (the stale-association counter of the [module docs](self#forgetting));
+    /// all 0 with `forget_after: None`.
+    pub const fn stale_ticks(&self) -> &[u32; NEEDS] {
+        &self.stale_ticks
     }
 
     /// Whether online learning is on.
@@ -607,9 +774,11 @@ where
         (self.decision, self.image, self.actuator)
     }
 
-    /// Forgets the controller's own history (chromotaxis, dwell, trends, event detectors, tick
-    /// count). The decision maker and the image are left as they are.
+    /// Forgets the controller's own history (chromotaxis, dwell, trends, event detectors,
+    /// stale-association counters, tick count). The decision maker and the image are left as
+    /// they are.
     pub fn reset(&mut self) {
+        self.stale_ticks = [0; NEEDS];
         self.chromotaxis.reset();
         for d in &mut self.internal_events {
             d.reset();

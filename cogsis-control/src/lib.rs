@@ -25,6 +25,9 @@
 //! [`CogsisController`]: crate::controller::CogsisController
 //! [`TickInput`]: crate::controller::TickInput
 //! [`TickRecord`]: crate::controller::TickRecord
+//! [`LearningConfig::forget_after`]: crate::controller::LearningConfig::forget_after
+//! [`TickRecord::forgot`]: crate::controller::TickRecord::forgot
+//! [`CogsisController::stale_ticks`]: crate::controller::CogsisController::stale_ticks
 //! [`paper`]: crate::paper
 //! [`ControlError`]: crate::error::ControlError
 //! [`ConfigError`]: crate::error::ConfigError

@@ -35,8 +35,8 @@ fn controller_overhead_is_small() {
 }
 
 /// The project's size target: a controller with a 15-agent fixed-capacity flock, 2 needs and 3 colours in
-/// at most 2 KiB. Measured: 1,432 B = flock 1,168 B + CMM 40 B + `LastCommand` 24 B + the
-/// controller's own state 200 B.
+/// at most 2 KiB. Measured: 1,744 B = flock 1,472 B + CMM 40 B + `LastCommand` 24 B + the
+/// controller's own state 208 B.
 #[test]
 fn size_of_the_paper_controller_is_at_most_2_kib() {
     let total = size_of::<paper::CdmController<LastCommand>>();

@@ -64,3 +64,37 @@ fn ensemble_and_motivation_configs_round_trip() {
     let json = serde_json::to_string(&wta).unwrap();
     assert!(json.contains("\"winner\":0"), "{json}");
 }
+
+/// `forget_after` and `forgot` round-trip, and data written before they existed still reads
+/// (as `None` and an empty set).
+#[test]
+fn forgetting_fields_round_trip_and_default() {
+    let mut config = paper::homeostasis_threshold_config();
+    config.learning.forget_after = Some(40);
+    let json = serde_json::to_string(&config.learning).unwrap();
+    assert!(json.contains("\"forget_after\":40"), "{json}");
+    let back: cogsis_control::LearningConfig<2, 3> = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, config.learning);
+    let old = json.replace(",\"forget_after\":40", "");
+    assert!(!old.contains("forget_after"), "{old}");
+    let back: cogsis_control::LearningConfig<2, 3> = serde_json::from_str(&old).unwrap();
+    assert_eq!(back.forget_after, None);
+
+    let mut mem = TinyMemory::default();
+    paper::train(&mut mem, &paper::HOMEOSTASIS_ASSOCIATIONS).unwrap();
+    let mut ctl = CogsisController::new(
+        paper::homeostasis_threshold(),
+        mem,
+        Recording::default(),
+        paper::homeostasis_threshold_config(),
+    )
+    .unwrap();
+    let rec = ctl
+        .tick(&TickInput::new([22.0, 2.0], [0.0, 0.0, 5.0], paper::TICK))
+        .unwrap();
+    let json = serde_json::to_string(&rec).unwrap();
+    let old = json.replace(",\"forgot\":{\"bits\":0}", "");
+    assert!(!old.contains("forgot"), "{json}");
+    let back: TickRecord<2, 3> = serde_json::from_str(&old).unwrap();
+    assert_eq!(back, rec);
+}
