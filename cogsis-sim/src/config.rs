@@ -374,6 +374,13 @@ pub struct Robot {
     /// Which arms dwell (intended model). Reference: both.
     #[serde(default)]
     pub dwell_arms: DwellArms,
+    /// With learning on, forget a need's association with its recalled colour after this
+    /// many control ticks active at that colour without the need's value rising
+    /// (`cogsis-control`'s `LearningConfig::forget_after`: a stale association, a charger
+    /// moved away, is dropped and a new one can be learned). `None` (the default, left out
+    /// of files): a binary memory never forgets.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub forget_after_ticks: Option<u32>,
     /// Start: x uniform in arena centre ± this, cm. Reference 50.
     pub start_half_width: f64,
     /// Start: y uniform in arena centre ± this, cm. Reference 40.
@@ -610,6 +617,7 @@ impl Config {
                 proximity_range: 30.0,
                 dwell_ticks: 10,
                 dwell_arms: DwellArms::Both,
+                forget_after_ticks: None,
                 start_half_width: 50.0,
                 start_half_height: 40.0,
             },
@@ -857,6 +865,12 @@ impl Config {
         }
         let t = &self.timing;
         within("timing.cdm_step", t.cdm_step, CDM_STEP_MIN, TICK_MAX)?;
+        if self.robot.forget_after_ticks == Some(0) {
+            return bad(
+                "robot.forget_after_ticks must be at least 1 tick (leave it out never to forget), got 0"
+                    .into(),
+            );
+        }
         if t.cdm_steps_per_tick == 0 {
             return bad("timing.cdm_steps_per_tick must be at least 1, got 0".into());
         }

@@ -256,7 +256,7 @@ fn the_winner_take_all_follows_the_cue_it_sees() {
     use cogsis_sim::config::{Channel, MAX_CHANNELS};
     use cogsis_sim::models::Behaviour;
     use cogsis_sim::models::intended::brain::Senses;
-    use cogsis_sim::models::intended::cogsis::{Decider, brain};
+    use cogsis_sim::models::intended::cogsis::{Decider, Learning, brain};
     let c = Config::homeostasis();
     // Temperature 10: warmth urgency 45 / 20 − 1 = 1.25; charge 5: 20 / 10 − 1 = 1.
     let internals = [10.0f32, 5.0];
@@ -274,12 +274,12 @@ fn the_winner_take_all_follows_the_cue_it_sees() {
         }
     };
     // In the dark the larger deficit wins: warmth, seek red.
-    let mut b = brain(&c, Decider::Wta, false).unwrap();
+    let mut b = brain(&c, Decider::Wta, Learning::Off).unwrap();
     let act = b.tick(&senses(0.0), 0.0).unwrap();
     assert_eq!(act.active.bits(), 0b01);
     assert_eq!(act.behaviour, Behaviour::Seek(Channel::RED));
     // Under the full blue lamp charge's motivation doubles (1 · (1 + 1) = 2 > 1.25).
-    let mut b = brain(&c, Decider::Wta, false).unwrap();
+    let mut b = brain(&c, Decider::Wta, Learning::Off).unwrap();
     let act = b.tick(&senses(159.6), 0.0).unwrap();
     assert_eq!(act.active.bits(), 0b10);
     assert_eq!(act.behaviour, Behaviour::Seek(Channel::BLUE));
@@ -291,7 +291,7 @@ fn the_winner_take_all_follows_the_cue_it_sees() {
             flock_seed: 1,
             rule: cogsis_control::Combine::Majority,
         },
-        false,
+        Learning::Off,
     )
     .unwrap();
     let low = [10.0f32, 2.0]; // both below their control thresholds (20, 2.5)
@@ -306,7 +306,7 @@ fn the_winner_take_all_follows_the_cue_it_sees() {
             flock_seed: 1,
             rule: cogsis_control::Combine::Any,
         },
-        false,
+        Learning::Off,
     )
     .unwrap();
     assert_eq!(any.tick(&s, 0.0).unwrap().active.bits(), 0b11);

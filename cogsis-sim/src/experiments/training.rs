@@ -83,7 +83,7 @@ pub(crate) fn training(
             let decider = cogsis::Decider::Cdm {
                 flock_seed: flock_seed(seed),
             };
-            let mut b = cogsis::brain(&config, decider, true)?;
+            let mut b = cogsis::brain(&config, decider, cogsis::Learning::Online)?;
             let r = run(&config, &world, &mut *b, pose, spec)?;
             progress();
             Ok(r)

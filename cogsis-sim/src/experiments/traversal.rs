@@ -122,7 +122,7 @@ pub(crate) fn traversal(
             let seed = replicate_seed(opts.seed, i);
             let mut set = NeedSet::new();
             set.insert(need);
-            let mut b = cogsis::brain(&config, cogsis::Decider::Fixed(set), false)?;
+            let mut b = cogsis::brain(&config, cogsis::Decider::Fixed(set), cogsis::Learning::Off)?;
             let spec = RunSpec {
                 record: i == 0 || i < opts.replays,
                 goal_zone: Some(need),

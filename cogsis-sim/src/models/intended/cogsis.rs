@@ -153,6 +153,7 @@ fn controller_config<const N: usize>(
         learning: LearningConfig {
             enabled: learning,
             cue_level,
+            forget_after: config.robot.forget_after_ticks,
             ..LearningConfig::DEFAULT
         },
     }
@@ -266,10 +267,23 @@ impl<D: DecisionMaker, const N: usize> CogsisBrain<D, N> {
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_urgencies(config: &Config, dm: D, learning: bool) -> Result<Self, SimError> {
+        let mode = if learning {
+            Learning::Online
+        } else {
+            Learning::Off
+        };
+        Self::with_urgencies_in(config, dm, mode)
+    }
+
+    /// [`with_urgencies`](CogsisBrain::with_urgencies), the image and learning as `mode`.
+    ///
+    /// # Errors
+    /// A configuration the controller rejects.
+    pub fn with_urgencies_in(config: &Config, dm: D, mode: Learning) -> Result<Self, SimError> {
         need_count::<N>(config)?;
         let dwells = config.robot.dwell_arms.cdm();
-        let cfg = controller_config::<N>(config, Need::urgency_mapping, learning, dwells);
-        Self::build(config, dm, learning, cfg)
+        let cfg = controller_config::<N>(config, Need::urgency_mapping, mode.learns(), dwells);
+        Self::build(config, dm, mode, cfg)
     }
 
     /// The controller for the threshold arm (or any decision maker fed raw values); it
@@ -278,19 +292,29 @@ impl<D: DecisionMaker, const N: usize> CogsisBrain<D, N> {
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_raw_values(config: &Config, dm: D) -> Result<Self, SimError> {
+        Self::with_raw_values_in(config, dm, Learning::Off)
+    }
+
+    /// [`with_raw_values`](CogsisBrain::with_raw_values), the image and learning as `mode`.
+    ///
+    /// # Errors
+    /// A configuration the controller rejects.
+    pub fn with_raw_values_in(config: &Config, dm: D, mode: Learning) -> Result<Self, SimError> {
         need_count::<N>(config)?;
         let dwells = config.robot.dwell_arms.threshold();
-        let cfg = controller_config::<N>(config, |_| UrgencyMapping::Identity, false, dwells);
-        Self::build(config, dm, false, cfg)
+        let cfg =
+            controller_config::<N>(config, |_| UrgencyMapping::Identity, mode.learns(), dwells);
+        Self::build(config, dm, mode, cfg)
     }
 
     fn build(
         config: &Config,
         dm: D,
-        learning: bool,
+        mode: Learning,
         cfg: ControllerConfig<N, COLOURS>,
     ) -> Result<Self, SimError> {
-        let ctl = CogsisController::new(dm, image(config, learning)?, LastCommand::default(), cfg)
+        let empty = mode == Learning::Online;
+        let ctl = CogsisController::new(dm, image(config, empty)?, LastCommand::default(), cfg)
             .map_err(|e| bad(format!("controller: {e}")))?;
         Ok(CogsisBrain {
             ctl,
@@ -316,7 +340,20 @@ impl<const N: usize> CogsisBrain<Cdm, N> {
     /// # Errors
     /// A configuration the controller rejects.
     pub fn with_flock(config: &Config, flock: Cdm, learning: bool) -> Result<Self, SimError> {
-        let mut b = CogsisBrain::with_urgencies(config, flock, learning)?;
+        let mode = if learning {
+            Learning::Online
+        } else {
+            Learning::Off
+        };
+        Self::with_flock_in(config, flock, mode)
+    }
+
+    /// [`with_flock`](CogsisBrain::with_flock), the image and learning as `mode`.
+    ///
+    /// # Errors
+    /// A configuration the controller rejects.
+    pub fn with_flock_in(config: &Config, flock: Cdm, mode: Learning) -> Result<Self, SimError> {
+        let mut b = CogsisBrain::with_urgencies_in(config, flock, mode)?;
         b.flock = |d| Some(d);
         Ok(b)
     }
@@ -402,6 +439,26 @@ impl<D: DecisionMaker, const N: usize> Brain for CogsisBrain<D, N> {
     }
 }
 
+/// What the internal image starts with and whether it learns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Learning {
+    /// The configured memory, no learning (the paper's comparisons).
+    #[default]
+    Off,
+    /// An empty image that learns online (training).
+    Online,
+    /// The configured memory, learning on from there (a robot trained before the run,
+    /// still learning: relocation).
+    Continued,
+}
+
+impl Learning {
+    /// Whether the controller learns.
+    pub const fn learns(self) -> bool {
+        !matches!(self, Learning::Off)
+    }
+}
+
 /// Which decision maker drives a [`brain`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Decider {
@@ -471,15 +528,15 @@ macro_rules! with_needs {
     };
 }
 
-/// A controller for `config`'s needs and channels, driven by `decider`, with online
-/// learning (the internal image starts empty) or the configured memory.
+/// A controller for `config`'s needs and channels, driven by `decider`, its image and
+/// learning as `learning` says.
 ///
 /// # Errors
 /// A configuration the controller rejects (more needs than [`MAX_NEEDS`] among them).
 pub fn brain(
     config: &Config,
     decider: Decider,
-    learning: bool,
+    learning: Learning,
 ) -> Result<Box<dyn Brain + Send>, SimError> {
     with_needs!(config.needs.len(), N => build::<N>(config, decider, learning))
 }
@@ -487,18 +544,20 @@ pub fn brain(
 fn build<const N: usize>(
     config: &Config,
     decider: Decider,
-    learning: bool,
+    mode: Learning,
 ) -> Result<Box<dyn Brain + Send>, SimError> {
+    let learning = mode;
     Ok(match decider {
         Decider::Cdm { flock_seed } => {
             let dm = cdm_for(N, flock_seed)?;
-            Box::new(CogsisBrain::<Cdm, N>::with_flock(config, dm, learning)?)
+            Box::new(CogsisBrain::<Cdm, N>::with_flock_in(config, dm, learning)?)
         }
-        Decider::Threshold => Box::new(CogsisBrain::<_, N>::with_raw_values(
+        Decider::Threshold => Box::new(CogsisBrain::<_, N>::with_raw_values_in(
             config,
             threshold::<N>(config)?,
+            learning,
         )?),
-        Decider::Fixed(set) => Box::new(CogsisBrain::<_, N>::with_urgencies(
+        Decider::Fixed(set) => Box::new(CogsisBrain::<_, N>::with_urgencies_in(
             config,
             FixedDm::new(N, set),
             learning,
@@ -510,14 +569,14 @@ fn build<const N: usize>(
             );
             let members = (flock, threshold::<N>(config)?);
             let dm = Ensemble::new(members, rule).map_err(|e| bad(format!("ensemble: {e}")))?;
-            let mut b = CogsisBrain::<_, N>::with_raw_values(config, dm)?;
+            let mut b = CogsisBrain::<_, N>::with_raw_values_in(config, dm, learning)?;
             b.flock = |e| Some(e.members().0.inner());
             Box::new(b)
         }
         Decider::Wta => {
             let dm = MotivationWta::<N>::new(MotivationConfig::DEFAULT)
                 .map_err(|e| bad(format!("winner-take-all: {e}")))?;
-            let mut b = CogsisBrain::<_, N>::with_urgencies(config, dm, learning)?;
+            let mut b = CogsisBrain::<_, N>::with_urgencies_in(config, dm, learning)?;
             b.prepare = |wta, cues| {
                 let c: [f32; N] = core::array::from_fn(|i| cues.strength(i));
                 wta.set_cues(&c)

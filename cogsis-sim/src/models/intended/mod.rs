@@ -55,6 +55,6 @@ pub fn run_arm(
         },
         Arm::Wta => cogsis::Decider::Wta,
     };
-    let mut b = cogsis::brain(config, decider, false)?;
+    let mut b = cogsis::brain(config, decider, cogsis::Learning::Off)?;
     Ok(run(config, world, &mut *b, pose, spec)?)
 }
