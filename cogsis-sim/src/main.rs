@@ -40,11 +40,13 @@ enum Command {
         /// --setup), homeostasis, conflict or triad (CDM arm vs threshold arm; triad: three
         /// needs, intended model), traversal (time to reach each lamp from the other),
         /// ablation (the published model with each mechanism switched off alone; needs
-        /// --setup), faults (both arms under sensor faults of growing size, intended model).
+        /// --setup), faults (both arms under sensor faults of growing size, intended model),
+        /// relocation (the charger moves; both arms with and without forgetting a stale
+        /// association).
         #[arg(value_enum)]
         experiment: ExperimentArg,
         /// Replicates per arm [default: 25 homeostasis and triad, 26 conflict, 10 training,
-        /// 50 traversal, 200 ablation, 100 faults].
+        /// 50 traversal, 200 ablation, 100 faults and relocation].
         #[arg(long, short = 'n', value_name = "N")]
         replicates: Option<usize>,
         /// Experiment seed; replicate i runs with a seed derived from it, the same in both
@@ -66,8 +68,9 @@ enum Command {
         /// side by side.
         #[arg(long, value_enum, value_name = "M")]
         model: Option<ModelArg>,
-        /// Setup of the ablation (homeostasis or conflict), or the preset training, traversal
-        /// and faults start from (homeostasis, conflict or triad) [default: homeostasis].
+        /// Setup of the ablation (homeostasis or conflict), or the preset training,
+        /// traversal, faults and relocation start from (homeostasis, conflict or triad)
+        /// [default: homeostasis].
         #[arg(long, value_enum, value_name = "SETUP")]
         setup: Option<SetupArg>,
         /// Arms of homeostasis, conflict and triad beside the paper's two (which always
@@ -211,6 +214,7 @@ enum ExperimentArg {
     Traversal,
     Ablation,
     Faults,
+    Relocation,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -279,9 +283,10 @@ fn experiment_of(
         (ExperimentArg::Training, s) => (Experiment::Training, s.map(Setup::from)),
         (ExperimentArg::Traversal, s) => (Experiment::Traversal, s.map(Setup::from)),
         (ExperimentArg::Faults, s) => (Experiment::Faults, s.map(Setup::from)),
+        (ExperimentArg::Relocation, s) => (Experiment::Relocation, s.map(Setup::from)),
         (_, Some(_)) => {
             return Err(
-                "--setup goes with ablation, training, traversal and faults (homeostasis, conflict and triad name their setup)"
+                "--setup goes with ablation, training, traversal, faults and relocation (homeostasis, conflict and triad name their setup)"
                     .into(),
             );
         }

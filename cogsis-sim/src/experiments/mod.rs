@@ -10,6 +10,7 @@
 pub mod ablation;
 pub mod comparison;
 pub mod faults;
+pub mod relocation;
 pub mod sweep;
 pub mod training;
 pub mod traversal;
@@ -45,6 +46,10 @@ pub enum Experiment {
     /// Both arms under each kind of sensor fault at growing sizes (intended model), in the
     /// homeostasis setup unless given a configuration.
     Faults,
+    /// The charger moves under a lamp of another colour; both arms with and without the
+    /// option to forget a stale association (intended model, homeostasis setup unless given
+    /// a configuration).
+    Relocation,
 }
 
 impl Experiment {
@@ -58,6 +63,7 @@ impl Experiment {
             Experiment::Traversal => "traversal",
             Experiment::Ablation(_) => "ablation",
             Experiment::Faults => "faults",
+            Experiment::Relocation => "relocation",
         }
     }
 
@@ -88,7 +94,7 @@ impl Experiment {
             Experiment::Training => 10,
             Experiment::Traversal => 50,
             Experiment::Ablation(_) => 200,
-            Experiment::Faults => 100,
+            Experiment::Faults | Experiment::Relocation => 100,
         }
     }
 }
@@ -221,6 +227,8 @@ pub enum Outcome {
     Ablation(Box<Ablation>),
     /// `faults`.
     Faults(Box<faults::Faults>),
+    /// `relocation`.
+    Relocation(Box<relocation::Relocation>),
 }
 
 /// The name of a run's end in the result tables: `survived` or the failing need's name.
@@ -306,6 +314,7 @@ pub fn run_experiment(
         Experiment::Traversal => traversal::traversal(config, opts, progress),
         Experiment::Ablation(_) => ablation::ablation(config, opts, progress),
         Experiment::Faults => faults::faults(config, opts, progress),
+        Experiment::Relocation => relocation::relocation(config, opts, progress),
     })
 }
 
@@ -321,6 +330,7 @@ pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) 
         Experiment::Traversal => replicates * config.lamps.len() as u128 * intended,
         Experiment::Ablation(_) => replicates * 2 * ablation::rows() as u128 * published,
         Experiment::Faults => faults::runs(opts.replicates) as u128 * intended,
+        Experiment::Relocation => 4 * replicates * intended,
         Experiment::Homeostasis | Experiment::Conflict | Experiment::Triad => opts
             .models
             .list()
@@ -363,6 +373,7 @@ pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
         Experiment::Traversal => opts.config.as_ref().map_or(2, |c| c.lamps.len().max(1)),
         Experiment::Ablation(_) => 2 * ablation::rows(),
         Experiment::Faults => faults::runs(1),
+        Experiment::Relocation => 4,
         _ => opts
             .models
             .list()

@@ -130,6 +130,7 @@ pub(crate) fn traversal(
                 ignore_failures: true,
                 replay: i < opts.replays,
                 fault_seed: seed,
+                watch: None,
             };
             let r = run(
                 &config,

@@ -58,6 +58,12 @@ pub const RESULT_FILES: &[&str] = &[
     "sweep.json",
     "heatmap.svg",
     "line.svg",
+    "faults.csv",
+    "faults-noise.svg",
+    "faults-dropout.svg",
+    "faults-stuck.svg",
+    "faults-drift.svg",
+    "relocation.csv",
 ];
 
 /// The sub-folders a result set may hold: one per model (`published/`, `intended/`), as a

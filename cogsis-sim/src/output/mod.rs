@@ -421,6 +421,51 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
         }
         Outcome::Ablation(a) => ablation_files(a),
         Outcome::Faults(f) => faults_files(f),
+        Outcome::Relocation(r) => {
+            let s = &r.summary;
+            let groups: Vec<(String, Vec<f64>)> = s
+                .groups
+                .iter()
+                .map(|g| {
+                    let label = format!(
+                        "{}, {}",
+                        g.arm,
+                        if g.coping { "forgets" } else { "never forgets" }
+                    );
+                    let v = r
+                        .rows
+                        .iter()
+                        .filter(|x| x.arm == g.arm && x.coping == g.coping)
+                        .map(|x| x.survival_minutes)
+                        .collect();
+                    (label, v)
+                })
+                .collect();
+            let arms: Vec<(&str, &[f64])> = groups
+                .iter()
+                .map(|(l, v)| (l.as_str(), v.as_slice()))
+                .collect();
+            let cap = r.config.timing.cap / 60.0;
+            Ok(vec![
+                json("summary.json", s)?,
+                csv("relocation.csv", &r.rows)?,
+                svg(
+                    "boxplot.svg",
+                    plot::boxplot(
+                        &format!(
+                            "relocation, intended model: the charger moves at {} min",
+                            num(s.move_minutes)
+                        ),
+                        &format!(
+                            "survival, {} replicates per arm and option, seed {}; forgetting after {} ticks; dashed: cap",
+                            s.replicates, s.seed, s.forget_after_ticks
+                        ),
+                        &arms,
+                        cap,
+                    )?,
+                ),
+            ])
+        }
         Outcome::Training(t) => {
             let runs = vec![("training, replicate 0".to_string(), &t.recorded)];
             Ok([

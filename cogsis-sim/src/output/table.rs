@@ -178,6 +178,49 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
     match outcome {
         Outcome::Comparison(list) => comparisons(&mut out, list, secs, &jobs),
         Outcome::Ablation(a) => ablation(&mut out, a, secs, &jobs),
+        Outcome::Relocation(r) => {
+            let s = &r.summary;
+            let _ = writeln!(
+                out,
+                "relocation: the charger moves at {} min; {} replicates per arm and option, seed {} ({secs:.2} s wall, {jobs})",
+                crate::config::num(s.move_minutes),
+                s.replicates,
+                s.seed
+            );
+            let _ = writeln!(
+                out,
+                "  {:<10} {:<14} {:>8} {:>5} {:>8} {:>10} {:>14}",
+                "arm", "memory", "median", "cap", "dead", "relearned", "relearn (min)"
+            );
+            for g in &s.groups {
+                let _ = writeln!(
+                    out,
+                    "  {:<10} {:<14} {:>8.2} {:>5} {:>8} {:>9.0}% {:>14.2}",
+                    g.arm,
+                    if g.coping { "forgets" } else { "never forgets" },
+                    g.median_minutes,
+                    g.censored,
+                    g.died_before_move,
+                    100.0 * g.relearned_share,
+                    g.median_relearn_minutes
+                );
+            }
+            for e in &s.coping {
+                let _ = writeln!(
+                    out,
+                    "  {:<10} forgetting against not: A = {:.3} [{:.3}, {:.3}], p = {}",
+                    e.arm,
+                    e.a,
+                    e.a_ci95[0],
+                    e.a_ci95[1],
+                    p_text(e.p)
+                );
+            }
+            let _ = writeln!(
+                out,
+                "  (median survival in minutes; cap: alive at the cap; dead: died before the move; relearned: share of those alive at the move whose memory came to hold charge -> amber, the new charger's colour)"
+            );
+        }
         Outcome::Faults(f) => {
             let s = &f.summary;
             let _ = writeln!(

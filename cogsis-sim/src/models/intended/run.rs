@@ -29,6 +29,10 @@ pub struct RunSpec {
     pub ignore_failures: bool,
     /// The replicate seed the sensor faults draw from ([`Sensors`]; unused without faults).
     pub fault_seed: u64,
+    /// Track when the internal image first holds this association (need, channel), from
+    /// the start of a sensor period on (into [`RunResult::learned_at`]; `learning` takes
+    /// precedence).
+    pub watch: Option<(usize, usize)>,
 }
 
 /// The start pose of `seed`: uniform in the centre box of the configuration, random heading.
@@ -148,8 +152,21 @@ pub fn run<B: Brain + ?Sized>(
             new_period,
         };
         let act = brain.tick(&senses, t)?;
-        if spec.learning && new_period && learned_at.is_none() && brain.memory() == config.memory {
-            learned_at = Some(t);
+        if new_period && learned_at.is_none() {
+            if spec.learning {
+                if brain.memory() == config.memory {
+                    learned_at = Some(t);
+                }
+            } else if let Some((need, channel)) = spec.watch
+                && brain
+                    .memory()
+                    .get(need)
+                    .and_then(|row| row.get(channel))
+                    .copied()
+                    .unwrap_or(false)
+            {
+                learned_at = Some(t);
+            }
         }
         if rec.is_on() {
             let point = TracePoint {
