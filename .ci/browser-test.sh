@@ -4,7 +4,8 @@
 # Installs Debian's Chromium when it is missing (apt-get, as root or with passwordless sudo)
 # and playwright-core at the version pinned in .ci/browser/package-lock.json (npm ci; no
 # browser is ever downloaded), generates the replay pages of a default run
-# (`experiment conflict`, both models), and opens them headless (.ci/browser/test.mjs): no
+# (`experiment conflict`, both models) and of the three-need triad with five arms, and opens
+# them headless (.ci/browser/test.mjs): no
 # console errors, canvases drawn, time and decision change between the screenshots at the
 # start and at the end. Works unattended (CI=true, no stdin).
 #
@@ -57,11 +58,15 @@ fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cargo run --release -q -p cogsis-sim -- experiment conflict --out "$work/conflict" >"$work/run.log"
+# Three needs and five arms: the page's needs, channels and arms come from its data.
+cargo run --release -q -p cogsis-sim -- experiment triad -n 4 \
+    --arms ensemble,ensemble-majority,wta --out "$work/triad" >>"$work/run.log"
 
 shots="${CARGO_TARGET_DIR:-target}/browser-test"
 rm -rf "$shots"
 node .ci/browser/test.mjs --chromium "$CHROMIUM" --shots "$shots" \
-    "$work/conflict/published/replay.html" "$work/conflict/intended/replay.html" </dev/null
+    "$work/conflict/published/replay.html" "$work/conflict/intended/replay.html" \
+    "$work/triad/replay.html" </dev/null
 if $docs; then
     for shot in published-desktop-start published-desktop-end published-phone-end; do
         cp "$shots/replay-$shot.png" "cogsis-sim/docs/replay-$shot.png"
