@@ -1441,20 +1441,28 @@ impl<T: Real, const A: usize> Core<T, A> {
                 idx[k] = c + l;
                 k += 1;
                 if k == LANES {
-                    self.sample_at(x, y, samples, &idx, k);
+                    self.sample_at::<T::Lanes>(x, y, samples, &idx, k);
                     k = 0;
                 }
             }
         }
         if k > 0 {
-            self.sample_at(x, y, samples, &idx, k);
+            if k <= <T::Few as Pack<T>>::WIDTH {
+                // A few agents (the common case: 2.4 of 15 a step in the running reference
+                // flock): a narrower pack, the same bits per lane at half the work for f32.
+                self.sample_at::<T::Few>(x, y, samples, &idx, k);
+            } else {
+                self.sample_at::<T::Lanes>(x, y, samples, &idx, k);
+            }
         }
     }
 
-    /// The context samples of agents `idx[..count]` (at `x[i], y[i]`) in one pack of lanes
-    /// (padding lanes repeat the first agent, which keeps the lanes' bounding box tight).
+    /// The context samples of agents `idx[..count]` (at `x[i], y[i]`; `count` at most
+    /// `P::WIDTH`) in one pack `P` (padding lanes repeat the first agent, which keeps the
+    /// lanes' bounding box tight). A lane's sample does not depend on the pack's width or
+    /// its lane-mates (see `Field::context_lanes`).
     #[inline(always)]
-    fn sample_at(
+    fn sample_at<P: Pack<T>>(
         &self,
         x: &[T],
         y: &[T],
@@ -1466,14 +1474,13 @@ impl<T: Real, const A: usize> Core<T, A> {
             let i = if l < count { idx[l] } else { idx[0] };
             a.get(i).copied().unwrap_or(T::ZERO)
         };
-        let qx = T::Lanes::from_fn(|l| at(x, l));
-        let qy = T::Lanes::from_fn(|l| at(y, l));
+        let qx = P::from_fn(|l| at(x, l));
+        let qy = P::from_fn(|l| at(y, l));
         let (value, gx, gy) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
-        let (value, gx, gy) = (value.to_array(), gx.to_array(), gy.to_array());
-        for (l, &i) in idx.iter().enumerate().take(count) {
+        for (l, &i) in idx.iter().enumerate().take(count.min(P::WIDTH)) {
             if let Some(s) = samples.get_mut(i) {
-                s.value = value[l];
-                s.slope = Vec2::new(gx[l], gy[l]);
+                s.value = value.lane(l);
+                s.slope = Vec2::new(gx.lane(l), gy.lane(l));
             }
         }
     }

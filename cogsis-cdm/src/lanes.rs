@@ -131,15 +131,145 @@ pub(crate) trait LaneExt<T: Real>: Pack<T> {
 
 impl<T: Real, V: Pack<T>> LaneExt<T> for V {}
 
-/// `f32` lanes: [`wide::f32x8`].
-#[doc(hidden)]
-#[derive(Clone, Copy, Debug)]
-pub struct F32x8(wide::f32x8);
+/// Defines a SIMD pack of `f32` over a `wide` vector type (and its mask and `u32` twin):
+/// every operation is the one `wide` instruction sequence for the width, so a pack of four
+/// and a pack of eight give each lane the same bits (without AVX `f32x8` is two `f32x4`).
+macro_rules! simd_f32_pack {
+    ($(#[$doc:meta])* $ty:ident, $(#[$mdoc:meta])* $mask:ident, $wide:ident, $uint:ident, $width:expr) => {
+        $(#[$doc])*
+        #[doc(hidden)]
+        #[derive(Clone, Copy, Debug)]
+        pub struct $ty(wide::$wide);
 
-/// A mask of [`F32x8`] (all bits set in a true lane).
-#[doc(hidden)]
-#[derive(Clone, Copy, Debug)]
-pub struct M32x8(wide::f32x8);
+        $(#[$mdoc])*
+        #[doc(hidden)]
+        #[derive(Clone, Copy, Debug)]
+        pub struct $mask(wide::$wide);
+
+        binop!($ty, Add, add);
+        binop!($ty, Sub, sub);
+        binop!($ty, Mul, mul);
+        binop!($ty, Div, div);
+        binop!($mask, BitAnd, bitand);
+        binop!($mask, BitOr, bitor);
+
+        impl Not for $mask {
+            type Output = Self;
+            #[inline(always)]
+            fn not(self) -> Self {
+                $mask(!self.0)
+            }
+        }
+
+        impl Pack<f32> for $ty {
+            type Mask = $mask;
+            const WIDTH: usize = $width;
+            #[inline(always)]
+            fn splat(v: f32) -> Self {
+                $ty(wide::$wide::splat(v))
+            }
+            #[inline(always)]
+            fn from_fn(f: impl FnMut(usize) -> f32) -> Self {
+                $ty(wide::$wide::from(core::array::from_fn::<f32, $width, _>(f)))
+            }
+            #[inline(always)]
+            fn lane(self, l: usize) -> f32 {
+                self.0.to_array()[l]
+            }
+            #[inline(always)]
+            fn sqrt(self) -> Self {
+                $ty(self.0.sqrt())
+            }
+            #[inline(always)]
+            fn abs(self) -> Self {
+                $ty(self.0.abs())
+            }
+            #[inline(always)]
+            fn trunc(self) -> Self {
+                $ty(self.0.trunc())
+            }
+            #[inline(always)]
+            fn max_fast(self, o: Self) -> Self {
+                $ty(self.0.fast_max(o.0))
+            }
+            #[inline(always)]
+            fn min_fast(self, o: Self) -> Self {
+                $ty(self.0.fast_min(o.0))
+            }
+            #[inline(always)]
+            fn lt(self, o: Self) -> $mask {
+                $mask(self.0.simd_lt(o.0))
+            }
+            #[inline(always)]
+            fn le(self, o: Self) -> $mask {
+                $mask(self.0.simd_le(o.0))
+            }
+            #[inline(always)]
+            fn gt(self, o: Self) -> $mask {
+                $mask(self.0.simd_gt(o.0))
+            }
+            #[inline(always)]
+            fn ge(self, o: Self) -> $mask {
+                $mask(self.0.simd_ge(o.0))
+            }
+            #[inline(always)]
+            fn select(m: $mask, t: Self, f: Self) -> Self {
+                $ty(m.0.select(t.0, f.0))
+            }
+            #[inline(always)]
+            fn any(m: $mask) -> bool {
+                m.0.any()
+            }
+            #[inline(always)]
+            fn mask_bits(m: $mask) -> u32 {
+                m.0.to_bitmask()
+            }
+            #[inline(always)]
+            fn exp_fast(self) -> Self {
+                use crate::scalar::exp32 as k;
+                let s = Self::splat;
+                let c = self.min_fast(s(k::HI)).max_fast(s(k::LO));
+                let t = c * s(k::LOG2E) + s(k::ROUND);
+                let n = t - s(k::ROUND);
+                // 2^n from the low mantissa bits of t: (bits(t) − bits(ROUND) + 127) << 23.
+                let bits = t.0.to_bits() - wide::$uint::splat(k::ROUND.to_bits())
+                    + wide::$uint::splat(127);
+                let scale = $ty(wide::$wide::from_bits(bits << 23));
+                let r = c - n * s(k::LN2_HI) - n * s(k::LN2_LO);
+                let z = r * r;
+                let p = ((((s(k::P[0]) * r + s(k::P[1])) * r + s(k::P[2])) * r + s(k::P[3]))
+                    * r
+                    + s(k::P[4]))
+                    * r
+                    + s(k::P[5]);
+                let y = p * z + r + s(1.0);
+                y * scale
+            }
+            #[inline(always)]
+            fn neg_two_sinh(self) -> Self {
+                use crate::scalar::sinh32::C;
+                let s = Self::splat;
+                let z = self * self;
+                let p = ((((s(C[0]) * z + s(C[1])) * z + s(C[2])) * z + s(C[3])) * z + s(C[4]))
+                    * z
+                    + s(1.0);
+                s(-2.0) * (self * p)
+            }
+            #[inline(always)]
+            fn bump_band(self) -> Self {
+                use crate::scalar::band32 as k;
+                let s = Self::splat;
+                let u = s(core::f32::consts::PI) * (self - s(0.5));
+                let x = u * u;
+                let x2 = x * x;
+                let p = (s(k::C[0]) + s(k::C[1]) * x)
+                    + (s(k::C[2]) + s(k::C[3]) * x) * x2
+                    + (s(k::C[4]) + s(k::C[5]) * x) * (x2 * x2);
+                s(0.5) * (s(1.0) - (u + u * x * p))
+            }
+        }
+    };
+}
 
 macro_rules! binop {
     ($ty:ident, $tr:ident, $f:ident) => {
@@ -152,125 +282,28 @@ macro_rules! binop {
         }
     };
 }
-binop!(F32x8, Add, add);
-binop!(F32x8, Sub, sub);
-binop!(F32x8, Mul, mul);
-binop!(F32x8, Div, div);
-binop!(M32x8, BitAnd, bitand);
-binop!(M32x8, BitOr, bitor);
 
-impl Not for M32x8 {
-    type Output = Self;
-    #[inline(always)]
-    fn not(self) -> Self {
-        M32x8(!self.0)
-    }
-}
+simd_f32_pack!(
+    /// `f32` lanes: [`wide::f32x8`].
+    F32x8,
+    /// A mask of [`F32x8`] (all bits set in a true lane).
+    M32x8,
+    f32x8,
+    u32x8,
+    LANES
+);
 
-impl Pack<f32> for F32x8 {
-    type Mask = M32x8;
-    const WIDTH: usize = LANES;
-    #[inline(always)]
-    fn splat(v: f32) -> Self {
-        F32x8(wide::f32x8::splat(v))
-    }
-    #[inline(always)]
-    fn from_fn(f: impl FnMut(usize) -> f32) -> Self {
-        F32x8(wide::f32x8::from(core::array::from_fn::<f32, LANES, _>(f)))
-    }
-    #[inline(always)]
-    fn lane(self, l: usize) -> f32 {
-        self.0.to_array()[l]
-    }
-    #[inline(always)]
-    fn sqrt(self) -> Self {
-        F32x8(self.0.sqrt())
-    }
-    #[inline(always)]
-    fn abs(self) -> Self {
-        F32x8(self.0.abs())
-    }
-    #[inline(always)]
-    fn trunc(self) -> Self {
-        F32x8(self.0.trunc())
-    }
-    #[inline(always)]
-    fn max_fast(self, o: Self) -> Self {
-        F32x8(self.0.fast_max(o.0))
-    }
-    #[inline(always)]
-    fn min_fast(self, o: Self) -> Self {
-        F32x8(self.0.fast_min(o.0))
-    }
-    #[inline(always)]
-    fn lt(self, o: Self) -> M32x8 {
-        M32x8(self.0.simd_lt(o.0))
-    }
-    #[inline(always)]
-    fn le(self, o: Self) -> M32x8 {
-        M32x8(self.0.simd_le(o.0))
-    }
-    #[inline(always)]
-    fn gt(self, o: Self) -> M32x8 {
-        M32x8(self.0.simd_gt(o.0))
-    }
-    #[inline(always)]
-    fn ge(self, o: Self) -> M32x8 {
-        M32x8(self.0.simd_ge(o.0))
-    }
-    #[inline(always)]
-    fn select(m: M32x8, t: Self, f: Self) -> Self {
-        F32x8(m.0.select(t.0, f.0))
-    }
-    #[inline(always)]
-    fn any(m: M32x8) -> bool {
-        m.0.any()
-    }
-    #[inline(always)]
-    fn mask_bits(m: M32x8) -> u32 {
-        m.0.to_bitmask()
-    }
-    #[inline(always)]
-    fn exp_fast(self) -> Self {
-        use crate::scalar::exp32 as k;
-        let s = Self::splat;
-        let c = self.min_fast(s(k::HI)).max_fast(s(k::LO));
-        let t = c * s(k::LOG2E) + s(k::ROUND);
-        let n = t - s(k::ROUND);
-        // 2^n from the low mantissa bits of t: (bits(t) − bits(ROUND) + 127) << 23.
-        let bits = t.0.to_bits() - wide::u32x8::splat(k::ROUND.to_bits()) + wide::u32x8::splat(127);
-        let scale = F32x8(wide::f32x8::from_bits(bits << 23));
-        let r = c - n * s(k::LN2_HI) - n * s(k::LN2_LO);
-        let z = r * r;
-        let p = ((((s(k::P[0]) * r + s(k::P[1])) * r + s(k::P[2])) * r + s(k::P[3])) * r
-            + s(k::P[4]))
-            * r
-            + s(k::P[5]);
-        let y = p * z + r + s(1.0);
-        y * scale
-    }
-    #[inline(always)]
-    fn neg_two_sinh(self) -> Self {
-        use crate::scalar::sinh32::C;
-        let s = Self::splat;
-        let z = self * self;
-        let p =
-            ((((s(C[0]) * z + s(C[1])) * z + s(C[2])) * z + s(C[3])) * z + s(C[4])) * z + s(1.0);
-        s(-2.0) * (self * p)
-    }
-    #[inline(always)]
-    fn bump_band(self) -> Self {
-        use crate::scalar::band32 as k;
-        let s = Self::splat;
-        let u = s(core::f32::consts::PI) * (self - s(0.5));
-        let x = u * u;
-        let x2 = x * x;
-        let p = (s(k::C[0]) + s(k::C[1]) * x)
-            + (s(k::C[2]) + s(k::C[3]) * x) * x2
-            + (s(k::C[4]) + s(k::C[5]) * x) * (x2 * x2);
-        s(0.5) * (s(1.0) - (u + u * x * p))
-    }
-}
+simd_f32_pack!(
+    /// Four `f32` lanes, [`wide::f32x4`]: half of [`F32x8`] (one SSE2 register), for the
+    /// context samples of at most four agents. Lane for lane the same operations as
+    /// [`F32x8`], so the same bits.
+    F32x4,
+    /// A mask of [`F32x4`].
+    M32x4,
+    f32x4,
+    u32x4,
+    4
+);
 
 impl Lanes<f32> for F32x8 {
     #[inline(always)]
@@ -644,6 +677,26 @@ mod tests {
                 |v| (v * v + Arr::from_array(b)).sqrt() / Arr::from_array(b),
             );
             assert_eq!(x, y, "sqrt/div {a:?}");
+            // The four-lane pack: lane for lane the eight-lane pack's bits.
+            let four = |f: fn(F32x4) -> F32x4, g: fn(F32x8) -> F32x8, v: [f32; LANES]| {
+                let wide = g(F32x8::from_array(v)).to_array();
+                for h in 0..2 {
+                    let p = f(F32x4::from_fn(|l| v[4 * h + l]));
+                    for l in 0..4 {
+                        assert_eq!(p.lane(l).to_bits(), wide[4 * h + l].to_bits(), "{v:?}");
+                    }
+                }
+            };
+            four(|v| v.exp_fast(), |v| v.exp_fast(), a);
+            four(|v| v.bump_band(), |v| v.bump_band(), t);
+            four(|v| v.neg_two_sinh(), |v| v.neg_two_sinh(), t1);
+            four(|v| v.floor(), |v| v.floor(), a);
+            four(|v| v.round_even(), |v| v.round_even(), a);
+            four(
+                |v| (v * v + v).sqrt() / (v.abs() + F32x4::splat(1.0)),
+                |v| (v * v + v).sqrt() / (v.abs() + F32x8::splat(1.0)),
+                a,
+            );
             for l in 0..LANES {
                 assert_eq!(F32x8::from_array(a).floor().to_array()[l], a[l].floor());
                 let r = F32x8::from_array(a).round_even().to_array()[l];

@@ -115,6 +115,11 @@ pub trait Real:
     /// internal.
     #[doc(hidden)]
     type Lanes: crate::lanes::Lanes<Self>;
+    /// A narrower pack for a few values (at most [`LANES`](crate::lanes::LANES); for `f32`
+    /// four lanes in one SSE2/NEON register), lane for lane the same operations as
+    /// [`Lanes`](Self::Lanes); internal.
+    #[doc(hidden)]
+    type Few: crate::lanes::Pack<Self>;
     /// `e^{−x} − e^{x}` (= −2 sinh x) for `|x| ≤ 1` by the Taylor polynomial of sinh (degree 11
     /// in `f32`, 17 in `f64`: truncation below 2 × 10⁻¹⁰ and 10⁻¹⁷ relative): the central
     /// difference's factor `A − 1/A` without exponentials or a division.
@@ -146,7 +151,7 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $int:ty, $int_limit:expr, $min:expr, $sqrt:path, $exp:path, $cos:path, $sin:path, $band:path, $lanes:ty, { $($extra:tt)* }) => {
+    ($t:ty, $int:ty, $int_limit:expr, $min:expr, $sqrt:path, $exp:path, $cos:path, $sin:path, $band:path, $lanes:ty, $few:ty, { $($extra:tt)* }) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -206,6 +211,7 @@ macro_rules! impl_real {
                 $band(t)
             }
             type Lanes = $lanes;
+            type Few = $few;
             $($extra)*
         }
 
@@ -236,6 +242,7 @@ impl_real!(
     libm::sinf,
     bump_band_f32,
     crate::lanes::F32x8,
+    crate::lanes::F32x4,
     {
         #[inline]
         fn exp_fast(self) -> Self {
@@ -257,6 +264,7 @@ impl_real!(
     libm::cos,
     libm::sin,
     bump_band_f64,
+    crate::lanes::Arr<f64>,
     crate::lanes::Arr<f64>,
     {}
 );
