@@ -1280,7 +1280,8 @@ impl<T: Real, const A: usize> Core<T, A> {
             (sum_x[l], sum_y[l]) = (total_x - tx[l], total_y - ty[l]);
         }
         let mut count = [n as i32 - 1; D];
-        let mut batch = self.diagonals(&x, &y, n, |a, b| {
+        let mut batch = DiagBatch::<T>::new();
+        self.diagonals(&x, &y, n, &mut batch, |a, b| {
             // A pair beyond the radius (rare in a flock): off both agents' sums.
             sum_x[a] -= tx[b];
             sum_y[a] -= ty[b];
@@ -1487,16 +1488,17 @@ impl<T: Real, const A: usize> Core<T, A> {
 
     /// The diagonal scan of [`step_small`](Self::step_small) over agents at `x[m mod N],
     /// y[m mod N]` (slots up to `pad + N/2` filled): calls `far(a, b)` for every pair beyond
-    /// the neighbourhood radius and returns the pairs within the lattice range, packed and
-    /// evaluated but for the last batch (the caller flushes it).
+    /// the neighbourhood radius and packs the pairs within the lattice range into `batch`
+    /// (empty on entry), evaluated but for the last batch (the caller flushes it).
     #[inline(always)]
     fn diagonals(
         &self,
         x: &[T],
         y: &[T],
         n: usize,
+        batch: &mut DiagBatch<T>,
         mut far: impl FnMut(usize, usize),
-    ) -> DiagBatch<T> {
+    ) {
         type V<T> = <T as Real>::Lanes;
         let s = <V<T> as Pack<T>>::splat;
         let image = |d: V<T>| self.world.image_lanes(d);
@@ -1509,7 +1511,6 @@ impl<T: Real, const A: usize> Core<T, A> {
         let (compact, _) = self.shape_of((0..n).map(pos));
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
-        let mut batch = DiagBatch::<T>::new();
         // One diagonal's offsets, lane by lane.
         let mut zxs = [T::ZERO; DIAGONAL_MAX];
         let mut zys = [T::ZERO; DIAGONAL_MAX];
@@ -1564,7 +1565,6 @@ impl<T: Real, const A: usize> Core<T, A> {
                 batch.push(zxs[l], zys[l], l, b);
             }
         }
-        batch
     }
 
     /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
