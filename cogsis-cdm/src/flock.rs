@@ -408,20 +408,21 @@ impl<T: Real> DiagBatch<T> {
         self.len = at + 1;
     }
 
-    /// Evaluates the batch's forces [`LANES`] at a time and adds each to agent i's sum and
-    /// its negation to agent j's.
+    /// Evaluates the batch's forces a narrow pack ([`Real::Few`]: four lanes for `f32`) at
+    /// a time and adds each to agent i's sum and its negation to agent j's. (Four lanes at
+    /// a time keep the force's constants and temporaries in registers, and pad less.)
     #[inline(always)]
     fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
-        let scale = <T::Lanes as Pack<T>>::splat(force_scale);
-        for k in (0..self.len).step_by(LANES) {
-            let chunk = |a: &[T; BATCH]| {
-                T::Lanes::from_array(a[k..].first_chunk().copied().unwrap_or([T::ZERO; LANES]))
-            };
-            let (zx, zy) = (chunk(&self.zx), chunk(&self.zy));
+        type P<T> = <T as Real>::Few;
+        let width = <P<T> as Pack<T>>::WIDTH;
+        let scale = <P<T> as Pack<T>>::splat(force_scale);
+        let len = self.len.min(BATCH);
+        for k in (0..len).step_by(width) {
+            let (zx, zy) = (P::<T>::load(&self.zx[k..]), P::<T>::load(&self.zy[k..]));
             let (fx, fy) = lattice.pair_term_lanes(zx, zy);
-            let tx = (fx * scale).trunc_i32();
-            let ty = (fy * scale).trunc_i32();
-            for l in 0..LANES.min(self.len - k) {
+            let tx = (fx * scale).trunc_i32_lanes();
+            let ty = (fy * scale).trunc_i32_lanes();
+            for l in 0..width.min(len - k) {
                 let (i, j) = (
                     usize::from(self.i[k + l]) % DIAGONAL_MAX,
                     usize::from(self.j[k + l]) % DIAGONAL_MAX,
