@@ -372,15 +372,17 @@ impl<T: Real> PairBatch<T> {
 }
 
 /// The pairs of the diagonal scan within the lattice range, packed for the lane evaluation
-/// of their forces, and the force sums of the (at most [`DIAGONAL_MAX`]) agents.
+/// of their forces, and the force sums of the (at most [`DIAGONAL_MAX`]) agents. A pair's
+/// second agent is kept as the slot `l + k` of diagonal `k` (agent `(l + k) mod N`, below
+/// `2 N`): the slots past N are folded onto their agents once, by [`fold`](Self::fold).
 struct DiagBatch<T> {
     zx: [T; BATCH],
     zy: [T; BATCH],
     i: [u8; BATCH],
     j: [u8; BATCH],
     len: usize,
-    fx: [i64; DIAGONAL_MAX],
-    fy: [i64; DIAGONAL_MAX],
+    fx: [i64; 2 * DIAGONAL_MAX],
+    fy: [i64; 2 * DIAGONAL_MAX],
 }
 
 impl<T: Real> DiagBatch<T> {
@@ -391,13 +393,22 @@ impl<T: Real> DiagBatch<T> {
             i: [0; BATCH],
             j: [0; BATCH],
             len: 0,
-            fx: [0; DIAGONAL_MAX],
-            fy: [0; DIAGONAL_MAX],
+            fx: [0; 2 * DIAGONAL_MAX],
+            fy: [0; 2 * DIAGONAL_MAX],
         }
     }
 
-    /// Appends the pair `(i, j)` (agents below [`DIAGONAL_MAX`]) with offset `(zx, zy)`; the
-    /// caller flushes before the batch is full.
+    /// Adds the sums of slots `n..2n` to agents `0..n` (and clears them).
+    #[inline(always)]
+    fn fold(&mut self, n: usize) {
+        for m in n..(2 * n).min(2 * DIAGONAL_MAX) {
+            self.fx[m - n] += core::mem::take(&mut self.fx[m]);
+            self.fy[m - n] += core::mem::take(&mut self.fy[m]);
+        }
+    }
+
+    /// Appends the pair `(i, j)` (agent `i` and slot `j`, both below 2 [`DIAGONAL_MAX`])
+    /// with offset `(zx, zy)`; the caller flushes before the batch is full.
     #[inline(always)]
     fn push(&mut self, zx: T, zy: T, i: usize, j: usize) {
         let at = self.len % BATCH;
@@ -424,8 +435,8 @@ impl<T: Real> DiagBatch<T> {
             let ty = (fy * scale).trunc_i32_lanes();
             for l in 0..width.min(len - k) {
                 let (i, j) = (
-                    usize::from(self.i[k + l]) % DIAGONAL_MAX,
-                    usize::from(self.j[k + l]) % DIAGONAL_MAX,
+                    usize::from(self.i[k + l]) % (2 * DIAGONAL_MAX),
+                    usize::from(self.j[k + l]) % (2 * DIAGONAL_MAX),
                 );
                 let (x, y) = (i64::from(tx[l]), i64::from(ty[l]));
                 self.fx[i] += x;
@@ -1292,6 +1303,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             count[b] -= 1;
         });
         batch.flush(&self.lattice, self.fixed.force_scale);
+        batch.fold(n);
         // The update, `LANES` agents at a time.
         let recompute = self
             .steps
@@ -1562,8 +1574,7 @@ impl<T: Real, const A: usize> Core<T, A> {
             while bits != 0 {
                 let l = bits.trailing_zeros() as usize;
                 bits &= bits - 1;
-                let b = if l + k >= n { l + k - n } else { l + k };
-                batch.push(zxs[l], zys[l], l, b);
+                batch.push(zxs[l], zys[l], l, l + k);
             }
         }
     }
