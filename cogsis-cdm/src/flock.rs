@@ -241,6 +241,42 @@ fn unfix<T: Real>(v: i64, unit: f64) -> T {
     T::from_f64(v as f64 * unit)
 }
 
+/// `sel(m, t(), f())`, but only `t()` where `m` holds in every lane set in `live` and only
+/// `f()` where it holds in none (the other lanes, padding, take either side). A pack of one
+/// lane always selects (a branch per agent would be mispredicted).
+#[inline(always)]
+fn choose<T: Real, P: Pack<T>, R>(
+    m: P::Mask,
+    live: u32,
+    t: impl FnOnce() -> R,
+    f: impl FnOnce() -> R,
+    sel: impl FnOnce(P::Mask, R, R) -> R,
+) -> R {
+    if P::WIDTH > 1 {
+        let bits = P::mask_bits(m) & live;
+        if bits == live {
+            return t();
+        }
+        if bits == 0 {
+            return f();
+        }
+    }
+    sel(m, t(), f())
+}
+
+/// [`choose`] for a pair of packs.
+#[inline(always)]
+fn choose2<T: Real, P: Pack<T>>(
+    live: u32,
+    m: P::Mask,
+    t: impl FnOnce() -> (P, P),
+    f: impl FnOnce() -> (P, P),
+) -> (P, P) {
+    choose::<T, P, _>(m, live, t, f, |m, t, f| {
+        (P::select(m, t.0, f.0), P::select(m, t.1, f.1))
+    })
+}
+
 /// Forces whose largest component is below this (2⁻⁶⁴) are scaled up by its reciprocal
 /// before their direction is taken (see `update_lanes`).
 const TINY_FORCE: f64 = 5.421_010_862_427_522e-20;
@@ -1340,7 +1376,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 V::<T>::from_fn(|l| sample(l).slope.x),
                 V::<T>::from_fn(|l| sample(l).slope.y),
             );
-            let new = self.advance(&old, &sums, ctx, recompute);
+            let new = self.advance(&old, &sums, ctx, recompute, u32::MAX >> (32 - live));
             let (px, py) = (new.qx.to_array(), new.qy.to_array());
             if let (Some(ox), Some(oy)) = (
                 x[c..].first_chunk_mut::<LANES>(),
@@ -1746,13 +1782,10 @@ impl<T: Real, const A: usize> Core<T, A> {
             T::Lanes::from_fn(|l| sample[l].slope.x),
             T::Lanes::from_fn(|l| sample[l].slope.y),
         );
-        let new = self.advance(&old, &sums, ctx, recompute);
-        // Occupancy after the move (lanes past `count` are padding).
-        let real = if count >= LANES {
-            u32::MAX
-        } else {
-            (1u32 << count) - 1
-        };
+        // Lanes past `count` are padding.
+        let real = u32::MAX >> (32 - count.clamp(1, LANES));
+        let new = self.advance(&old, &sums, ctx, recompute, real);
+        // Occupancy after the move.
         self.count_occupancy(new.qx, new.qy, real, occupancy);
         let (px, py) = (new.qx.to_array(), new.qy.to_array());
         let (nx, ny) = (new.hx.to_array(), new.hy.to_array());
@@ -1787,7 +1820,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let old = AgentPack::<One<T>>::gather(|_| &*agent);
         let sums = SumPack::gather(|_| acc, &self.fixed);
         let ctx = (One(sample.value), One(sample.slope.x), One(sample.slope.y));
-        let new = self.advance(&old, &sums, ctx, recompute);
+        let new = self.advance(&old, &sums, ctx, recompute, 1);
         self.count_occupancy(new.qx, new.qy, 1, occupancy);
         *agent = Agent {
             position: Vec2::new(new.qx.0, new.qy.0),
@@ -1809,6 +1842,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         sums: &SumPack<P, P::Mask>,
         (value, slx, sly): (P, P, P),
         recompute: bool,
+        live: u32,
     ) -> AgentPack<P> {
         let s = P::splat;
         let (qx, qy, hx, hy) = (a.qx, a.qy, a.hx, a.hy);
@@ -1816,21 +1850,27 @@ impl<T: Real, const A: usize> Core<T, A> {
         let one = s(T::ONE);
         let isolated = sums.isolated;
         let social = !isolated;
+        // Where a condition holds in every live lane (or in none) only its side is
+        // evaluated (`choose`): the same bits in the live lanes.
+        let choose1 = |m: P::Mask, t: P, f: P| choose::<T, P, _>(m, live, || t, || f, P::select);
         // 1. Average heading: the normalised heading sum.
         let (sx, sy) = (sums.sx, sums.sy);
         let sn = (sx * sx + sy * sy).sqrt();
         let mean_ok = social & sn.gt(zero) & sn.finite();
-        let inv_sn = one / sn;
-        let avx = P::select(mean_ok, sx * inv_sn, a.avx);
-        let avy = P::select(mean_ok, sy * inv_sn, a.avy);
+        let (avx, avy) = choose2::<T, P>(
+            live,
+            mean_ok,
+            || {
+                let inv_sn = one / sn;
+                (sx * inv_sn, sy * inv_sn)
+            },
+            || (a.avx, a.avy),
+        );
         // 2. Virtual goal, re-projected on update steps.
         let (gx, gy) = (a.gx, a.gy);
         let (gx, gy) = if recompute {
             let d = s(self.motive.distance);
-            (
-                P::select(social, avx * d, gx),
-                P::select(social, avy * d, gy),
-            )
+            choose2::<T, P>(live, social, || (avx * d, avy * d), || (gx, gy))
         } else {
             (gx, gy)
         };
@@ -1852,8 +1892,12 @@ impl<T: Real, const A: usize> Core<T, A> {
         let ux = slx * mult;
         let uy = sly * mult;
         let pull = s(-self.motive.c1);
-        let ux = P::select(social, ux + sums.fgx + gx * pull, ux);
-        let uy = P::select(social, uy + sums.fgy + gy * pull, uy);
+        let (ux, uy) = choose2::<T, P>(
+            live,
+            social,
+            || (ux + sums.fgx + gx * pull, uy + sums.fgy + gy * pull),
+            || (ux, uy),
+        );
         // 5. Turn toward u by at most max_turn, step along the new heading. u is scaled by
         // its largest component first, so neither tiny nor huge forces lose the unit length
         // of the heading to underflow or overflow of |u|². A largest component below 2⁻⁶⁴
@@ -1863,36 +1907,52 @@ impl<T: Real, const A: usize> Core<T, A> {
         let big = P::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
         let moving = big.gt(zero) & ux.finite() & uy.finite();
         let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
-        let up = P::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
-        let inv_big = one / (big * up);
-        let (vx, vy) = ((ux * up) * inv_big, (uy * up) * inv_big);
+        let (vx, vy) = if P::WIDTH > 1 && P::mask_bits(tiny) & live == 0 {
+            // No live lane tiny: the scale is 1 (`x · 1 = x` for every number; a NaN lane
+            // does not move, whatever its direction).
+            let inv_big = one / big;
+            (ux * inv_big, uy * inv_big)
+        } else {
+            let up = P::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
+            let inv_big = one / (big * up);
+            ((ux * up) * inv_big, (uy * up) * inv_big)
+        };
         let vn = (vx * vx + vy * vy).sqrt();
         let un = big * vn;
-        let inv_vn = one / vn;
         let cos = s(self.cos_turn);
         let within = (hx * vx + hy * vy).ge(vn * cos);
-        let sin = P::select(
-            (hx * vy - hy * vx).ge(zero),
-            s(self.sin_turn),
-            s(-self.sin_turn),
+        let (nx, ny) = choose2::<T, P>(
+            live,
+            within,
+            || {
+                let inv_vn = one / vn;
+                (vx * inv_vn, vy * inv_vn)
+            },
+            || {
+                let sin = P::select(
+                    (hx * vy - hy * vx).ge(zero),
+                    s(self.sin_turn),
+                    s(-self.sin_turn),
+                );
+                let (rx, ry) = (hx * cos - hy * sin, hx * sin + hy * cos);
+                let rn = (rx * rx + ry * ry).sqrt();
+                let inv_rn = one / rn;
+                let rot_ok = rn.gt(zero) & rn.finite();
+                (
+                    P::select(rot_ok, rx * inv_rn, hx),
+                    P::select(rot_ok, ry * inv_rn, hy),
+                )
+            },
         );
-        let (rx, ry) = (hx * cos - hy * sin, hx * sin + hy * cos);
-        let rn = (rx * rx + ry * ry).sqrt();
-        let inv_rn = one / rn;
-        let rot_ok = rn.gt(zero) & rn.finite();
-        let tx = P::select(rot_ok, rx * inv_rn, hx);
-        let ty = P::select(rot_ok, ry * inv_rn, hy);
-        let nx = P::select(within, vx * inv_vn, tx);
-        let ny = P::select(within, vy * inv_vn, ty);
-        let nx = P::select(moving, nx, hx);
-        let ny = P::select(moving, ny, hy);
-        let un = P::select(moving, un, zero);
+        let (nx, ny) = choose2::<T, P>(live, moving, || (nx, ny), || (hx, hy));
+        let un = choose1(moving, un, zero);
         let m = &self.motion;
-        let lo = P::select(isolated, s(m.min_step_isolated), s(m.min_step));
+        let lo = choose1(isolated, s(m.min_step_isolated), s(m.min_step));
         let len = s(m.step_gain) * un;
         // NaN (0 · ∞: no gain, an overflowing |u|) becomes the shortest step.
-        let len = P::select(len.ge(lo), len, lo);
-        let len = P::select(len.gt(s(m.max_step)), s(m.max_step), len);
+        let len = choose1(len.ge(lo), len, lo);
+        let max_step = s(m.max_step);
+        let len = choose1(len.gt(max_step), max_step, len);
         let (stx, sty) = (nx * len, ny * len);
         // Wrap onto the torus (as `World::wrap1`).
         let size = s(self.world.size());
@@ -1917,8 +1977,8 @@ impl<T: Real, const A: usize> Core<T, A> {
             hy: ny,
             avx,
             avy,
-            gx: P::select(gx2.finite(), gx2, gx),
-            gy: P::select(gy2.finite(), gy2, gy),
+            gx: choose1(gx2.finite(), gx2, gx),
+            gy: choose1(gy2.finite(), gy2, gy),
             divisor,
         }
     }
