@@ -460,13 +460,23 @@ impl<T: Real> DiagBatch<T> {
     /// a time keep the force's constants and temporaries in registers, and pad less.)
     #[inline(always)]
     fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
+        if lattice.is_even() {
+            self.flush_as::<true>(lattice, force_scale);
+        } else {
+            self.flush_as::<false>(lattice, force_scale);
+        }
+    }
+
+    /// [`flush`](Self::flush) for a lattice with `is_even() == EVEN`.
+    #[inline(always)]
+    fn flush_as<const EVEN: bool>(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
         type P<T> = <T as Real>::Few;
         let width = <P<T> as Pack<T>>::WIDTH;
         let scale = <P<T> as Pack<T>>::splat(force_scale);
         let len = self.len.min(BATCH);
         for k in (0..len).step_by(width) {
             let (zx, zy) = (P::<T>::load(&self.zx[k..]), P::<T>::load(&self.zy[k..]));
-            let (fx, fy) = lattice.pair_term_lanes(zx, zy);
+            let (fx, fy) = lattice.pair_term_lanes_as::<_, EVEN>(zx, zy);
             let tx = (fx * scale).trunc_i32_lanes();
             let ty = (fy * scale).trunc_i32_lanes();
             for l in 0..width.min(len - k) {

@@ -176,6 +176,23 @@ impl<T: Real> LatticeForce<T> {
     /// the same operations in the same order, so each lane is bit-identical to it.
     #[inline(always)]
     pub(crate) fn pair_term_lanes<P: Pack<T>>(&self, zx: P, zy: P) -> (P, P) {
+        if self.is_even() {
+            self.pair_term_lanes_as::<P, true>(zx, zy)
+        } else {
+            self.pair_term_lanes_as::<P, false>(zx, zy)
+        }
+    }
+
+    /// Whether `a = b` (the reference model): φ has no constant term.
+    #[inline(always)]
+    pub(crate) fn is_even(&self) -> bool {
+        self.half_amb == T::ZERO
+    }
+
+    /// [`pair_term_lanes`](Self::pair_term_lanes) for a lattice with `is_even() == EVEN`
+    /// (so that a loop over packs need not test it in every iteration).
+    #[inline(always)]
+    pub(crate) fn pair_term_lanes_as<P: Pack<T>, const EVEN: bool>(&self, zx: P, zy: P) -> (P, P) {
         let v = P::splat;
         let one = v(T::ONE);
         let zero = v(T::ZERO);
@@ -189,7 +206,7 @@ impl<T: Real> LatticeForce<T> {
         let rho = P::select(zr.lt(v(self.h)), one, P::select(zr.le(one), band, zero));
         let x = zs - v(self.d_alpha) + v(self.c);
         let q = (one + x * x).sqrt();
-        let num = if self.half_amb == T::ZERO {
+        let num = if EVEN {
             v(self.half_apb) * x
         } else {
             v(self.half_apb) * x + v(self.half_amb) * q
