@@ -1866,7 +1866,8 @@ impl<T: Real, const A: usize> Core<T, A> {
         // 1. Average heading: the normalised heading sum.
         let (sx, sy) = (sums.sx, sums.sy);
         let sn = (sx * sx + sy * sy).sqrt();
-        let mean_ok = social & sn.gt(zero) & sn.finite();
+        // (The sums are finite, fixed-point sums back from integers, and so is `sn`.)
+        let mean_ok = social & sn.gt(zero);
         let (avx, avy) = choose2::<T, P>(
             live,
             mean_ok,
@@ -1914,7 +1915,8 @@ impl<T: Real, const A: usize> Core<T, A> {
         // (a subnormal force, whose reciprocal would overflow to ∞) is first scaled up by
         // 2⁶⁴, exactly: the same direction, and the same bits wherever 1/big was finite. A
         // non-finite u (an overflowing force) does not move the agent, as u = 0.
-        let big = P::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
+        // `|ux| > |uy| ? |ux| : |uy|` (a NaN lane does not move, whatever `big` is there).
+        let big = ux.abs().max_fast(uy.abs());
         let moving = big.gt(zero) & ux.finite() & uy.finite();
         let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
         let (vx, vy) = if P::WIDTH > 1 && P::mask_bits(tiny) & live == 0 {
@@ -1961,8 +1963,8 @@ impl<T: Real, const A: usize> Core<T, A> {
         let len = s(m.step_gain) * un;
         // NaN (0 · ∞: no gain, an overflowing |u|) becomes the shortest step.
         let len = choose1(len.ge(lo), len, lo);
-        let max_step = s(m.max_step);
-        let len = choose1(len.gt(max_step), max_step, len);
+        // `len > max ? max : len` (`len` is a number by now).
+        let len = len.min_fast(s(m.max_step));
         let (stx, sty) = (nx * len, ny * len);
         // Wrap onto the torus (as `World::wrap1`).
         let size = s(self.world.size());
