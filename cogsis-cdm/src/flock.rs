@@ -455,9 +455,8 @@ impl<T: Real> DiagBatch<T> {
         self.len = at + 1;
     }
 
-    /// Evaluates the batch's forces a narrow pack ([`Real::Few`]: four lanes for `f32`) at
-    /// a time and adds each to agent i's sum and its negation to agent j's. (Four lanes at
-    /// a time keep the force's constants and temporaries in registers, and pad less.)
+    /// Evaluates the batch's forces [`LANES`] at a time and adds each to agent i's sum and
+    /// its negation to agent j's.
     #[inline(always)]
     fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
         if lattice.is_even() {
@@ -470,16 +469,17 @@ impl<T: Real> DiagBatch<T> {
     /// [`flush`](Self::flush) for a lattice with `is_even() == EVEN`.
     #[inline(always)]
     fn flush_as<const EVEN: bool>(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
-        type P<T> = <T as Real>::Few;
-        let width = <P<T> as Pack<T>>::WIDTH;
-        let scale = <P<T> as Pack<T>>::splat(force_scale);
+        let scale = <T::Lanes as Pack<T>>::splat(force_scale);
         let len = self.len.min(BATCH);
-        for k in (0..len).step_by(width) {
-            let (zx, zy) = (P::<T>::load(&self.zx[k..]), P::<T>::load(&self.zy[k..]));
+        for k in (0..len).step_by(LANES) {
+            let chunk = |a: &[T; BATCH]| {
+                T::Lanes::from_array(a[k..].first_chunk().copied().unwrap_or([T::ZERO; LANES]))
+            };
+            let (zx, zy) = (chunk(&self.zx), chunk(&self.zy));
             let (fx, fy) = lattice.pair_term_lanes_as::<_, EVEN>(zx, zy);
-            let tx = (fx * scale).trunc_i32_lanes();
-            let ty = (fy * scale).trunc_i32_lanes();
-            for l in 0..width.min(len - k) {
+            let tx = (fx * scale).trunc_i32();
+            let ty = (fy * scale).trunc_i32();
+            for l in 0..LANES.min(len - k) {
                 let (i, j) = (
                     usize::from(self.i[k + l]) % (2 * DIAGONAL_MAX),
                     usize::from(self.j[k + l]) % (2 * DIAGONAL_MAX),
@@ -1327,7 +1327,6 @@ impl<T: Real, const A: usize> Core<T, A> {
                 (*ox, *oy) = (vx, vy);
             }
         }
-        self.refresh_samples(&x, &y, n, samples);
         // Neighbour sums.
         let (total_x, total_y) = tx[..n]
             .iter()
@@ -1348,6 +1347,9 @@ impl<T: Real, const A: usize> Core<T, A> {
             count[a] -= 1;
             count[b] -= 1;
         });
+        // The context samples (independent of the pairs) between the scan and the last
+        // batch's forces.
+        self.refresh_samples(&x, &y, n, samples);
         batch.flush(&self.lattice, self.fixed.force_scale);
         batch.fold(n);
         // The update, `LANES` agents at a time.

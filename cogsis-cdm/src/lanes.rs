@@ -72,11 +72,6 @@ pub trait Pack<T>:
     fn bump_band(self) -> Self;
     /// [`Real::neg_two_sinh`] lane by lane (same operations).
     fn neg_two_sinh(self) -> Self;
-    /// The first [`WIDTH`](Pack::WIDTH) values of `a` (0 past its end).
-    fn load(a: &[T]) -> Self;
-    /// Truncation toward zero to `i32`, NaN to 0, for values within the `i32` range (as
-    /// [`Lanes::trunc_i32`]), lane `l` at `l`; the entries past [`WIDTH`](Pack::WIDTH) are 0.
-    fn trunc_i32_lanes(self) -> [i32; LANES];
 }
 
 /// A group of [`LANES`] values of `T`: a [`Pack`] that also converts to and from arrays and
@@ -259,20 +254,6 @@ macro_rules! simd_f32_pack {
                     * z
                     + s(1.0);
                 s(-2.0) * (self * p)
-            }
-            #[inline(always)]
-            fn load(a: &[f32]) -> Self {
-                match a.first_chunk::<$width>() {
-                    Some(c) => $ty(wide::$wide::from(*c)),
-                    None => Self::from_fn(|l| a.get(l).copied().unwrap_or(0.0)),
-                }
-            }
-            #[inline(always)]
-            fn trunc_i32_lanes(self) -> [i32; LANES] {
-                // NaN to 0, as `as i32`; callers keep values within the i32 range.
-                let numbers = self.0 & self.0.simd_eq(self.0);
-                let v = numbers.fast_trunc_int().to_array();
-                core::array::from_fn(|l| v.get(l).copied().unwrap_or(0))
             }
             #[inline(always)]
             fn bump_band(self) -> Self {
@@ -515,19 +496,6 @@ impl<T: Real> Pack<T> for Arr<T> {
     fn neg_two_sinh(self) -> Self {
         Arr(self.0.map(T::neg_two_sinh))
     }
-    #[inline(always)]
-    fn load(a: &[T]) -> Self {
-        match a.first_chunk::<LANES>() {
-            Some(c) => Arr(*c),
-            None => Arr(core::array::from_fn(|l| {
-                a.get(l).copied().unwrap_or(T::ZERO)
-            })),
-        }
-    }
-    #[inline(always)]
-    fn trunc_i32_lanes(self) -> [i32; LANES] {
-        self.0.map(|x| x.to_f64() as i32)
-    }
 }
 
 impl<T: Real> Lanes<T> for Arr<T> {
@@ -653,16 +621,6 @@ impl<T: Real> Pack<T> for One<T> {
     #[inline(always)]
     fn neg_two_sinh(self) -> Self {
         One(T::neg_two_sinh(self.0))
-    }
-    #[inline(always)]
-    fn load(a: &[T]) -> Self {
-        One(a.first().copied().unwrap_or(T::ZERO))
-    }
-    #[inline(always)]
-    fn trunc_i32_lanes(self) -> [i32; LANES] {
-        let mut v = [0; LANES];
-        v[0] = self.0.to_f64() as i32;
-        v
     }
 }
 
