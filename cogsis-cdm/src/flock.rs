@@ -241,9 +241,10 @@ fn unfix<T: Real>(v: i64, unit: f64) -> T {
     T::from_f64(v as f64 * unit)
 }
 
-/// `sel(m, t(), f())`, but only `t()` where `m` holds in every lane set in `live` and only
-/// `f()` where it holds in none (the other lanes, padding, take either side). A pack of one
-/// lane always selects (a branch per agent would be mispredicted).
+/// `sel(m, t(), f())`, but, for SIMD lanes, only `t()` where `m` holds in every lane set in
+/// `live` and only `f()` where it holds in none (the other lanes, padding, take either side).
+/// Other packs always select: a pack of one lane would branch per agent (mispredicted), and
+/// plain arrays select lane by lane anyway.
 #[inline(always)]
 fn choose<T: Real, P: Pack<T>, R>(
     m: P::Mask,
@@ -252,7 +253,7 @@ fn choose<T: Real, P: Pack<T>, R>(
     f: impl FnOnce() -> R,
     sel: impl FnOnce(P::Mask, R, R) -> R,
 ) -> R {
-    if P::WIDTH > 1 {
+    if P::SIMD {
         let bits = P::mask_bits(m) & live;
         if bits == live {
             return t();
@@ -1921,7 +1922,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let big = ux.abs().max_fast(uy.abs());
         let moving = big.gt(zero) & ux.finite() & uy.finite();
         let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
-        let (vx, vy) = if P::WIDTH > 1 && P::mask_bits(tiny) & live == 0 {
+        let (vx, vy) = if P::SIMD && P::mask_bits(tiny) & live == 0 {
             // No live lane tiny: the scale is 1 (`x · 1 = x` for every number; a NaN lane
             // does not move, whatever its direction).
             let inv_big = one / big;

@@ -35,6 +35,9 @@ pub trait Pack<T>:
         + Not<Output = Self::Mask>;
     /// Values in the pack (at most 32).
     const WIDTH: usize;
+    /// Whether the lanes are SIMD registers (a mask to bits is one instruction; for
+    /// plain arrays it is a loop over the lanes).
+    const SIMD: bool;
     /// Every lane `v`.
     fn splat(v: T) -> Self;
     /// Lane `l` is `f(l)`.
@@ -164,6 +167,7 @@ macro_rules! simd_f32_pack {
         impl Pack<f32> for $ty {
             type Mask = $mask;
             const WIDTH: usize = $width;
+            const SIMD: bool = true;
             #[inline(always)]
             fn splat(v: f32) -> Self {
                 $ty(wide::$wide::splat(v))
@@ -416,6 +420,7 @@ mod scalar_ops {
 impl<T: Real> Pack<T> for Arr<T> {
     type Mask = ArrMask;
     const WIDTH: usize = LANES;
+    const SIMD: bool = false;
     #[inline(always)]
     fn splat(v: T) -> Self {
         Arr([v; LANES])
@@ -550,6 +555,7 @@ one_binop!(Div, div);
 impl<T: Real> Pack<T> for One<T> {
     type Mask = bool;
     const WIDTH: usize = 1;
+    const SIMD: bool = false;
     #[inline(always)]
     fn splat(v: T) -> Self {
         One(v)
