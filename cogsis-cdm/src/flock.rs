@@ -241,10 +241,11 @@ fn unfix<T: Real>(v: i64, unit: f64) -> T {
     T::from_f64(v as f64 * unit)
 }
 
-/// `sel(m, t(), f())`, but, for SIMD lanes, only `t()` where `m` holds in every lane set in
-/// `live` and only `f()` where it holds in none (the other lanes, padding, take either side).
-/// Other packs always select: a pack of one lane would branch per agent (mispredicted), and
-/// plain arrays select lane by lane anyway.
+/// `sel(m, t(), f())`, but, for SIMD lanes and a nonzero `live`, only `t()` where `m` holds
+/// in every lane set in `live` and only `f()` where it holds in none (the other lanes,
+/// padding, take either side). Other packs always select: a pack of one lane would branch
+/// per agent (mispredicted), and plain arrays select lane by lane anyway; `live = 0` asks
+/// for the selects too (the grid's blocks of scattered agents, which are rarely uniform).
 #[inline(always)]
 fn choose<T: Real, P: Pack<T>, R>(
     m: P::Mask,
@@ -253,7 +254,7 @@ fn choose<T: Real, P: Pack<T>, R>(
     f: impl FnOnce() -> R,
     sel: impl FnOnce(P::Mask, R, R) -> R,
 ) -> R {
-    if P::SIMD {
+    if P::SIMD && live != 0 {
         let bits = P::mask_bits(m) & live;
         if bits == live {
             return t();
@@ -1795,10 +1796,10 @@ impl<T: Real, const A: usize> Core<T, A> {
             T::Lanes::from_fn(|l| sample[l].slope.x),
             T::Lanes::from_fn(|l| sample[l].slope.y),
         );
-        // Lanes past `count` are padding.
+        // No shortcuts (`live` 0): a block of the grid's scattered agents is rarely uniform.
+        let new = self.advance(&old, &sums, ctx, recompute, 0);
+        // Occupancy after the move (lanes past `count` are padding).
         let real = u32::MAX >> (32 - count.clamp(1, LANES));
-        let new = self.advance(&old, &sums, ctx, recompute, real);
-        // Occupancy after the move.
         self.count_occupancy(new.qx, new.qy, real, occupancy);
         let (px, py) = (new.qx.to_array(), new.qy.to_array());
         let (nx, ny) = (new.hx.to_array(), new.hy.to_array());
@@ -1847,7 +1848,9 @@ impl<T: Real, const A: usize> Core<T, A> {
     /// The agent update, for a pack of agents at once (eight lanes in the synchronous step,
     /// one in the sequential): from each agent's state and neighbour sums (positions are
     /// the snapshot's), its state after the step. Straight-line code: every case of the model
-    /// is computed and selected per lane, so a lane of any width gives the same bits.
+    /// is computed and selected per lane, so a lane of any width gives the same bits. `live`
+    /// (the lanes that are agents, the others padding; 0: no shortcuts) lets a condition
+    /// that holds in all of them or in none evaluate one side only ([`choose`]).
     #[inline(always)]
     fn advance<P: Pack<T>>(
         &self,
@@ -1922,7 +1925,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let big = ux.abs().max_fast(uy.abs());
         let moving = big.gt(zero) & ux.finite() & uy.finite();
         let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
-        let (vx, vy) = if P::SIMD && P::mask_bits(tiny) & live == 0 {
+        let (vx, vy) = if P::SIMD && live != 0 && P::mask_bits(tiny) & live == 0 {
             // No live lane tiny: the scale is 1 (`x · 1 = x` for every number; a NaN lane
             // does not move, whatever its direction).
             let inv_big = one / big;
