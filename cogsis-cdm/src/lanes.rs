@@ -1,7 +1,9 @@
 //! Lanes: eight values of the flock's scalar evaluated together, for the step's hot loops.
 //!
 //! The step updates agents and evaluates pair forces [`LANES`] at a time in straight-line
-//! code: every case of the model is computed and the right one selected per lane. For `f32`
+//! code: every case of the model is computed and the right one selected per lane. (The
+//! context samples of at most four agents use a four-lane pack, `F32x4`, each half of an
+//! `F32x8` lane for lane.) For `f32`
 //! the lanes are [`wide::f32x8`] (SSE2/AVX on x86-64, NEON on aarch64, simd128 on wasm, plain
 //! arrays elsewhere); for `f64` they are plain arrays ([`Arr`]), which the compiler may or
 //! may not vectorise. Every operation is an exact IEEE operation (or, for

@@ -148,3 +148,23 @@
 //!
 //! The machine is noisy (rounds of the same binary differed by up to 40 % during this work);
 //! AVX2 gains 5-7 % here, with bit-identical results.
+//!
+//! A later round (issue 12, the running flock toward ≤ 0.6 µs), bit-identical, state hashes
+//! unchanged: context samples of at most four agents in a four-lane pack (`lanes::F32x4`; 2.4
+//! agents a step need one), the diagonal batch filled in place and its partner slots folded
+//! once a step, its force loop specialised for a = b, the lane update evaluating one side of
+//! a condition that holds in all of its live lanes or in none (the turn's rotation, the
+//! isolated-agent and tiny-force cases; not for the grid's scattered blocks, nor for f64's
+//! plain arrays), one max/min instruction for the force's largest component and the step's
+//! bound. Running 15-agent f32 step: 9,429 → 8,027 instructions (callgrind), 821 → 746 ns
+//! (fastest of 160 rounds of 20,000 steps, both builds alternating, load about 3); f64 1,682 →
+//! 1,541 ns; sequential 2,288 → 2,257 ns; 1,000 and 10,000 agents unchanged in instructions
+//! (−0.1 %). The target is not met. Where the running step's time goes now (each phase run
+//! twice in an instrumented build, the difference timed; rough under load): the batch's forces
+//! and their sums about 250 ns, the diagonal scan and packing about 110 ns, the two lane
+//! updates about 60 ns, the occupancy count about 45 ns. Tried and not kept in that round:
+//! packing the diagonal's pairs without a branch (more instructions and 5 % slower: the loop
+//! over kept lanes mispredicts about once a diagonal, but does less), all forces first and the
+//! sums after (3 % slower: the sums fill the force chain's latency), a batch large enough for
+//! one flush (no gain), per-chunk image tests instead of the occupancy's bounding box (no
+//! gain).
