@@ -241,6 +241,44 @@ fn unfix<T: Real>(v: i64, unit: f64) -> T {
     T::from_f64(v as f64 * unit)
 }
 
+/// `sel(m, t(), f())`, but, for SIMD lanes and a nonzero `live`, only `t()` where `m` holds
+/// in every lane set in `live` and only `f()` where it holds in none (the other lanes,
+/// padding, take either side). Other packs always select: a pack of one lane would branch
+/// per agent (mispredicted), and plain arrays select lane by lane anyway; `live = 0` asks
+/// for the selects too (the grid's blocks of scattered agents, which are rarely uniform).
+#[inline(always)]
+fn choose<T: Real, P: Pack<T>, R>(
+    m: P::Mask,
+    live: u32,
+    t: impl FnOnce() -> R,
+    f: impl FnOnce() -> R,
+    sel: impl FnOnce(P::Mask, R, R) -> R,
+) -> R {
+    if P::SIMD && live != 0 {
+        let bits = P::mask_bits(m) & live;
+        if bits == live {
+            return t();
+        }
+        if bits == 0 {
+            return f();
+        }
+    }
+    sel(m, t(), f())
+}
+
+/// [`choose`] for a pair of packs.
+#[inline(always)]
+fn choose2<T: Real, P: Pack<T>>(
+    live: u32,
+    m: P::Mask,
+    t: impl FnOnce() -> (P, P),
+    f: impl FnOnce() -> (P, P),
+) -> (P, P) {
+    choose::<T, P, _>(m, live, t, f, |m, t, f| {
+        (P::select(m, t.0, f.0), P::select(m, t.1, f.1))
+    })
+}
+
 /// Forces whose largest component is below this (2⁻⁶⁴) are scaled up by its reciprocal
 /// before their direction is taken (see `update_lanes`).
 const TINY_FORCE: f64 = 5.421_010_862_427_522e-20;
@@ -372,15 +410,17 @@ impl<T: Real> PairBatch<T> {
 }
 
 /// The pairs of the diagonal scan within the lattice range, packed for the lane evaluation
-/// of their forces, and the force sums of the (at most [`DIAGONAL_MAX`]) agents.
+/// of their forces, and the force sums of the (at most [`DIAGONAL_MAX`]) agents. A pair's
+/// second agent is kept as the slot `l + k` of diagonal `k` (agent `(l + k) mod N`, below
+/// `2 N`): the slots past N are folded onto their agents once, by [`fold`](Self::fold).
 struct DiagBatch<T> {
     zx: [T; BATCH],
     zy: [T; BATCH],
     i: [u8; BATCH],
     j: [u8; BATCH],
     len: usize,
-    fx: [i64; DIAGONAL_MAX],
-    fy: [i64; DIAGONAL_MAX],
+    fx: [i64; 2 * DIAGONAL_MAX],
+    fy: [i64; 2 * DIAGONAL_MAX],
 }
 
 impl<T: Real> DiagBatch<T> {
@@ -391,13 +431,22 @@ impl<T: Real> DiagBatch<T> {
             i: [0; BATCH],
             j: [0; BATCH],
             len: 0,
-            fx: [0; DIAGONAL_MAX],
-            fy: [0; DIAGONAL_MAX],
+            fx: [0; 2 * DIAGONAL_MAX],
+            fy: [0; 2 * DIAGONAL_MAX],
         }
     }
 
-    /// Appends the pair `(i, j)` (agents below [`DIAGONAL_MAX`]) with offset `(zx, zy)`; the
-    /// caller flushes before the batch is full.
+    /// Adds the sums of slots `n..2n` to agents `0..n` (and clears them).
+    #[inline(always)]
+    fn fold(&mut self, n: usize) {
+        for m in n..(2 * n).min(2 * DIAGONAL_MAX) {
+            self.fx[m - n] += core::mem::take(&mut self.fx[m]);
+            self.fy[m - n] += core::mem::take(&mut self.fy[m]);
+        }
+    }
+
+    /// Appends the pair `(i, j)` (agent `i` and slot `j`, both below 2 [`DIAGONAL_MAX`])
+    /// with offset `(zx, zy)`; the caller flushes before the batch is full.
     #[inline(always)]
     fn push(&mut self, zx: T, zy: T, i: usize, j: usize) {
         let at = self.len % BATCH;
@@ -412,19 +461,30 @@ impl<T: Real> DiagBatch<T> {
     /// its negation to agent j's.
     #[inline(always)]
     fn flush(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
+        if lattice.is_even() {
+            self.flush_as::<true>(lattice, force_scale);
+        } else {
+            self.flush_as::<false>(lattice, force_scale);
+        }
+    }
+
+    /// [`flush`](Self::flush) for a lattice with `is_even() == EVEN`.
+    #[inline(always)]
+    fn flush_as<const EVEN: bool>(&mut self, lattice: &LatticeForce<T>, force_scale: T) {
         let scale = <T::Lanes as Pack<T>>::splat(force_scale);
-        for k in (0..self.len).step_by(LANES) {
+        let len = self.len.min(BATCH);
+        for k in (0..len).step_by(LANES) {
             let chunk = |a: &[T; BATCH]| {
                 T::Lanes::from_array(a[k..].first_chunk().copied().unwrap_or([T::ZERO; LANES]))
             };
             let (zx, zy) = (chunk(&self.zx), chunk(&self.zy));
-            let (fx, fy) = lattice.pair_term_lanes(zx, zy);
+            let (fx, fy) = lattice.pair_term_lanes_as::<_, EVEN>(zx, zy);
             let tx = (fx * scale).trunc_i32();
             let ty = (fy * scale).trunc_i32();
-            for l in 0..LANES.min(self.len - k) {
+            for l in 0..LANES.min(len - k) {
                 let (i, j) = (
-                    usize::from(self.i[k + l]) % DIAGONAL_MAX,
-                    usize::from(self.j[k + l]) % DIAGONAL_MAX,
+                    usize::from(self.i[k + l]) % (2 * DIAGONAL_MAX),
+                    usize::from(self.j[k + l]) % (2 * DIAGONAL_MAX),
                 );
                 let (x, y) = (i64::from(tx[l]), i64::from(ty[l]));
                 self.fx[i] += x;
@@ -1269,7 +1329,6 @@ impl<T: Real, const A: usize> Core<T, A> {
                 (*ox, *oy) = (vx, vy);
             }
         }
-        self.refresh_samples(&x, &y, n, samples);
         // Neighbour sums.
         let (total_x, total_y) = tx[..n]
             .iter()
@@ -1280,7 +1339,8 @@ impl<T: Real, const A: usize> Core<T, A> {
             (sum_x[l], sum_y[l]) = (total_x - tx[l], total_y - ty[l]);
         }
         let mut count = [n as i32 - 1; D];
-        let mut batch = self.diagonals(&x, &y, n, |a, b| {
+        let mut batch = DiagBatch::<T>::new();
+        self.diagonals(&x, &y, n, &mut batch, |a, b| {
             // A pair beyond the radius (rare in a flock): off both agents' sums.
             sum_x[a] -= tx[b];
             sum_y[a] -= ty[b];
@@ -1289,7 +1349,11 @@ impl<T: Real, const A: usize> Core<T, A> {
             count[a] -= 1;
             count[b] -= 1;
         });
+        // The context samples (independent of the pairs) between the scan and the last
+        // batch's forces.
+        self.refresh_samples(&x, &y, n, samples);
         batch.flush(&self.lattice, self.fixed.force_scale);
+        batch.fold(n);
         // The update, `LANES` agents at a time.
         let recompute = self
             .steps
@@ -1326,7 +1390,7 @@ impl<T: Real, const A: usize> Core<T, A> {
                 V::<T>::from_fn(|l| sample(l).slope.x),
                 V::<T>::from_fn(|l| sample(l).slope.y),
             );
-            let new = self.advance(&old, &sums, ctx, recompute);
+            let new = self.advance(&old, &sums, ctx, recompute, u32::MAX >> (32 - live));
             let (px, py) = (new.qx.to_array(), new.qy.to_array());
             if let (Some(ox), Some(oy)) = (
                 x[c..].first_chunk_mut::<LANES>(),
@@ -1441,20 +1505,28 @@ impl<T: Real, const A: usize> Core<T, A> {
                 idx[k] = c + l;
                 k += 1;
                 if k == LANES {
-                    self.sample_at(x, y, samples, &idx, k);
+                    self.sample_at::<T::Lanes>(x, y, samples, &idx, k);
                     k = 0;
                 }
             }
         }
         if k > 0 {
-            self.sample_at(x, y, samples, &idx, k);
+            if k <= <T::Few as Pack<T>>::WIDTH {
+                // A few agents (the common case: 2.4 of 15 a step in the running reference
+                // flock): a narrower pack, the same bits per lane at half the work for f32.
+                self.sample_at::<T::Few>(x, y, samples, &idx, k);
+            } else {
+                self.sample_at::<T::Lanes>(x, y, samples, &idx, k);
+            }
         }
     }
 
-    /// The context samples of agents `idx[..count]` (at `x[i], y[i]`) in one pack of lanes
-    /// (padding lanes repeat the first agent, which keeps the lanes' bounding box tight).
+    /// The context samples of agents `idx[..count]` (at `x[i], y[i]`; `count` at most
+    /// `P::WIDTH`) in one pack `P` (padding lanes repeat the first agent, which keeps the
+    /// lanes' bounding box tight). A lane's sample does not depend on the pack's width or
+    /// its lane-mates (see `Field::context_lanes`).
     #[inline(always)]
-    fn sample_at(
+    fn sample_at<P: Pack<T>>(
         &self,
         x: &[T],
         y: &[T],
@@ -1466,30 +1538,30 @@ impl<T: Real, const A: usize> Core<T, A> {
             let i = if l < count { idx[l] } else { idx[0] };
             a.get(i).copied().unwrap_or(T::ZERO)
         };
-        let qx = T::Lanes::from_fn(|l| at(x, l));
-        let qy = T::Lanes::from_fn(|l| at(y, l));
+        let qx = P::from_fn(|l| at(x, l));
+        let qy = P::from_fn(|l| at(y, l));
         let (value, gx, gy) = self.field.context_lanes(&self.world, self.sampling, qx, qy);
-        let (value, gx, gy) = (value.to_array(), gx.to_array(), gy.to_array());
-        for (l, &i) in idx.iter().enumerate().take(count) {
+        for (l, &i) in idx.iter().enumerate().take(count.min(P::WIDTH)) {
             if let Some(s) = samples.get_mut(i) {
-                s.value = value[l];
-                s.slope = Vec2::new(gx[l], gy[l]);
+                s.value = value.lane(l);
+                s.slope = Vec2::new(gx.lane(l), gy.lane(l));
             }
         }
     }
 
     /// The diagonal scan of [`step_small`](Self::step_small) over agents at `x[m mod N],
     /// y[m mod N]` (slots up to `pad + N/2` filled): calls `far(a, b)` for every pair beyond
-    /// the neighbourhood radius and returns the pairs within the lattice range, packed and
-    /// evaluated but for the last batch (the caller flushes it).
+    /// the neighbourhood radius and packs the pairs within the lattice range into `batch`
+    /// (empty on entry), evaluated but for the last batch (the caller flushes it).
     #[inline(always)]
     fn diagonals(
         &self,
         x: &[T],
         y: &[T],
         n: usize,
+        batch: &mut DiagBatch<T>,
         mut far: impl FnMut(usize, usize),
-    ) -> DiagBatch<T> {
+    ) {
         type V<T> = <T as Real>::Lanes;
         let s = <V<T> as Pack<T>>::splat;
         let image = |d: V<T>| self.world.image_lanes(d);
@@ -1502,7 +1574,6 @@ impl<T: Real, const A: usize> Core<T, A> {
         let (compact, _) = self.shape_of((0..n).map(pos));
         let r_sq = s(self.r_sq);
         let range_sq = s(self.lattice.range_sq());
-        let mut batch = DiagBatch::<T>::new();
         // One diagonal's offsets, lane by lane.
         let mut zxs = [T::ZERO; DIAGONAL_MAX];
         let mut zys = [T::ZERO; DIAGONAL_MAX];
@@ -1553,11 +1624,9 @@ impl<T: Real, const A: usize> Core<T, A> {
             while bits != 0 {
                 let l = bits.trailing_zeros() as usize;
                 bits &= bits - 1;
-                let b = if l + k >= n { l + k - n } else { l + k };
-                batch.push(zxs[l], zys[l], l, b);
+                batch.push(zxs[l], zys[l], l, l + k);
             }
         }
-        batch
     }
 
     /// The all-pairs search, each unordered pair once: `φ_α(‖z‖_σ) n_ij` is antisymmetric
@@ -1727,13 +1796,10 @@ impl<T: Real, const A: usize> Core<T, A> {
             T::Lanes::from_fn(|l| sample[l].slope.x),
             T::Lanes::from_fn(|l| sample[l].slope.y),
         );
-        let new = self.advance(&old, &sums, ctx, recompute);
+        // No shortcuts (`live` 0): a block of the grid's scattered agents is rarely uniform.
+        let new = self.advance(&old, &sums, ctx, recompute, 0);
         // Occupancy after the move (lanes past `count` are padding).
-        let real = if count >= LANES {
-            u32::MAX
-        } else {
-            (1u32 << count) - 1
-        };
+        let real = u32::MAX >> (32 - count.clamp(1, LANES));
         self.count_occupancy(new.qx, new.qy, real, occupancy);
         let (px, py) = (new.qx.to_array(), new.qy.to_array());
         let (nx, ny) = (new.hx.to_array(), new.hy.to_array());
@@ -1768,7 +1834,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         let old = AgentPack::<One<T>>::gather(|_| &*agent);
         let sums = SumPack::gather(|_| acc, &self.fixed);
         let ctx = (One(sample.value), One(sample.slope.x), One(sample.slope.y));
-        let new = self.advance(&old, &sums, ctx, recompute);
+        let new = self.advance(&old, &sums, ctx, recompute, 1);
         self.count_occupancy(new.qx, new.qy, 1, occupancy);
         *agent = Agent {
             position: Vec2::new(new.qx.0, new.qy.0),
@@ -1782,7 +1848,9 @@ impl<T: Real, const A: usize> Core<T, A> {
     /// The agent update, for a pack of agents at once (eight lanes in the synchronous step,
     /// one in the sequential): from each agent's state and neighbour sums (positions are
     /// the snapshot's), its state after the step. Straight-line code: every case of the model
-    /// is computed and selected per lane, so a lane of any width gives the same bits.
+    /// is computed and selected per lane, so a lane of any width gives the same bits. `live`
+    /// (the lanes that are agents, the others padding; 0: no shortcuts) lets a condition
+    /// that holds in all of them or in none evaluate one side only ([`choose`]).
     #[inline(always)]
     fn advance<P: Pack<T>>(
         &self,
@@ -1790,6 +1858,7 @@ impl<T: Real, const A: usize> Core<T, A> {
         sums: &SumPack<P, P::Mask>,
         (value, slx, sly): (P, P, P),
         recompute: bool,
+        live: u32,
     ) -> AgentPack<P> {
         let s = P::splat;
         let (qx, qy, hx, hy) = (a.qx, a.qy, a.hx, a.hy);
@@ -1797,21 +1866,28 @@ impl<T: Real, const A: usize> Core<T, A> {
         let one = s(T::ONE);
         let isolated = sums.isolated;
         let social = !isolated;
+        // Where a condition holds in every live lane (or in none) only its side is
+        // evaluated (`choose`): the same bits in the live lanes.
+        let choose1 = |m: P::Mask, t: P, f: P| choose::<T, P, _>(m, live, || t, || f, P::select);
         // 1. Average heading: the normalised heading sum.
         let (sx, sy) = (sums.sx, sums.sy);
         let sn = (sx * sx + sy * sy).sqrt();
-        let mean_ok = social & sn.gt(zero) & sn.finite();
-        let inv_sn = one / sn;
-        let avx = P::select(mean_ok, sx * inv_sn, a.avx);
-        let avy = P::select(mean_ok, sy * inv_sn, a.avy);
+        // (The sums are finite, fixed-point sums back from integers, and so is `sn`.)
+        let mean_ok = social & sn.gt(zero);
+        let (avx, avy) = choose2::<T, P>(
+            live,
+            mean_ok,
+            || {
+                let inv_sn = one / sn;
+                (sx * inv_sn, sy * inv_sn)
+            },
+            || (a.avx, a.avy),
+        );
         // 2. Virtual goal, re-projected on update steps.
         let (gx, gy) = (a.gx, a.gy);
         let (gx, gy) = if recompute {
             let d = s(self.motive.distance);
-            (
-                P::select(social, avx * d, gx),
-                P::select(social, avy * d, gy),
-            )
+            choose2::<T, P>(live, social, || (avx * d, avy * d), || (gx, gy))
         } else {
             (gx, gy)
         };
@@ -1833,47 +1909,68 @@ impl<T: Real, const A: usize> Core<T, A> {
         let ux = slx * mult;
         let uy = sly * mult;
         let pull = s(-self.motive.c1);
-        let ux = P::select(social, ux + sums.fgx + gx * pull, ux);
-        let uy = P::select(social, uy + sums.fgy + gy * pull, uy);
+        let (ux, uy) = choose2::<T, P>(
+            live,
+            social,
+            || (ux + sums.fgx + gx * pull, uy + sums.fgy + gy * pull),
+            || (ux, uy),
+        );
         // 5. Turn toward u by at most max_turn, step along the new heading. u is scaled by
         // its largest component first, so neither tiny nor huge forces lose the unit length
         // of the heading to underflow or overflow of |u|². A largest component below 2⁻⁶⁴
         // (a subnormal force, whose reciprocal would overflow to ∞) is first scaled up by
         // 2⁶⁴, exactly: the same direction, and the same bits wherever 1/big was finite. A
         // non-finite u (an overflowing force) does not move the agent, as u = 0.
-        let big = P::select(ux.abs().gt(uy.abs()), ux.abs(), uy.abs());
+        // `|ux| > |uy| ? |ux| : |uy|` (a NaN lane does not move, whatever `big` is there).
+        let big = ux.abs().max_fast(uy.abs());
         let moving = big.gt(zero) & ux.finite() & uy.finite();
         let tiny = big.lt(s(T::from_f64(TINY_FORCE)));
-        let up = P::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
-        let inv_big = one / (big * up);
-        let (vx, vy) = ((ux * up) * inv_big, (uy * up) * inv_big);
+        let (vx, vy) = if P::SIMD && live != 0 && P::mask_bits(tiny) & live == 0 {
+            // No live lane tiny: the scale is 1 (`x · 1 = x` for every number; a NaN lane
+            // does not move, whatever its direction).
+            let inv_big = one / big;
+            (ux * inv_big, uy * inv_big)
+        } else {
+            let up = P::select(tiny, s(T::from_f64(1.0 / TINY_FORCE)), one);
+            let inv_big = one / (big * up);
+            ((ux * up) * inv_big, (uy * up) * inv_big)
+        };
         let vn = (vx * vx + vy * vy).sqrt();
         let un = big * vn;
-        let inv_vn = one / vn;
         let cos = s(self.cos_turn);
         let within = (hx * vx + hy * vy).ge(vn * cos);
-        let sin = P::select(
-            (hx * vy - hy * vx).ge(zero),
-            s(self.sin_turn),
-            s(-self.sin_turn),
+        let (nx, ny) = choose2::<T, P>(
+            live,
+            within,
+            || {
+                let inv_vn = one / vn;
+                (vx * inv_vn, vy * inv_vn)
+            },
+            || {
+                let sin = P::select(
+                    (hx * vy - hy * vx).ge(zero),
+                    s(self.sin_turn),
+                    s(-self.sin_turn),
+                );
+                let (rx, ry) = (hx * cos - hy * sin, hx * sin + hy * cos);
+                let rn = (rx * rx + ry * ry).sqrt();
+                let inv_rn = one / rn;
+                let rot_ok = rn.gt(zero) & rn.finite();
+                (
+                    P::select(rot_ok, rx * inv_rn, hx),
+                    P::select(rot_ok, ry * inv_rn, hy),
+                )
+            },
         );
-        let (rx, ry) = (hx * cos - hy * sin, hx * sin + hy * cos);
-        let rn = (rx * rx + ry * ry).sqrt();
-        let inv_rn = one / rn;
-        let rot_ok = rn.gt(zero) & rn.finite();
-        let tx = P::select(rot_ok, rx * inv_rn, hx);
-        let ty = P::select(rot_ok, ry * inv_rn, hy);
-        let nx = P::select(within, vx * inv_vn, tx);
-        let ny = P::select(within, vy * inv_vn, ty);
-        let nx = P::select(moving, nx, hx);
-        let ny = P::select(moving, ny, hy);
-        let un = P::select(moving, un, zero);
+        let (nx, ny) = choose2::<T, P>(live, moving, || (nx, ny), || (hx, hy));
+        let un = choose1(moving, un, zero);
         let m = &self.motion;
-        let lo = P::select(isolated, s(m.min_step_isolated), s(m.min_step));
+        let lo = choose1(isolated, s(m.min_step_isolated), s(m.min_step));
         let len = s(m.step_gain) * un;
         // NaN (0 · ∞: no gain, an overflowing |u|) becomes the shortest step.
-        let len = P::select(len.ge(lo), len, lo);
-        let len = P::select(len.gt(s(m.max_step)), s(m.max_step), len);
+        let len = choose1(len.ge(lo), len, lo);
+        // `len > max ? max : len` (`len` is a number by now).
+        let len = len.min_fast(s(m.max_step));
         let (stx, sty) = (nx * len, ny * len);
         // Wrap onto the torus (as `World::wrap1`).
         let size = s(self.world.size());
@@ -1898,8 +1995,8 @@ impl<T: Real, const A: usize> Core<T, A> {
             hy: ny,
             avx,
             avy,
-            gx: P::select(gx2.finite(), gx2, gx),
-            gy: P::select(gy2.finite(), gy2, gy),
+            gx: choose1(gx2.finite(), gx2, gx),
+            gy: choose1(gy2.finite(), gy2, gy),
             divisor,
         }
     }
