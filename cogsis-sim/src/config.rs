@@ -24,10 +24,12 @@ use serde::{Deserialize, Serialize};
 pub mod events;
 pub mod faults;
 pub mod lab;
+pub mod sharing;
 pub mod triad;
 
 pub use events::{Change, Event};
 pub use faults::{Faults, InternalFault, LightFault};
+pub use sharing::{Policy, Sharing};
 
 use crate::models::published::Mechanisms;
 
@@ -117,6 +119,13 @@ pub struct Arena {
     pub width: f64,
     /// Height (y extent), cm. Reference 108.
     pub height: f64,
+    /// Robots in the arena (intended model; 1 to [`sharing::MAX_ROBOTS`], default 1 and
+    /// then left out of files): [`sharing`].
+    #[serde(
+        default = "sharing::one_robot",
+        skip_serializing_if = "sharing::is_one"
+    )]
+    pub robots: u32,
 }
 
 /// A lamp: light I(d) = `peak` · exp(−d² / (2 `spread`²)) in its channel at distance d;
@@ -383,6 +392,14 @@ pub struct Robot {
     pub forget_after_ticks: Option<u32>,
     /// Start: x uniform in arena centre ± this, cm. Reference 50.
     pub start_half_width: f64,
+    /// The robot's body radius, cm, where robots meet each other ([`sharing`]; walls stop
+    /// the robot's centre, as for one robot). Default 6 (the Pi-Swarm's), then left out of
+    /// files.
+    #[serde(
+        default = "sharing::default_radius",
+        skip_serializing_if = "sharing::is_default_radius"
+    )]
+    pub radius: f64,
     /// Start: y uniform in arena centre ± this, cm. Reference 40.
     pub start_half_height: f64,
 }
@@ -463,6 +480,10 @@ pub struct Config {
     /// out of files): [`events`].
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub events: Vec<Event>,
+    /// When the robots of one arena share their internal images (intended model; none by
+    /// default, and then left out of files): [`sharing`].
+    #[serde(default, skip_serializing_if = "Sharing::is_none")]
+    pub sharing: Sharing,
 }
 
 /// What is wrong with a configuration or its file.
@@ -604,6 +625,7 @@ impl Config {
             arena: Arena {
                 width: 224.0,
                 height: 108.0,
+                robots: 1,
             },
             lamps,
             needs,
@@ -620,6 +642,7 @@ impl Config {
                 forget_after_ticks: None,
                 start_half_width: 50.0,
                 start_half_height: 40.0,
+                radius: sharing::DEFAULT_RADIUS,
             },
             timing: Timing {
                 cdm_step: 0.225,
@@ -630,6 +653,7 @@ impl Config {
             published: Mechanisms::PUBLISHED,
             faults: Faults::default(),
             events: Vec::new(),
+            sharing: Sharing::default(),
         }
     }
 
@@ -824,6 +848,7 @@ impl Config {
         }
         self.validate_faults()?;
         self.validate_events()?;
+        self.validate_swarm()?;
         magnitude(
             "colour_event_threshold",
             self.colour_event_threshold,
@@ -1044,10 +1069,12 @@ impl Config {
     }
 
     /// Whether it uses what only the intended model has: sensor faults, environment
-    /// events, zones tied to a lamp.
+    /// events, zones tied to a lamp, several robots, sharing.
     pub fn uses_intended_only(&self) -> bool {
         !self.faults.is_empty()
             || !self.events.is_empty()
+            || self.arena.robots > 1
+            || !self.sharing.is_none()
             || self.needs.iter().any(|n| n.zone_lamp.is_some())
     }
 
@@ -1352,6 +1379,7 @@ mod tests {
             c.arena = Arena {
                 width: w,
                 height: h,
+                robots: 1,
             };
             let m = message(&c);
             assert!(m.contains(field) && m.contains("100000"), "{m}");
@@ -1361,6 +1389,7 @@ mod tests {
         c.arena = Arena {
             width: 1e5,
             height: 1e5,
+            robots: 1,
         };
         c.validate().unwrap();
     }

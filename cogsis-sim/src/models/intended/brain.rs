@@ -9,7 +9,7 @@ use cogsis_cdm::NeedSet;
 
 use crate::config::Light;
 use crate::models::Behaviour;
-use crate::models::intended::cogsis::Cdm;
+use crate::models::intended::cogsis::{Cdm, Image};
 use crate::models::intended::world::Motion;
 
 /// What the robot senses at the start of a control tick.
@@ -72,6 +72,21 @@ pub trait Brain {
     fn flock(&self) -> Option<&Cdm> {
         None
     }
+
+    /// A copy of the internal image, if the controller has one the simulator can share
+    /// between robots ([`crate::config::sharing`]); `None` by default.
+    fn image(&self) -> Option<Image> {
+        None
+    }
+
+    /// ORs `other` into the internal image (sharing of experience); a no-op by default.
+    ///
+    /// # Errors
+    /// An image of another shape.
+    fn merge_image(&mut self, other: &Image) -> Result<(), BrainError> {
+        let _ = other;
+        Ok(())
+    }
 }
 
 impl<B: Brain + ?Sized> Brain for Box<B> {
@@ -83,6 +98,12 @@ impl<B: Brain + ?Sized> Brain for Box<B> {
     }
     fn flock(&self) -> Option<&Cdm> {
         B::flock(self)
+    }
+    fn image(&self) -> Option<Image> {
+        B::image(self)
+    }
+    fn merge_image(&mut self, other: &Image) -> Result<(), BrainError> {
+        B::merge_image(self, other)
     }
 }
 

@@ -427,6 +427,17 @@ impl<D: DecisionMaker, const N: usize> Brain for CogsisBrain<D, N> {
         (self.flock)(self.ctl.decision())
     }
 
+    fn image(&self) -> Option<Image> {
+        Some(*self.ctl.image())
+    }
+
+    fn merge_image(&mut self, other: &Image) -> Result<(), BrainError> {
+        self.ctl
+            .image_mut()
+            .merge(other)
+            .map_err(|e| BrainError(format!("merging an internal image: {e}")))
+    }
+
     fn memory(&self) -> Vec<Vec<bool>> {
         let img = self.ctl.image();
         (0..N)

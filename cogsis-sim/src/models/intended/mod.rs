@@ -8,6 +8,7 @@ pub mod faults;
 pub mod fixed;
 pub mod mapped;
 pub mod run;
+pub mod swarm;
 pub mod world;
 
 use crate::config::Config;

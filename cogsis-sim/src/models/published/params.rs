@@ -146,7 +146,7 @@ impl Params {
         })?;
         if config.uses_intended_only() {
             return Err(bad(
-                "the published model has no sensor faults, environment events or zones tied to a lamp (faults, events, needs[].zone_lamp): run the intended model".into(),
+                "the published model has no sensor faults, environment events, zones tied to a lamp, several robots or sharing (faults, events, needs[].zone_lamp, arena.robots, sharing): run the intended model".into(),
             ));
         }
         if !config.is_paper_shape() {
