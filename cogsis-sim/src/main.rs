@@ -42,11 +42,12 @@ enum Command {
         /// ablation (the published model with each mechanism switched off alone; needs
         /// --setup), faults (both arms under sensor faults of growing size, intended model),
         /// relocation (the charger moves; both arms with and without forgetting a stale
-        /// association).
+        /// association), sharing (several untrained robots in one arena, with and without
+        /// sharing their internal images).
         #[arg(value_enum)]
         experiment: ExperimentArg,
         /// Replicates per arm [default: 25 homeostasis and triad, 26 conflict, 10 training,
-        /// 50 traversal, 200 ablation, 100 faults and relocation].
+        /// 50 traversal, 200 ablation, 100 faults, relocation and sharing].
         #[arg(long, short = 'n', value_name = "N")]
         replicates: Option<usize>,
         /// Experiment seed; replicate i runs with a seed derived from it, the same in both
@@ -69,7 +70,7 @@ enum Command {
         #[arg(long, value_enum, value_name = "M")]
         model: Option<ModelArg>,
         /// Setup of the ablation (homeostasis or conflict), or the preset training,
-        /// traversal, faults and relocation start from (homeostasis, conflict or triad)
+        /// traversal, faults, relocation and sharing start from (homeostasis, conflict or triad)
         /// [default: homeostasis].
         #[arg(long, value_enum, value_name = "SETUP")]
         setup: Option<SetupArg>,
@@ -215,6 +216,7 @@ enum ExperimentArg {
     Ablation,
     Faults,
     Relocation,
+    Sharing,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -284,9 +286,10 @@ fn experiment_of(
         (ExperimentArg::Traversal, s) => (Experiment::Traversal, s.map(Setup::from)),
         (ExperimentArg::Faults, s) => (Experiment::Faults, s.map(Setup::from)),
         (ExperimentArg::Relocation, s) => (Experiment::Relocation, s.map(Setup::from)),
+        (ExperimentArg::Sharing, s) => (Experiment::Sharing, s.map(Setup::from)),
         (_, Some(_)) => {
             return Err(
-                "--setup goes with ablation, training, traversal, faults and relocation (homeostasis, conflict and triad name their setup)"
+                "--setup goes with ablation, training, traversal, faults, relocation and sharing (homeostasis, conflict and triad name their setup)"
                     .into(),
             );
         }

@@ -208,7 +208,7 @@ fn bad_models_and_mechanisms_are_refused() {
     );
     assert_refused(
         &run(&["experiment", "conflict", "--setup", "conflict", "-o", o]),
-        "--setup goes with ablation, training, traversal, faults and relocation",
+        "--setup goes with ablation, training, traversal, faults, relocation and sharing",
         &out_dir,
     );
     // The published model has the paper's two setups and arms only.

@@ -11,6 +11,7 @@ pub mod ablation;
 pub mod comparison;
 pub mod faults;
 pub mod relocation;
+pub mod sharing;
 pub mod sweep;
 pub mod training;
 pub mod traversal;
@@ -50,6 +51,9 @@ pub enum Experiment {
     /// option to forget a stale association (intended model, homeostasis setup unless given
     /// a configuration).
     Relocation,
+    /// Several untrained robots in one arena learning online, with and without sharing
+    /// their internal images ([`sharing`]).
+    Sharing,
 }
 
 impl Experiment {
@@ -64,6 +68,7 @@ impl Experiment {
             Experiment::Ablation(_) => "ablation",
             Experiment::Faults => "faults",
             Experiment::Relocation => "relocation",
+            Experiment::Sharing => "sharing",
         }
     }
 
@@ -95,6 +100,7 @@ impl Experiment {
             Experiment::Traversal => 50,
             Experiment::Ablation(_) => 200,
             Experiment::Faults | Experiment::Relocation => 100,
+            Experiment::Sharing => 100,
         }
     }
 }
@@ -229,6 +235,8 @@ pub enum Outcome {
     Faults(Box<faults::Faults>),
     /// `relocation`.
     Relocation(Box<relocation::Relocation>),
+    /// `sharing`.
+    Sharing(Box<sharing::SharingOutcome>),
 }
 
 /// The name of a run's end in the result tables: `survived` or the failing need's name.
@@ -315,6 +323,7 @@ pub fn run_experiment(
         Experiment::Ablation(_) => ablation::ablation(config, opts, progress),
         Experiment::Faults => faults::faults(config, opts, progress),
         Experiment::Relocation => relocation::relocation(config, opts, progress),
+        Experiment::Sharing => sharing::sharing(config, opts, progress),
     })
 }
 
@@ -331,6 +340,14 @@ pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) 
         Experiment::Ablation(_) => replicates * 2 * ablation::rows() as u128 * published,
         Experiment::Faults => faults::runs(opts.replicates) as u128 * intended,
         Experiment::Relocation => 4 * replicates * intended,
+        Experiment::Sharing => {
+            let robots = match config.arena.robots {
+                0 | 1 => sharing::DEFAULT_ROBOTS,
+                n => n,
+            };
+            let robots = u128::from(robots);
+            2 * replicates * robots * intended
+        }
         Experiment::Homeostasis | Experiment::Conflict | Experiment::Triad => opts
             .models
             .list()
@@ -374,6 +391,7 @@ pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
         Experiment::Ablation(_) => 2 * ablation::rows(),
         Experiment::Faults => faults::runs(1),
         Experiment::Relocation => 4,
+        Experiment::Sharing => 2,
         _ => opts
             .models
             .list()

@@ -64,6 +64,9 @@ pub const RESULT_FILES: &[&str] = &[
     "faults-stuck.svg",
     "faults-drift.svg",
     "relocation.csv",
+    "sharing.csv",
+    "paths.svg",
+    "knowledge.svg",
 ];
 
 /// The sub-folders a result set may hold: one per model (`published/`, `intended/`), as a

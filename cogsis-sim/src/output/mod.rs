@@ -466,6 +466,39 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                 ),
             ])
         }
+        Outcome::Sharing(r) => {
+            let s = &r.summary;
+            Ok(vec![
+                json("summary.json", s)?,
+                csv("sharing.csv", &r.rows)?,
+                svg(
+                    "paths.svg",
+                    plot::swarm::paths(
+                        &format!(
+                            "sharing ({}), replicate 0: {} robots' paths",
+                            s.policy, s.robots
+                        ),
+                        &r.config,
+                        &r.paths,
+                    )?,
+                ),
+                svg(
+                    "knowledge.svg",
+                    plot::swarm::knowledge(
+                        &format!(
+                            "share of {} robots knowing each association, mean of {} replicates",
+                            s.robots, s.replicates
+                        ),
+                        &r.labels,
+                        &r.times,
+                        &[
+                            ("no sharing", r.knowledge[0].as_slice()),
+                            (s.policy.as_str(), r.knowledge[1].as_slice()),
+                        ],
+                    )?,
+                ),
+            ])
+        }
         Outcome::Training(t) => {
             let runs = vec![("training, replicate 0".to_string(), &t.recorded)];
             Ok([

@@ -8,6 +8,7 @@
 //! - [`sweep::heatmap`], [`sweep::line`]: a sweep's A over its varied fields.
 
 pub mod sweep;
+pub mod swarm;
 
 use std::sync::Once;
 

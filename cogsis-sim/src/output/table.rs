@@ -221,6 +221,50 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
                 "  (median survival in minutes; cap: alive at the cap; dead: died before the move; relearned: share of those alive at the move whose memory came to hold charge -> amber, the new charger's colour)"
             );
         }
+        Outcome::Sharing(r) => {
+            let s = &r.summary;
+            let _ = writeln!(
+                out,
+                "sharing: {} untrained robots per arena learning online (CDM), sharing {} within {} cm; {} replicates per condition, seed {} ({secs:.2} s wall, {jobs})",
+                s.robots,
+                s.policy,
+                crate::config::num(s.range_cm),
+                s.replicates,
+                s.seed
+            );
+            let _ = writeln!(
+                out,
+                "  {:<10} {:>8} {:>6} {:>12} {:>7} {:>8}",
+                "sharing", "median", "cap", "knows (min)", "knew", "merges"
+            );
+            for g in &s.groups {
+                let _ = writeln!(
+                    out,
+                    "  {:<10} {:>8.2} {:>6} {:>12.2} {:>6.0}% {:>8.1}",
+                    g.condition,
+                    g.median_minutes,
+                    g.censored,
+                    g.median_knows_minutes,
+                    100.0 * g.knew_share,
+                    g.merges_per_replicate
+                );
+            }
+            for e in &s.effects {
+                let _ = writeln!(
+                    out,
+                    "  {:<13} sharing against not: A = {:.3} [{:.3}, {:.3}], p = {}",
+                    e.measure,
+                    e.a,
+                    e.a_ci95[0],
+                    e.a_ci95[1],
+                    p_text(e.p)
+                );
+            }
+            let _ = writeln!(
+                out,
+                "  (per robot: median survival in minutes; cap: robots alive at the cap; knows: median minutes until its image held the charger's association, never counted as the cap; knew: share that ever did; merges: images changed by a merge per replicate)"
+            );
+        }
         Outcome::Faults(f) => {
             let s = &f.summary;
             let _ = writeln!(

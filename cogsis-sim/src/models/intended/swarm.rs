@@ -102,6 +102,19 @@ pub fn start_poses(config: &Config, seed: u64) -> Result<Vec<Pose>, SimError> {
     Ok(poses)
 }
 
+/// The times (seconds) a full run of `config` samples the knowledge at
+/// ([`SwarmResult::times`]; a run that ends early stops sampling there).
+pub fn sample_times(config: &Config) -> Vec<f64> {
+    let tick = config.timing.tick();
+    let period = u64::from(config.timing.ticks_per_sensor_period.max(1));
+    let cap_ticks = config.timing.cap_ticks();
+    let stride = (cap_ticks / period / MAX_SAMPLES).max(1);
+    (0..=cap_ticks / period)
+        .filter(|p| p % stride == 0)
+        .map(|p| (p * period) as f64 * tick)
+        .collect()
+}
+
 /// What to run a swarm for.
 #[derive(Debug, Clone, Default)]
 pub struct SwarmSpec {
