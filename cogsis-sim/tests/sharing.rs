@@ -29,7 +29,12 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-fn brains(config: &Config, seed: u64, decider: Option<Decider>, learning: Learning) -> Vec<Box<dyn Brain + Send>> {
+fn brains(
+    config: &Config,
+    seed: u64,
+    decider: Option<Decider>,
+    learning: Learning,
+) -> Vec<Box<dyn Brain + Send>> {
     (0..config.arena.robots as usize)
         .map(|i| {
             let d = decider.unwrap_or(Decider::Cdm {
@@ -66,7 +71,13 @@ fn one_robot_runs_bit_for_bit_as_the_one_robot_loop() {
                 let r = &s.robots[0];
                 assert_eq!(
                     (r.seconds.to_bits(), r.ticks, r.censored, r.cause, &r.memory),
-                    (one.seconds.to_bits(), one.ticks, one.censored, one.cause, &one.memory),
+                    (
+                        one.seconds.to_bits(),
+                        one.ticks,
+                        one.censored,
+                        one.cause,
+                        &one.memory
+                    ),
                     "{:?} {arm:?} replicate {i}",
                     config.setup
                 );
@@ -109,4 +120,170 @@ fn sixteen_robots_never_overlap() {
     }
     // They do meet.
     assert!(closest < 2.0 * config.robot.radius + 1.0, "{closest}");
+}
+
+/// Robot 0 starts trained (it knows charge → blue), robot 1 empty and learning, both far
+/// from the blue lamp for a run too short to reach it: only sharing can teach robot 1.
+#[test]
+fn sharing_teaches_a_robot_the_charger_it_never_visited() {
+    let mut config = Config::homeostasis();
+    config.arena.robots = 2;
+    config.timing.cap = 5.0;
+    let poses = vec![
+        Pose {
+            x: 20.0,
+            y: 20.0,
+            heading: 0.0,
+        },
+        Pose {
+            x: 20.0,
+            y: 40.0,
+            heading: 0.0,
+        },
+    ];
+    let blue = config.channel("blue").unwrap().index();
+    let mut learned = Vec::new();
+    for policy in [Policy::None, Policy::Contact, Policy::Broadcast] {
+        config.sharing = Sharing {
+            policy,
+            ..Sharing::default()
+        };
+        config.validate().unwrap();
+        let world = World::new(&config);
+        let mut b: Vec<Box<dyn Brain + Send>> = vec![
+            cogsis::brain(&config, Decider::Cdm { flock_seed: 1 }, Learning::Continued).unwrap(),
+            cogsis::brain(&config, Decider::Cdm { flock_seed: 2 }, Learning::Online).unwrap(),
+        ];
+        let spec = SwarmSpec {
+            seed: 5,
+            knows: vec![(1, blue)],
+            paths: true,
+            ..SwarmSpec::default()
+        };
+        let s = run_swarm(&config, &world, &mut b, poses.clone(), &spec).unwrap();
+        // Robot 1 stayed out of the blue lamp's reach (cue level 20 within ~102 cm).
+        assert!(s.robots[1].path.iter().all(|&(x, _)| x < 100.0));
+        learned.push((s.robots[1].memory[1][blue], s.merges, s.robots[1].knows_at));
+    }
+    assert_eq!(learned[0], (false, 0, None), "no sharing, no charger");
+    for l in &learned[1..] {
+        assert!(l.0 && l.1 > 0 && l.2.is_some(), "{learned:?}");
+    }
+}
+
+#[test]
+fn bad_swarm_values_are_refused_by_their_path() {
+    let dir = scratch("bad");
+    for (field, value, path) in [
+        ("arena", ("robots", serde_json::json!(0)), "arena.robots"),
+        ("arena", ("robots", serde_json::json!(65)), "arena.robots"),
+        ("robot", ("radius", serde_json::json!(-1.0)), "robot.radius"),
+        (
+            "robot",
+            ("radius", serde_json::json!(100.0)),
+            "robot.radius",
+        ),
+        (
+            "sharing",
+            ("range", serde_json::json!(-5.0)),
+            "sharing.range",
+        ),
+        (
+            "sharing",
+            ("every", serde_json::json!(0.0)),
+            "sharing.every",
+        ),
+    ] {
+        let mut v: serde_json::Value =
+            serde_json::from_str(&Config::homeostasis().to_json().unwrap()).unwrap();
+        if v.get(field).is_none() {
+            v[field] = serde_json::json!({"policy": "contact"});
+        }
+        v[field][value.0] = value.1.clone();
+        let file = dir.join("c.json");
+        std::fs::write(&file, serde_json::to_string(&v).unwrap()).unwrap();
+        let o = run(&[
+            "experiment",
+            "sharing",
+            "-n",
+            "2",
+            "-c",
+            file.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{path}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(path), "{path}: {err}");
+    }
+    // Too many robots for the start box.
+    let mut c = Config::homeostasis();
+    c.arena.robots = 64;
+    c.robot.radius = 20.0;
+    assert!(
+        c.validate()
+            .unwrap_err()
+            .to_string()
+            .contains("arena.robots")
+    );
+    // Defaults stay out of files; the published model refuses several robots and sharing.
+    let json = Config::homeostasis().to_json().unwrap();
+    assert!(!json.contains("robots") && !json.contains("radius") && !json.contains("sharing"));
+    let mut two = Config::homeostasis();
+    two.arena.robots = 2;
+    assert_eq!(Config::from_json(&two.to_json().unwrap()).unwrap(), two);
+    let e = cogsis_sim::models::published::run_arm(&two, Arm::Cdm, 1, false).unwrap_err();
+    assert!(e.to_string().contains("arena.robots"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_sharing_experiment_writes_its_files() {
+    let dir = scratch("exp");
+    let out = dir.join("out");
+    let o = run(&[
+        "experiment",
+        "sharing",
+        "-n",
+        "2",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let table = String::from_utf8_lossy(&o.stdout);
+    assert!(table.contains("sharing against not"), "{table}");
+    let csv = std::fs::read_to_string(out.join("sharing.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 2 * 2 * 8);
+    assert!(
+        csv.starts_with("condition,replicate,robot,survival_minutes,cause,knows_charger_minutes")
+    );
+    let s: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s["groups"].as_array().unwrap().len(), 2);
+    assert_eq!(s["robots"], 8);
+    for f in ["paths.svg", "knowledge.svg"] {
+        assert!(
+            std::fs::read_to_string(out.join(f))
+                .unwrap()
+                .contains("<svg"),
+            "{f}"
+        );
+    }
+    // The same seed gives the same files.
+    let again = dir.join("again");
+    let o = run(&[
+        "experiment",
+        "sharing",
+        "-n",
+        "2",
+        "-j",
+        "1",
+        "-o",
+        again.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    assert_eq!(
+        csv,
+        std::fs::read_to_string(again.join("sharing.csv")).unwrap()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -287,7 +287,10 @@ pub(crate) fn sharing(
             median_minutes: stats::median(&minutes),
             censored: g.iter().filter(|r| r.cause == "survived").count(),
             median_knows_minutes: stats::median(&knows_min),
-            knew_share: g.iter().filter(|r| r.knows_charger_minutes.is_some()).count() as f64
+            knew_share: g
+                .iter()
+                .filter(|r| r.knows_charger_minutes.is_some())
+                .count() as f64
                 / g.len().max(1) as f64,
             merges_per_replicate: merges[c] as f64 / opts.replicates as f64,
         });

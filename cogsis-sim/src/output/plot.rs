@@ -7,8 +7,8 @@
 //! - [`forest`]: the ablation's A per row with its 95% interval;
 //! - [`sweep::heatmap`], [`sweep::line`]: a sweep's A over its varied fields.
 
-pub mod sweep;
 pub mod swarm;
+pub mod sweep;
 
 use std::sync::Once;
 

@@ -36,7 +36,6 @@
 //! per contact episode: OR is idempotent, and pairs whose images are equal are skipped);
 //! with `broadcast`, the same every `sharing.every` seconds.
 
-
 use crate::config::{Config, Policy};
 use crate::error::{SimError, SimErrorKind};
 use crate::models::Cause;
@@ -294,10 +293,8 @@ pub fn run_swarm(
     let mut knowledge = Vec::new();
     let mut merges = 0u64;
     let holds = |b: &dyn Brain, set: &[(usize, usize)]| -> bool {
-        b.image().is_some_and(|img| {
-            set.iter()
-                .all(|&(i, j)| img.get(i, j).unwrap_or(false))
-        })
+        b.image()
+            .is_some_and(|img| set.iter().all(|&(i, j)| img.get(i, j).unwrap_or(false)))
     };
     for k in 0..=cap_ticks {
         let t = k as f64 * tick;
@@ -375,8 +372,7 @@ pub fn run_swarm(
                 }
             }
         }
-        if (new_period || k == 0) && !spec.track.is_empty() && (k / period) % sample_stride == 0
-        {
+        if (new_period || k == 0) && !spec.track.is_empty() && (k / period) % sample_stride == 0 {
             times.push(t);
             knowledge.push(
                 spec.track

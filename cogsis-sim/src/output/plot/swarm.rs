@@ -62,7 +62,9 @@ pub fn paths(title: &str, config: &Config, paths: &[Vec<(f64, f64)>]) -> Result<
         for (i, l) in config.lamps.iter().enumerate() {
             let c = config
                 .lamp_channel(i)
-                .map_or(RGBColor(120, 120, 120), |ch| super::channel_colour(config, ch));
+                .map_or(RGBColor(120, 120, 120), |ch| {
+                    super::channel_colour(config, ch)
+                });
             let at = (clip(l.position[0], 0.0, w), clip(l.position[1], 0.0, h));
             chart
                 .draw_series([Circle::new(at, 8, c.filled())])
@@ -79,7 +81,10 @@ pub fn paths(title: &str, config: &Config, paths: &[Vec<(f64, f64)>]) -> Result<
                 .map_err(err("paths"))?;
             if let (Some(&s), Some(&e)) = (pts.first(), pts.last()) {
                 chart
-                    .draw_series([Circle::new(s, 4, c.stroke_width(2)), Circle::new(e, 3, c.filled())])
+                    .draw_series([
+                        Circle::new(s, 4, c.stroke_width(2)),
+                        Circle::new(e, 3, c.filled()),
+                    ])
                     .map_err(err("paths"))?;
             }
         }
@@ -101,7 +106,12 @@ pub fn knowledge(
 ) -> Result<String, SimError> {
     register();
     let t_max = bound(times.last().copied().unwrap_or(1.0) / 60.0);
-    let palette = [DARK_BLUE, DARK_RED, RGBColor(30, 150, 50), RGBColor(200, 0, 160)];
+    let palette = [
+        DARK_BLUE,
+        DARK_RED,
+        RGBColor(30, 150, 50),
+        RGBColor(200, 0, 160),
+    ];
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (760, 420)).into_drawing_area();
@@ -126,7 +136,12 @@ pub fn knowledge(
                 let pts: Vec<(f64, f64)> = times
                     .iter()
                     .zip(rows.iter())
-                    .map(|(&t, r)| (clip(t / 60.0, 0.0, t_max), clip(r.get(a).copied().unwrap_or(0.0), 0.0, 1.0)))
+                    .map(|(&t, r)| {
+                        (
+                            clip(t / 60.0, 0.0, t_max),
+                            clip(r.get(a).copied().unwrap_or(0.0), 0.0, 1.0),
+                        )
+                    })
                     .collect();
                 let style = c.stroke_width(if k == 0 { 1 } else { 2 });
                 let legend = format!("{label}, {name}");
