@@ -82,5 +82,41 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// Sixteen robots in the homeostasis arena for the 29-minute cap, CDM controllers learning
+/// online, contact sharing (issue 15's speed target: at most 0.5 s on one core).
+fn swarm(c: &mut Criterion) {
+    use cogsis_sim::config::Policy;
+    use cogsis_sim::models::intended::cogsis::{self, Decider, Learning};
+    use cogsis_sim::models::intended::swarm::{SwarmSpec, robot_seed, run_swarm, start_poses};
+    use cogsis_sim::seed::flock_seed;
+    let mut config = Config::homeostasis();
+    config.arena.robots = 16;
+    config.sharing.policy = Policy::Contact;
+    config.validate().unwrap();
+    let world = World::new(&config);
+    let seed = replicate_seed(1, 0);
+    let mut g = c.benchmark_group("swarm, 16 robots, 29 min");
+    g.sample_size(10);
+    g.bench_function("cdm arm, online learning, contact sharing", |b| {
+        b.iter(|| {
+            let mut brains: Vec<Box<dyn Brain + Send>> = (0..16)
+                .map(|i| {
+                    let d = Decider::Cdm {
+                        flock_seed: flock_seed(robot_seed(seed, i)),
+                    };
+                    cogsis::brain(&config, d, Learning::Online).unwrap()
+                })
+                .collect();
+            let poses = start_poses(&config, seed).unwrap();
+            let spec = SwarmSpec {
+                seed,
+                ..SwarmSpec::default()
+            };
+            black_box(run_swarm(&config, &world, &mut brains, poses, &spec).unwrap())
+        });
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench, swarm);
 criterion_main!(benches);

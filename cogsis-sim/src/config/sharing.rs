@@ -117,10 +117,18 @@ impl Config {
             ));
         }
         let r = self.robot.radius;
-        let side = self.arena.width.min(self.arena.height);
-        if !(r.is_finite() && r > 0.0 && 2.0 * r <= side) {
+        if !(r.is_finite() && r > 0.0 && r <= limits::ARENA_MAX) {
             return bad(format!(
-                "robot.radius must be a positive number of cm whose disc fits the arena (at most {}), got {}",
+                "robot.radius must be a positive number of cm (at most {}), got {}",
+                num(limits::ARENA_MAX),
+                num(r)
+            ));
+        }
+        // With one robot the radius is unused (walls stop the robot's centre).
+        let side = self.arena.width.min(self.arena.height);
+        if n > 1 && 2.0 * r > side {
+            return bad(format!(
+                "robot.radius must let a robot's disc fit the arena with arena.robots = {n} (at most {} cm), got {}",
                 num(side / 2.0),
                 num(r)
             ));

@@ -489,6 +489,7 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                             "share of {} robots knowing each association, mean of {} replicates",
                             s.robots, s.replicates
                         ),
+                        &r.config,
                         &r.labels,
                         &r.times,
                         &[

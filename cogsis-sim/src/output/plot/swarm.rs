@@ -3,7 +3,7 @@
 
 use plotters::prelude::*;
 
-use super::{DARK_BLUE, DARK_RED, FAMILY, bound, clip, err, register};
+use super::{DARK_BLUE, FAMILY, bound, clip, err, register};
 use crate::config::Config;
 use crate::error::SimError;
 
@@ -94,24 +94,20 @@ pub fn paths(title: &str, config: &Config, paths: &[Vec<(f64, f64)>]) -> Result<
 }
 
 /// The share of robots knowing each association over time: one line per association and
-/// condition (solid: sharing, dashed: not).
+/// condition (solid: sharing, dashed: not), in the colour of the association's channel
+/// (`labels` read `need→channel`).
 ///
 /// # Errors
 /// Drawing errors.
 pub fn knowledge(
     title: &str,
+    config: &Config,
     labels: &[String],
     times: &[f64],
     conditions: &[(&str, &[Vec<f64>])],
 ) -> Result<String, SimError> {
     register();
     let t_max = bound(times.last().copied().unwrap_or(1.0) / 60.0);
-    let palette = [
-        DARK_BLUE,
-        DARK_RED,
-        RGBColor(30, 150, 50),
-        RGBColor(200, 0, 160),
-    ];
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (760, 420)).into_drawing_area();
@@ -132,7 +128,9 @@ pub fn knowledge(
             .map_err(err("knowledge"))?;
         for (k, (name, rows)) in conditions.iter().enumerate() {
             for (a, label) in labels.iter().enumerate() {
-                let c = palette[a % palette.len()];
+                let c = label
+                    .rsplit_once('→')
+                    .map_or(DARK_BLUE, |(_, ch)| super::named_colour(config, ch));
                 let pts: Vec<(f64, f64)> = times
                     .iter()
                     .zip(rows.iter())
