@@ -3,6 +3,7 @@
 //! [`config::Need::homeostatic`]: crate::config::Need::homeostatic
 //! [`config::Need::urgency_mapping`]: crate::config::Need::urgency_mapping
 //! [`config::limits`]: crate::config::limits
+//! [`models::intended::swarm`]: crate::models::intended::swarm
 //! [`experiments::run_experiment`]: crate::experiments::run_experiment
 //! [`models::intended::brain::Brain`]: crate::models::intended::brain::Brain
 //! [`models::intended::cogsis`]: crate::models::intended::cogsis

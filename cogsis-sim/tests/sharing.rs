@@ -215,6 +215,22 @@ fn bad_swarm_values_are_refused_by_their_path() {
         assert_eq!(err.trim().lines().count(), 1, "{err}");
         assert!(err.contains(path), "{path}: {err}");
     }
+    // Experiments of one robot refuse several.
+    let mut v: serde_json::Value =
+        serde_json::from_str(&Config::homeostasis().to_json().unwrap()).unwrap();
+    v["arena"]["robots"] = serde_json::json!(4);
+    let file = dir.join("four.json");
+    std::fs::write(&file, serde_json::to_string(&v).unwrap()).unwrap();
+    let o = run(&[
+        "experiment",
+        "homeostasis",
+        "-n",
+        "2",
+        "-c",
+        file.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("arena.robots"));
     // Too many robots for the start box.
     let mut c = Config::homeostasis();
     c.arena.robots = 64;

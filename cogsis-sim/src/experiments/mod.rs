@@ -308,6 +308,7 @@ pub fn run_experiment(
         }
         None => Config::preset(experiment.setup()),
     };
+    check_swarm(experiment, &config)?;
     check_work(experiment, opts, &config)?;
     let pool = pool(opts.jobs)?;
     pool.install(|| match experiment {
@@ -361,6 +362,22 @@ pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) 
             })
             .sum(),
     }
+}
+
+/// Refuses several robots (`arena.robots` > 1) or sharing in an experiment other than
+/// `sharing`, whose runs have one robot each and would silently ignore them.
+pub(crate) fn check_swarm(experiment: Experiment, config: &Config) -> Result<(), SimError> {
+    if experiment == Experiment::Sharing || (config.arena.robots <= 1 && config.sharing.is_none()) {
+        return Ok(());
+    }
+    Err(SimError::new(
+        SimErrorKind::Config,
+        format!(
+            "{} runs one robot: arena.robots (got {}) and sharing go with experiment sharing",
+            experiment.name(),
+            config.arena.robots
+        ),
+    ))
 }
 
 /// Refuses an experiment that asks for more than

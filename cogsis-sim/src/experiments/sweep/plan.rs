@@ -242,6 +242,12 @@ fn configure(base: &Value, paths: &[&FieldPath], values: &[&Value]) -> Result<Co
     let c: Config = serde_json::from_value(v)
         .map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
     c.validate()?;
+    if c.arena.robots > 1 || !c.sharing.is_none() {
+        return Err(SimError::new(
+            SimErrorKind::Config,
+            "a sweep runs one robot per run: arena.robots and sharing go with experiment sharing",
+        ));
+    }
     Ok(c)
 }
 
