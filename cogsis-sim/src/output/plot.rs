@@ -7,6 +7,7 @@
 //! - [`forest`]: the ablation's A per row with its 95% interval;
 //! - [`sweep::heatmap`], [`sweep::line`]: a sweep's A over its varied fields.
 
+pub mod swarm;
 pub mod sweep;
 
 use std::sync::Once;
