@@ -118,6 +118,7 @@ fn fault_entries_are_checked_by_their_path() {
         need: "charge".into(),
         drift_per_minute: -0.2,
         noise_sd: 0.1,
+        robot: None,
     });
     assert_eq!(Config::from_json(&c.to_json().unwrap()).unwrap(), c);
 }
@@ -178,4 +179,30 @@ fn the_faults_experiment_writes_its_table_and_plots() {
     let o = run(&["experiment", "faults", "--model", "published"]);
     assert_eq!(o.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_fault_may_be_one_robots_only() {
+    use cogsis_sim::config::MAX_CHANNELS;
+    use cogsis_sim::models::intended::faults::Sensors;
+    let mut c = Config::homeostasis();
+    c.arena.robots = 2;
+    c.faults.light.push(LightFault {
+        channel: "blue".into(),
+        stuck_at: Some(0.0),
+        robot: Some(1),
+        ..LightFault::default()
+    });
+    c.validate().unwrap();
+    let light = [80.0; MAX_CHANNELS];
+    let (mut r0, mut r1) = (Sensors::for_robot(&c, 0, 1), Sensors::for_robot(&c, 1, 2));
+    assert!(!r0.any() && r1.any());
+    assert_eq!(r0.light(0.0, &light)[2], 80.0);
+    assert_eq!(r1.light(0.0, &light)[2], 0.0);
+    c.faults.light[0].robot = Some(2);
+    let e = c.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("faults.light[0].robot must index one of the 2 robots (arena.robots), got 2"),
+        "{e}"
+    );
 }

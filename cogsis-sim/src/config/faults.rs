@@ -2,6 +2,9 @@
 //! truth. The world is unchanged (a zone still charges; a variable still fails at its fail
 //! point); only the controller's readings are wrong.
 //!
+//! Each fault is for one robot (`robot`, its index when `arena.robots` > 1) or, by default,
+//! for every robot; each robot draws its own noise.
+//!
 //! - **Light**, per channel ([`LightFault`]): Gaussian noise of standard deviation
 //!   `noise_sd` added to each reading (clamped at 0: a light sensor reads no negative light);
 //!   `dropout`, the probability that a reading is missing, in which case the channel's last
@@ -43,6 +46,10 @@ pub struct LightFault {
     /// When the channel gets stuck, seconds from the start.
     #[serde(default)]
     pub stuck_from: f64,
+    /// The robot with the fault (its index, below `arena.robots`); `None` (the default,
+    /// left out of files): every robot.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<usize>,
 }
 
 /// A fault of one need's internal sensor.
@@ -57,6 +64,10 @@ pub struct InternalFault {
     /// Standard deviation of the Gaussian noise added to each reading.
     #[serde(default)]
     pub noise_sd: f64,
+    /// The robot with the fault (its index, below `arena.robots`); `None` (the default,
+    /// left out of files): every robot.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot: Option<usize>,
 }
 
 /// The robot's sensor faults (none by default).
@@ -104,8 +115,16 @@ impl Config {
                 self.faults.light.len() + self.faults.internal.len()
             ));
         }
+        let robots = self.arena.robots as usize;
+        let robot_ok = |path: String, r: Option<usize>| match r {
+            Some(k) if k >= robots => bad(format!(
+                "{path} must index one of the {robots} robots (arena.robots), got {k}"
+            )),
+            _ => Ok(()),
+        };
         for (i, f) in self.faults.light.iter().enumerate() {
             let p = format!("faults.light[{i}]");
+            robot_ok(format!("{p}.robot"), f.robot)?;
             self.named_channel(&format!("{p}.channel"), &f.channel)?;
             within(format!("{p}.noise_sd"), f.noise_sd, 0.0, LIGHT_MAX)?;
             within(format!("{p}.dropout"), f.dropout, 0.0, 1.0)?;
@@ -121,6 +140,7 @@ impl Config {
         }
         for (i, f) in self.faults.internal.iter().enumerate() {
             let p = format!("faults.internal[{i}]");
+            robot_ok(format!("{p}.robot"), f.robot)?;
             if !self.needs.iter().any(|n| n.name == f.need) {
                 let names: Vec<&str> = self.needs.iter().map(|n| n.name.as_str()).collect();
                 return bad(format!(

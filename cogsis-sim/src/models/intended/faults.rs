@@ -37,10 +37,18 @@ pub struct Sensors {
 }
 
 impl Sensors {
-    /// The faults of `config` for the replicate of `seed` (none: readings pass unchanged).
+    /// The faults of `config` for the replicate of `seed` (none: readings pass unchanged),
+    /// of robot 0 (the one robot of a one-robot run).
     pub fn new(config: &Config, seed: u64) -> Self {
+        Sensors::for_robot(config, 0, seed)
+    }
+
+    /// The faults of robot `robot` of `config` (those for it and those for every robot),
+    /// drawing from `seed` (the robot's own).
+    pub fn for_robot(config: &Config, robot: usize, seed: u64) -> Self {
+        let mine = |r: Option<usize>| r.is_none_or(|k| k == robot);
         let mut channels = [Channel::default(); MAX_CHANNELS];
-        for f in &config.faults.light {
+        for f in config.faults.light.iter().filter(|f| mine(f.robot)) {
             if let Some(c) = config.channel(&f.channel)
                 && let Some(ch) = channels.get_mut(c.index())
             {
@@ -60,7 +68,10 @@ impl Sensors {
                 ..Internal::default()
             })
             .collect();
-        for f in &config.faults.internal {
+        let internal_faults = config.faults.internal.iter().filter(|f| mine(f.robot));
+        let any = config.faults.light.iter().any(|f| mine(f.robot))
+            || config.faults.internal.iter().any(|f| mine(f.robot));
+        for f in internal_faults {
             if let Some(i) = config.needs.iter().position(|n| n.name == f.need) {
                 internal[i].drift_per_second += f.drift_per_minute / 60.0;
                 internal[i].noise_sd = internal[i].noise_sd.max(f.noise_sd);
@@ -71,7 +82,7 @@ impl Sensors {
             internal,
             held: [0.0; MAX_CHANNELS],
             rng: Pcg64::seed_from_u64(mix(seed ^ FAULT_STREAM)),
-            any: !config.faults.is_empty(),
+            any,
         }
     }
 

@@ -269,7 +269,7 @@ pub fn run_swarm(
             Internals::new(&config.needs)
                 .map_err(|e| BrainError(format!("internal variables: {e}")))?,
         );
-        sensors.push(Sensors::new(config, robot_seed(spec.seed, i)));
+        sensors.push(Sensors::for_robot(config, i, robot_seed(spec.seed, i)));
     }
     let mut in_zone = vec![false; needs];
     let mut read = vec![0.0f32; needs];
