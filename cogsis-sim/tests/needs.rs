@@ -315,3 +315,29 @@ fn the_winner_take_all_follows_the_cue_it_sees() {
         Some(Arm::EnsembleMajority)
     );
 }
+
+/// Traversal takes the lamps of needs to restore as its targets (the triad's heat lamp is
+/// none), and every other experiment of the intended model runs the triad too.
+#[test]
+fn every_intended_experiment_runs_the_triad() {
+    let mut c = Config::triad();
+    c.timing.cap = 300.0;
+    for e in [
+        Experiment::Triad,
+        Experiment::Training,
+        Experiment::Traversal,
+        Experiment::Faults,
+        Experiment::Relocation,
+    ] {
+        let out = run_experiment(e, &opts(c.clone(), 2, &[Arm::Wta]), &|| {})
+            .unwrap_or_else(|err| panic!("{e:?}: {err}"));
+        if let Outcome::Traversal(t) = &out {
+            let names: Vec<&str> = t.summary.targets.iter().map(|a| a.need.as_str()).collect();
+            assert_eq!(names, ["charge", "repair"]);
+        }
+        cogsis_sim::output::render(&out).unwrap();
+    }
+    let one = Config::conflict();
+    let e = run_experiment(Experiment::Traversal, &opts(one, 2, &[]), &|| {}).unwrap_err();
+    assert!(e.to_string().contains("at least two lamps"), "{e}");
+}

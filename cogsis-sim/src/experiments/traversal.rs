@@ -91,25 +91,33 @@ pub(crate) fn traversal(
             "the traversal experiment needs a configuration with at least two lamps (the homeostasis setup)",
         ));
     }
-    // Each lamp is a target: the restore need whose zone lies in the lamp's channel; the
-    // start is at the previous lamp (cyclically).
+    // Each lamp that lights the zone of a need to restore is a target (the first such need
+    // in need order); lamps of needs to avoid (the triad's heat lamp) are not. The start is
+    // at the previous target lamp (cyclically).
     let mut targets = Vec::new();
-    for (li, lamp) in config.lamps.iter().enumerate() {
-        let need = config
+    for lamp in &config.lamps {
+        if let Some(need) = config
             .needs
             .iter()
             .position(|n| n.zone_channel == lamp.channel && n.polarity == Polarity::Restore)
-            .ok_or_else(|| {
-                SimError::new(
-                    SimErrorKind::Config,
-                    format!(
-                        "no need to restore has its zone in lamp {li}'s {} light",
-                        lamp.channel
-                    ),
-                )
-            })?;
-        let from = config.lamps[(li + config.lamps.len() - 1) % config.lamps.len()].position;
-        targets.push((need, lamp.channel.clone(), from));
+        {
+            targets.push((need, lamp.channel.clone(), lamp.position));
+        }
+    }
+    if targets.len() < 2 {
+        return Err(SimError::new(
+            SimErrorKind::Config,
+            format!(
+                "the traversal experiment needs at least two lamps that light the zone of a need to restore (the homeostasis setup); this configuration has {}",
+                targets.len()
+            ),
+        ));
+    }
+    let starts: Vec<[f64; 2]> = (0..targets.len())
+        .map(|t| targets[(t + targets.len() - 1) % targets.len()].2)
+        .collect();
+    for (t, from) in targets.iter_mut().zip(starts) {
+        t.2 = from;
     }
     let world = World::new(&config);
     let jobs: Vec<(usize, usize)> = (0..targets.len())
