@@ -72,7 +72,7 @@ impl Config {
     /// of lamps that exist by then, channels and needs by name, new lamps as the configured
     /// ones, at most [`limits::LAMPS_MAX`] lamps in all.
     pub(super) fn validate_events(&self) -> Result<(), ConfigError> {
-        let bad = |msg: String| Err(ConfigError::new(ConfigErrorKind::Invalid, msg));
+        use super::validate::bad;
         if self.events.len() > EVENTS_MAX {
             return bad(format!(
                 "events may list at most {EVENTS_MAX} events, got {}",

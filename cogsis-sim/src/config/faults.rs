@@ -26,7 +26,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Config, ConfigError, ConfigErrorKind, limits, num};
+use super::{Config, ConfigError, limits};
 
 /// A fault of one light channel.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -94,20 +94,8 @@ impl Config {
     /// number finite and in range (noise and stuck values within the light or value bounds,
     /// dropout a probability, times non-negative).
     pub(super) fn validate_faults(&self) -> Result<(), ConfigError> {
+        use super::validate::{bad, within};
         use limits::{LIGHT_MAX, TICK_MAX, VALUE_MAX};
-        let bad = |msg: String| Err(ConfigError::new(ConfigErrorKind::Invalid, msg));
-        let within = |path: String, v: f64, lo: f64, hi: f64| {
-            if v.is_finite() && (lo..=hi).contains(&v) {
-                Ok(())
-            } else {
-                bad(format!(
-                    "{path} must lie in [{}, {}], got {}",
-                    num(lo),
-                    num(hi),
-                    num(v)
-                ))
-            }
-        };
         let most = 4 * super::MAX_CHANNELS.max(super::MAX_NEEDS);
         if self.faults.light.len() + self.faults.internal.len() > most {
             return bad(format!(
@@ -126,13 +114,13 @@ impl Config {
             let p = format!("faults.light[{i}]");
             robot_ok(format!("{p}.robot"), f.robot)?;
             self.named_channel(&format!("{p}.channel"), &f.channel)?;
-            within(format!("{p}.noise_sd"), f.noise_sd, 0.0, LIGHT_MAX)?;
-            within(format!("{p}.dropout"), f.dropout, 0.0, 1.0)?;
+            within(&format!("{p}.noise_sd"), f.noise_sd, 0.0, LIGHT_MAX)?;
+            within(&format!("{p}.dropout"), f.dropout, 0.0, 1.0)?;
             if let Some(v) = f.stuck_at {
-                within(format!("{p}.stuck_at"), v, 0.0, LIGHT_MAX)?;
+                within(&format!("{p}.stuck_at"), v, 0.0, LIGHT_MAX)?;
             }
             within(
-                format!("{p}.stuck_from"),
+                &format!("{p}.stuck_from"),
                 f.stuck_from,
                 0.0,
                 TICK_MAX * limits::CAP_TICKS_MAX as f64,
@@ -150,12 +138,12 @@ impl Config {
                 ));
             }
             within(
-                format!("{p}.drift_per_minute"),
+                &format!("{p}.drift_per_minute"),
                 f.drift_per_minute,
                 -VALUE_MAX,
                 VALUE_MAX,
             )?;
-            within(format!("{p}.noise_sd"), f.noise_sd, 0.0, VALUE_MAX)?;
+            within(&format!("{p}.noise_sd"), f.noise_sd, 0.0, VALUE_MAX)?;
         }
         Ok(())
     }

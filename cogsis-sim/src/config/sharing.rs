@@ -17,7 +17,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{Config, ConfigError, ConfigErrorKind, limits, num};
+use super::{Config, ConfigError, limits, num};
 
 /// Most robots an arena may hold.
 pub const MAX_ROBOTS: u32 = 64;
@@ -109,7 +109,7 @@ pub(crate) fn is_one(n: &u32) -> bool {
 impl Config {
     /// Checks `arena.robots`, `robot.radius` and `sharing`.
     pub(crate) fn validate_swarm(&self) -> Result<(), ConfigError> {
-        let bad = |m: String| Err(ConfigError::new(ConfigErrorKind::Invalid, m));
+        use super::validate::bad;
         let n = self.arena.robots;
         if !(1..=MAX_ROBOTS).contains(&n) {
             return bad(format!(

@@ -5,6 +5,30 @@ use super::{
     Channel, Config, ConfigError, ConfigErrorKind, MAX_CHANNELS, MAX_NEEDS, limits, num, wide,
 };
 
+/// An invalid-value error with `msg`.
+pub(super) fn bad(msg: String) -> Result<(), ConfigError> {
+    Err(ConfigError::new(ConfigErrorKind::Invalid, msg))
+}
+
+/// `v` (the value of the field at `name`) must be a finite number in `[lo, hi]`.
+pub(super) fn within(name: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(())
+    } else {
+        bad(format!(
+            "{name} must lie in [{}, {}], got {}",
+            num(lo),
+            num(hi),
+            num(v)
+        ))
+    }
+}
+
+/// `v` must be a finite number with `|v| ≤ max`.
+pub(super) fn magnitude(name: &str, v: f64, max: f64) -> Result<(), ConfigError> {
+    within(name, v, -max, max)
+}
+
 impl Config {
     /// Checks every value against the bounds of [`limits`]; the message names the first
     /// offending field by its path in a configuration file (`lamps[0].peak`), with its value.
@@ -17,26 +41,6 @@ impl Config {
     /// [`ConfigErrorKind::Invalid`].
     pub fn validate(&self) -> Result<(), ConfigError> {
         use limits::*;
-        fn bad(msg: String) -> Result<(), ConfigError> {
-            Err(ConfigError::new(ConfigErrorKind::Invalid, msg))
-        }
-        /// `v` must be a finite number in `[lo, hi]`.
-        fn within(name: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
-            if v.is_finite() && (lo..=hi).contains(&v) {
-                Ok(())
-            } else {
-                bad(format!(
-                    "{name} must lie in [{}, {}], got {}",
-                    num(lo),
-                    num(hi),
-                    num(v)
-                ))
-            }
-        }
-        /// `v` must be a finite number with `|v| ≤ max`.
-        fn magnitude(name: &str, v: f64, max: f64) -> Result<(), ConfigError> {
-            within(name, v, -max, max)
-        }
         within("arena.width", self.arena.width, ARENA_MIN, ARENA_MAX)?;
         within("arena.height", self.arena.height, ARENA_MIN, ARENA_MAX)?;
         self.validate_channels()?;
@@ -230,24 +234,6 @@ impl Config {
     /// channels by name.
     pub(super) fn validate_lamps(&self) -> Result<(), ConfigError> {
         use limits::*;
-        fn bad(msg: String) -> Result<(), ConfigError> {
-            Err(ConfigError::new(ConfigErrorKind::Invalid, msg))
-        }
-        fn within(name: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
-            if v.is_finite() && (lo..=hi).contains(&v) {
-                Ok(())
-            } else {
-                bad(format!(
-                    "{name} must lie in [{}, {}], got {}",
-                    num(lo),
-                    num(hi),
-                    num(v)
-                ))
-            }
-        }
-        fn magnitude(name: &str, v: f64, max: f64) -> Result<(), ConfigError> {
-            within(name, v, -max, max)
-        }
         if self.lamps.len() > LAMPS_MAX {
             return bad(format!(
                 "lamps must hold at most {LAMPS_MAX} lamps, got {}",
