@@ -1128,6 +1128,40 @@ fn write_block<T: Copy, O: PatternMut + ?Sized>(
     n
 }
 
+/// Applies `op(row_word, output_word)` to every active input's row of `words`
+/// (`shape` = inputs, outputs, words per row), the output packed 1024 bits at a time (a block
+/// with no active output is skipped): training ORs, forgetting clears.
+fn apply_blocks<P, Q>(
+    words: &mut [u64],
+    (inputs, outputs, wpr): (usize, usize, usize),
+    input: &P,
+    output: &Q,
+    op: impl Fn(&mut u64, u64),
+) where
+    P: Pattern + ?Sized,
+    Q: Pattern + ?Sized,
+{
+    let mut w0 = 0;
+    while w0 < wpr {
+        let bw = AND_BLOCK_WORDS.min(wpr - w0);
+        let mut buf = [0u64; AND_BLOCK_WORDS];
+        for (k, b) in buf.iter_mut().take(bw).enumerate() {
+            *b = output.word(w0 + k, outputs);
+        }
+        if buf.iter().any(|&b| b != 0) {
+            for_each_one(input, inputs, |i| {
+                let at = i * wpr + w0;
+                if let Some(row) = words.get_mut(at..at + bw) {
+                    for (r, &b) in row.iter_mut().zip(&buf) {
+                        op(r, b);
+                    }
+                }
+            });
+        }
+        w0 += bw;
+    }
+}
+
 impl<S: StorageMut> CmmBase<S> {
     #[inline]
     fn used_mut(&mut self) -> &mut [u64] {
@@ -1180,25 +1214,7 @@ impl<S: StorageMut> CmmBase<S> {
             });
         } else {
             // Pack the output 1024 bits at a time, then OR the block into every active row.
-            let mut w0 = 0;
-            while w0 < wpr {
-                let bw = AND_BLOCK_WORDS.min(wpr - w0);
-                let mut buf = [0u64; AND_BLOCK_WORDS];
-                for (k, b) in buf.iter_mut().take(bw).enumerate() {
-                    *b = output.word(w0 + k, outputs);
-                }
-                if buf.iter().any(|&b| b != 0) {
-                    for_each_one(input, inputs, |i| {
-                        let at = i * wpr + w0;
-                        if let Some(row) = words.get_mut(at..at + bw) {
-                            for (r, &b) in row.iter_mut().zip(&buf) {
-                                *r |= b;
-                            }
-                        }
-                    });
-                }
-                w0 += bw;
-            }
+            apply_blocks(words, (inputs, outputs, wpr), input, output, |r, b| *r |= b);
         }
         Ok(())
     }
@@ -1233,29 +1249,10 @@ impl<S: StorageMut> CmmBase<S> {
                 found: output.reported_len(),
             });
         }
-        let (inputs, outputs, wpr) = (self.inputs, self.outputs, self.wpr);
+        let shape = (self.inputs, self.outputs, self.wpr);
         let words = self.used_mut();
-        // Pack the output 1024 bits at a time (bits past the last output read as zero, so
-        // the padding stays zero), then clear the block from every active row.
-        let mut w0 = 0;
-        while w0 < wpr {
-            let bw = AND_BLOCK_WORDS.min(wpr - w0);
-            let mut buf = [0u64; AND_BLOCK_WORDS];
-            for (k, b) in buf.iter_mut().take(bw).enumerate() {
-                *b = output.word(w0 + k, outputs);
-            }
-            if buf.iter().any(|&b| b != 0) {
-                for_each_one(input, inputs, |i| {
-                    let at = i * wpr + w0;
-                    if let Some(row) = words.get_mut(at..at + bw) {
-                        for (r, &b) in row.iter_mut().zip(&buf) {
-                            *r &= !b;
-                        }
-                    }
-                });
-            }
-            w0 += bw;
-        }
+        // Bits past the last output read as zero, so the padding stays zero.
+        apply_blocks(words, shape, input, output, |r, b| *r &= !b);
         Ok(())
     }
 

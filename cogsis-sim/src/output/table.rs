@@ -17,6 +17,11 @@ pub fn p_text(p: f64) -> String {
     }
 }
 
+/// A with its 95 % interval, `A = 0.783 [0.735, 0.832]`.
+fn a_text(a: f64, ci: [f64; 2]) -> String {
+    format!("A = {a:.3} [{:.3}, {:.3}]", ci[0], ci[1])
+}
+
 fn causes(rows: &[Row], arm: &str) -> String {
     let mut causes: Vec<(String, usize)> = Vec::new();
     for r in rows.iter().filter(|r| r.arm == arm) {
@@ -91,12 +96,10 @@ fn comparisons(out: &mut String, list: &[Comparison], secs: f64, jobs: &str) {
         let escapes = s.arms.cdm.escapes + s.arms.threshold.escapes;
         let _ = writeln!(
             out,
-            "  {:<10} p = {} ({method}), A = {:.3} [{:.3}, {:.3}], median ratio cdm/threshold {:.2}; cap {:.0} ticks = {:.1} min{}",
+            "  {:<10} p = {} ({method}), {}, median ratio cdm/threshold {:.2}; cap {:.0} ticks = {:.1} min{}",
             s.model,
             p_text(s.mann_whitney_p),
-            s.vargha_delaney_a,
-            s.a_ci95[0],
-            s.a_ci95[1],
+            a_text(s.vargha_delaney_a, s.a_ci95),
             ratio,
             s.cap_ticks as f64,
             s.cap_minutes,
@@ -117,12 +120,10 @@ fn comparisons(out: &mut String, list: &[Comparison], secs: f64, jobs: &str) {
         for q in &c.summary.pairs {
             let _ = writeln!(
                 out,
-                "    {:<18} vs {:<18} A = {:.3} [{:.3}, {:.3}], p = {}, Holm p = {}",
+                "    {:<18} vs {:<18} {}, p = {}, Holm p = {}",
                 q.x,
                 q.y,
-                q.a,
-                q.a_ci95[0],
-                q.a_ci95[1],
+                a_text(q.a, q.a_ci95),
                 p_text(q.p),
                 p_text(q.p_holm)
             );
@@ -208,11 +209,9 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             for e in &s.coping {
                 let _ = writeln!(
                     out,
-                    "  {:<10} forgetting against not: A = {:.3} [{:.3}, {:.3}], p = {}",
+                    "  {:<10} forgetting against not: {}, p = {}",
                     e.arm,
-                    e.a,
-                    e.a_ci95[0],
-                    e.a_ci95[1],
+                    a_text(e.a, e.a_ci95),
                     p_text(e.p)
                 );
             }
@@ -252,11 +251,9 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             for e in &s.effects {
                 let _ = writeln!(
                     out,
-                    "  {:<13} sharing against not: A = {:.3} [{:.3}, {:.3}], p = {}",
+                    "  {:<13} sharing against not: {}, p = {}",
                     e.measure,
-                    e.a,
-                    e.a_ci95[0],
-                    e.a_ci95[1],
+                    a_text(e.a, e.a_ci95),
                     p_text(e.p)
                 );
             }
