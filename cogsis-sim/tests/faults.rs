@@ -3,26 +3,16 @@
 //! naming their field, and `experiment faults` writes its files.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
 use cogsis_sim::config::{Config, InternalFault, LightFault};
 use cogsis_sim::experiments::faults::with_fault;
 use cogsis_sim::models::Arm;
 use cogsis_sim::models::intended::{run_arm, world::World};
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cogsis-sim"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::run;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cogsis-sim-faults-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch(name: &str) -> std::path::PathBuf {
+    common::scratch("faults", name)
 }
 
 fn lab_short() -> Config {

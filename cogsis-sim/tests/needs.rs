@@ -2,26 +2,16 @@
 //! end to end through the library and the command line.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
 use cogsis_sim::config::{Config, Lamp, Need};
 use cogsis_sim::experiments::{Experiment, Models, Options, Outcome, run_experiment};
 use cogsis_sim::models::intended::world::World;
 use cogsis_sim::models::{Arm, Cause, intended};
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cogsis-sim"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::run;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cogsis-sim-needs-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch(name: &str) -> std::path::PathBuf {
+    common::scratch("needs", name)
 }
 
 fn opts(config: Config, replicates: usize, arms: &[Arm]) -> Options {

@@ -2,28 +2,18 @@
 //! `--model` and `ablation` command lines, and their bad input.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::process::{Command, Output};
+use std::process::Output;
 
 use cogsis_sim::config::Config;
 use cogsis_sim::models::published::run_arm;
 use cogsis_sim::models::{Arm, Cause};
 use cogsis_sim::seed::replicate_seed;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cogsis-sim"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::run;
 
 fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!(
-        "cogsis-sim-published-{}-{name}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("published", name)
 }
 
 /// Loops survived, cause, escapes and a checksum of the recorded path.

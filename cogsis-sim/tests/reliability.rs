@@ -16,19 +16,11 @@ use cogsis_sim::models::{Arm, Recording, RunResult};
 use cogsis_sim::output::{plot, replay};
 use proptest::prelude::*;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_cogsis-sim"))
-}
+mod common;
+use common::{bin, run};
 
-fn run(args: &[&str]) -> Output {
-    bin().args(args).output().expect("the binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("cogsis-sim-rel-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch(name: &str) -> std::path::PathBuf {
+    common::scratch("rel", name)
 }
 
 fn names_in(dir: &Path) -> Vec<String> {

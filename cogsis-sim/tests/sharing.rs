@@ -3,9 +3,6 @@
 //! and `experiment sharing` writes its files.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
 use cogsis_sim::config::{Config, Policy, Sharing};
 use cogsis_sim::models::intended::brain::Brain;
 use cogsis_sim::models::intended::cogsis::{self, Decider, Learning};
@@ -14,19 +11,11 @@ use cogsis_sim::models::intended::world::{Pose, World};
 use cogsis_sim::models::{Arm, intended::run_arm};
 use cogsis_sim::seed::{flock_seed, replicate_seed};
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cogsis-sim"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+mod common;
+use common::run;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir =
-        std::env::temp_dir().join(format!("cogsis-sim-sharing-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+fn scratch(name: &str) -> std::path::PathBuf {
+    common::scratch("sharing", name)
 }
 
 fn brains(
