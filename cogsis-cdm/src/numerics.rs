@@ -168,3 +168,21 @@
 //! sums after (3 % slower: the sums fill the force chain's latency), a batch large enough for
 //! one flush (no gain), per-chunk image tests instead of the occupancy's bounding box (no
 //! gain).
+//!
+//! A third round (issue 12, 2026-12-18), on a quiet machine: `flock/step/running/f32/15`
+//! 745 and 764 ns (criterion medians, two rounds), 8,082 instructions a step (callgrind);
+//! built for `x86-64-v3`, 744 and 709 ns in the same run. Instructions a step by phase (each
+//! phase kept out of line in an instrumented build; the total grows to 8,544): the batch's
+//! forces and their sums 2,182, the diagonal scan and its packing 1,943, the rest of the small
+//! step (snapshot, heading terms, sums, write-back) 1,409, the context samples 1,130 (0.82
+//! evaluations of the four-lane pack a step, for 2.4 agents), the two lane updates 1,026, the
+//! occupancy count 470, clearing the stack arrays 112. Tried and not kept, each bit-identical:
+//! the occupancy counted in the update loop through the image (+2 % instructions, no faster),
+//! packing each chunk's kept pairs through a table of lane orders with the force loop always
+//! eight lanes wide (+8 % instructions, no faster), evaluating the batch's whole chunks after
+//! every diagonal so that the scan fills the force chain's latency (7 % slower), and the step
+//! compiled with AVX2 enabled behind a run-time check (no faster: `wide` picks its 256-bit
+//! code when the crate is compiled, so the enabled function runs the same 128-bit code; it
+//! also needs `unsafe`). No phase holds the 20 % the ≤ 0.6 µs target needs, and each is
+//! already close to the work it must do in exact IEEE operations at the baseline `x86-64`
+//! (SSE2): the target is not met.

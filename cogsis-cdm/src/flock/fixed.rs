@@ -34,9 +34,9 @@ pub(super) const HEADING_UNIT: f64 = 1.0 / 16_777_216.0;
 /// |n_ij| = |z|/√(1 + ε|z|²) < min(|z|, 1/√ε) and only pairs within r count) and is widened to
 /// `i64` on its own, so `k = ⌊log₂(2³¹ (1 − 2⁻¹⁰) / bound)⌋` (within −1000..=40): 28 in the
 /// reference model, a quantum of 3.7 × 10⁻⁹ (k is not bounded below: for absurd
-/// parameters the terms get coarse, in `f32` down to 0, rather than saturate). Heading terms (each coordinate within ±2) use
-/// [`HEADING_BITS`] = 24 so that the all-pairs search can sum `TILE` of them in an `i32`
-/// lane. For `f64` flocks these quanta are the precision of the sums.
+/// parameters the terms get coarse, in `f32` down to 0, rather than saturate). Heading
+/// terms (each coordinate within ±2) use [`HEADING_BITS`] = 24 so that the all-pairs search
+/// can sum `TILE` of them in an `i32` lane. For `f64` flocks these quanta are the precision of the sums.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct FixedPoint<T> {
     pub(super) force_scale: T,

@@ -431,9 +431,9 @@ impl<T: Real> DynFlock<T> {
     ///
     /// # Errors
     /// An invalid configuration, or more agents than the world holds at the lattice spacing
-    /// ([`FlockConfig::placement_capacity`]; a [`ConfigErrorKind::Capacity`] error on `agents` that gives
-    /// both numbers): a 100,000-agent flock needs a world of side about 400 (with d = 2.5)
-    /// and then steps in tens of milliseconds.
+    /// ([`FlockConfig::placement_capacity`]; a [`ConfigErrorKind::Capacity`] error on
+    /// `agents` that gives both numbers): a 100,000-agent flock needs a world of side about
+    /// 400 (with d = 2.5) and then steps in tens of milliseconds.
     pub fn new<R: Rng + ?Sized>(
         cfg: &FlockConfig<T>,
         agents: usize,

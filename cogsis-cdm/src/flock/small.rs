@@ -14,8 +14,8 @@ use super::fixed::{HEADING_UNIT, unfix};
 use super::pairs::{BATCH, TILE};
 use super::update::{AgentPack, SumPack};
 
-/// Agents up to which the all-pairs search scans by diagonals (`Core::pair_diagonal`; every
-/// flock below [`AUTO_GRID_MIN_AGENTS`] = 32).
+/// Agents up to which the all-pairs search scans by diagonals (`Core::step_small` and its
+/// `Core::diagonals`; every flock below [`AUTO_GRID_MIN_AGENTS`] = 32).
 pub(super) const DIAGONAL_MAX: usize = TILE;
 
 /// The pairs of the diagonal scan within the lattice range, packed for the lane evaluation
