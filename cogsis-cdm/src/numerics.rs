@@ -180,7 +180,7 @@
 //! the occupancy counted in the update loop through the image (+2 % instructions, no faster),
 //! packing each chunk's kept pairs through a table of lane orders with the force loop always
 //! eight lanes wide (+8 % instructions, no faster), evaluating the batch's whole chunks after
-//! every diagonal so that the scan fills the force chain's latency (7 % slower), and the step
+//! every diagonal so that the scan fills the force chain's latency (5-8 % slower), and the step
 //! compiled with AVX2 enabled behind a run-time check (no faster: `wide` picks its 256-bit
 //! code when the crate is compiled, so the enabled function runs the same 128-bit code; it
 //! also needs `unsafe`). No phase holds the 20 % the ≤ 0.6 µs target needs, and each is
