@@ -79,19 +79,53 @@
 //!   tick in a row; the next tick recalls nothing for `i`, so the robot wanders, and learns
 //!   the new colour when `i` next rises under it (learning stays on).
 //!
+//! That is the default rule, [`ForgetRule::AllRecalled`]. It never fires for a need that
+//! recalls two colours lit in different places: a robot that learned a moved charger's new
+//! colour *beside* the old one seeks the first of them in channel order, the old one, and
+//! stands at its lamp with the new colour dark. [`LearningConfig::forget_rule`]
+//! `= `[`ForgetRule::Sought`] watches instead the one colour the controller steers by for the
+//! need. The *colour sought for need `i`* in a tick is the channel `c` of the tick's
+//! [`goal`](TickRecord::goal) (step 5, from the signed recall of all active needs) when
+//! - the goal's direction is `i`'s polarity: [`Goal::Seek(c)`](Goal::Seek) for an
+//!   [`Approach`](Polarity::Approach) need, [`Goal::Flee(c)`](Goal::Flee) for an
+//!   [`Avoid`](Polarity::Avoid) need (fleeing the colour whose place raises its value), and
+//! - the image recalls `c` for `i` alone (the unsigned one-hot recall above);
+//!
+//! otherwise (the goal is [`Wander`](Goal::Wander), or another need's colour, or the
+//! opposite direction) `i` has no sought colour that tick. The goal is the tick's whether
+//! the robot moves or dwells ([`TickRecord::behaviour`]), as the counter runs in both. Under
+//! `Sought` the counter of need `i`
+//! - **counts** a tick when learning is on, `i` is active, `i` has a sought colour `c`, the
+//!   robot is at `c` (its cue detector active) and `i` had no internal event; a tick whose
+//!   sought colour differs from the one the counter was counting starts a new run at 1;
+//! - is **reset to 0** on any other tick: a rise of `i`, `i` inactive, no sought colour, not
+//!   at it, or learning off;
+//! - on **reaching `n`** calls [`image.forget(one-hot i, one-hot c)`](InternalImage::forget):
+//!   only `c` goes, the need's other colours stay (the next tick seeks the next of them in
+//!   channel order), and `i` is reported in [`TickRecord::forgot`] (the colour is that
+//!   tick's goal).
+//!
+//! With one colour recalled for `i`, and the goal that colour whenever the robot is at it
+//! (the only active need, or the first colour in the order), the two rules count, reset and
+//! forget the same ticks and colours. They differ where another active need takes the goal:
+//! `AllRecalled` counts at `i`'s colour whatever the robot steers by, `Sought` only while it
+//! steers by that colour for `i`.
+//!
 //! The counter runs whatever the robot does, dwelling included: stopped at a stale charger is
 //! exactly the failure it is there for. Needs are independent; a need forgotten and a need
-//! learned in the same tick touch different rows. Both polarities use the same rule, as
+//! learned in the same tick touch different rows. Both polarities use the same rules, as
 //! learning does: the image holds the cue of the place that *raises* the value, so an avoided
 //! need (heat) forgets a colour under which its value stops rising.
 //!
 //! Learning off (the paper's experiments, or [`set_learning(false)`](CogsisController::set_learning))
 //! means no forgetting either: a hand-written memory is left as it is, and the counters stay
-//! at 0. `forget_after: None` (the default) runs none of this: no extra recall, every record
-//! and command bit for bit as without the option. `Some(0)` is refused by
+//! at 0, under either rule. `forget_after: None` (the default) runs none of this: no extra
+//! recall, every record and command bit for bit as without the option; the default rule
+//! `AllRecalled` is the only one before `Sought` existed, bit for bit. `Some(0)` is refused by
 //! [`new`](CogsisController::new) ([`ConfigError`]), as is `Some(_)` with an image whose
 //! [`can_forget`](InternalImage::can_forget) is `false` (a memory whose `forget` is the
-//! trait's do-nothing default).
+//! trait's do-nothing default), and `forget_rule: Sought` with `forget_after: None` (a rule
+//! with nothing to run).
 //!
 //! Choosing `n`: it counts control ticks, and must exceed the longest stretch a *working*
 //! association legitimately spends in its colour's light without a rise, or the robot forgets
@@ -225,6 +259,28 @@ pub struct LearningConfig<const NEEDS: usize, const COLOURS: usize> {
     /// only while learning is on. See the [module docs](self#forgetting).
     #[cfg_attr(feature = "serde", serde(default))]
     pub forget_after: Option<u32>,
+    /// Which colours the stale-association counter watches and forgets:
+    /// [`ForgetRule::AllRecalled`] (the default) or [`ForgetRule::Sought`]. Used only with
+    /// `forget_after: Some(_)`; a rule other than the default without it is refused by
+    /// [`CogsisController::new`]. See the [module docs](self#forgetting).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub forget_rule: ForgetRule,
+}
+
+/// Which association of a need the stale-association counter watches, and what it forgets
+/// ([`LearningConfig::forget_rule`]; see the [module docs](self#forgetting)).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum ForgetRule {
+    /// Count while the robot is at *every* colour the image recalls for the need; forget
+    /// them all. The default, and the only rule before [`ForgetRule::Sought`] existed.
+    #[default]
+    AllRecalled,
+    /// Count while the robot is at the colour the controller is steering by for the need
+    /// (the tick's [`goal`](TickRecord::goal), when the image recalls that colour for the
+    /// need and the goal's direction is the need's polarity); forget that one colour, and
+    /// keep the need's other colours.
+    Sought,
 }
 
 impl<const NEEDS: usize, const COLOURS: usize> LearningConfig<NEEDS, COLOURS> {
@@ -232,13 +288,14 @@ impl<const NEEDS: usize, const COLOURS: usize> LearningConfig<NEEDS, COLOURS> {
     /// the paper's variables under their lamps, 0.2 for conflict charge, and above float
     /// noise), cue level 10 with hysteresis 2 (the lowest zone threshold of the published
     /// simulation, red > 10 for heating, in its light units), never forgetting
-    /// (`forget_after: None`).
+    /// (`forget_after: None`, `forget_rule: AllRecalled`).
     pub const DEFAULT: Self = LearningConfig {
         enabled: false,
         internal_rise: [0.15; NEEDS],
         cue_level: [10.0; COLOURS],
         cue_hysteresis: [2.0; COLOURS],
         forget_after: None,
+        forget_rule: ForgetRule::AllRecalled,
     };
 }
 
@@ -400,8 +457,14 @@ pub struct CogsisController<D, I, A, const NEEDS: usize, const COLOURS: usize> {
     cue_detectors: [ThresholdDetector; COLOURS],
     /// `forget_after`, 0 for never.
     forget_after: u32,
-    /// Per need: consecutive ticks at its recalled colours without an internal event.
+    /// What the counters watch and forget.
+    forget_rule: ForgetRule,
+    /// Per need: consecutive ticks at its recalled colours (or its sought colour) without an
+    /// internal event.
     stale_ticks: [u32; NEEDS],
+    /// Per need, with [`ForgetRule::Sought`]: the colour its counter is counting (meaningful
+    /// while the counter is above 0).
+    stale_colour: [usize; NEEDS],
     previous: Option<[f32; NEEDS]>,
     improving: NeedSet,
     dwell_left: u32,
@@ -476,6 +539,11 @@ where
             }
             Some(n) => n,
         };
+        if forget_after == 0 && lc.forget_rule != ForgetRule::AllRecalled {
+            return Err(ConfigError::new(
+                "forget_rule Sought needs forget_after Some(n) (without it nothing is forgotten)",
+            ));
+        }
         let mut internal_events = [ChangeDetector::new(1.0)?; NEEDS];
         for (d, &rise) in internal_events.iter_mut().zip(&lc.internal_rise) {
             *d = ChangeDetector::new(rise)?;
@@ -500,7 +568,9 @@ where
             internal_events,
             cue_detectors,
             forget_after,
+            forget_rule: lc.forget_rule,
             stale_ticks: [0; NEEDS],
+            stale_colour: [0; NEEDS],
             previous: None,
             improving: NeedSet::EMPTY,
             dwell_left: 0,
@@ -637,7 +707,7 @@ where
         }
         // 8b. Forgetting a stale association.
         let forgot = if self.forget_after > 0 {
-            self.forget_stale(active, &events, &context)
+            self.forget_stale(active, &events, &context, goal)
                 .map_err(ControlError::Image)?
         } else {
             NeedSet::EMPTY
@@ -665,31 +735,74 @@ where
     }
 
     /// Step 8b (only with `forget_after` set): runs each need's stale-association counter
-    /// and forgets the association of every need whose counter reaches `forget_after`.
+    /// under the configured [`ForgetRule`] and forgets for every need whose counter reaches
+    /// `forget_after`: all its recalled colours ([`ForgetRule::AllRecalled`]) or the colour it
+    /// was counting at ([`ForgetRule::Sought`]).
     fn forget_stale(
         &mut self,
         active: NeedSet,
         events: &[bool; NEEDS],
         context: &[bool; COLOURS],
+        goal: Goal,
     ) -> Result<NeedSet, I::Error> {
         let mut forgot = NeedSet::EMPTY;
-        for (i, (count, &event)) in self.stale_ticks.iter_mut().zip(events).enumerate() {
+        for (i, ((count, colour), &event)) in self
+            .stale_ticks
+            .iter_mut()
+            .zip(&mut self.stale_colour)
+            .zip(events)
+            .enumerate()
+        {
             let mut motive = [false; NEEDS];
             motive[i] = true;
             let mut recalled = [false; COLOURS];
-            let at_colour = if self.learning && active.contains(i) && !event {
-                self.image.recall(&motive, &mut recalled)?;
-                recalled.iter().any(|&r| r) && recalled.iter().zip(context).all(|(&r, &c)| c || !r)
-            } else {
-                false
+            let counts = self.learning && active.contains(i) && !event;
+            // The colours to forget at `forget_after`, if this tick counts.
+            let watched = match self.forget_rule {
+                ForgetRule::AllRecalled => {
+                    let at_colour = if counts {
+                        self.image.recall(&motive, &mut recalled)?;
+                        recalled.iter().any(|&r| r)
+                            && recalled.iter().zip(context).all(|(&r, &c)| c || !r)
+                    } else {
+                        false
+                    };
+                    at_colour.then_some(recalled)
+                }
+                ForgetRule::Sought => {
+                    let polarity = self.needs.get(i).map(|n| n.polarity);
+                    let sought = match (goal, polarity) {
+                        (Goal::Seek(c), Some(Polarity::Approach))
+                        | (Goal::Flee(c), Some(Polarity::Avoid)) => Some(c),
+                        _ => None,
+                    };
+                    match sought {
+                        Some(c) if counts && context.get(c) == Some(&true) => {
+                            self.image.recall(&motive, &mut recalled)?;
+                            (recalled.get(c) == Some(&true)).then(|| {
+                                let mut one = [false; COLOURS];
+                                if let Some(o) = one.get_mut(c) {
+                                    *o = true;
+                                }
+                                if *count > 0 && *colour != c {
+                                    // A new colour sought: its run starts here.
+                                    *count = 0;
+                                }
+                                *colour = c;
+                                one
+                            })
+                        }
+                        _ => None,
+                    }
+                }
             };
-            if !at_colour {
+            let Some(colours) = watched else {
                 *count = 0;
                 continue;
-            }
+            };
             *count = count.saturating_add(1);
             if *count >= self.forget_after {
-                self.image.forget(&motive, &recalled)?;
+                self.image.forget(&motive, &colours)?;
                 *count = 0;
                 forgot.insert(i);
             }
@@ -712,9 +825,15 @@ where
         }
     }
 
-    /// Per need: the consecutive ticks it has been active at its recalled colours without an
-    /// internal event (the stale-association counter of the [module docs](self#forgetting));
-    /// all 0 with `forget_after: None`.
+    /// What the stale-association counters watch and forget ([`LearningConfig::forget_rule`]).
+    pub const fn forget_rule(&self) -> ForgetRule {
+        self.forget_rule
+    }
+
+    /// Per need: the consecutive ticks it has been active at its recalled colours
+    /// ([`ForgetRule::AllRecalled`]) or at its sought colour ([`ForgetRule::Sought`]) without
+    /// an internal event (the stale-association counter of the
+    /// [module docs](self#forgetting)); all 0 with `forget_after: None`.
     pub const fn stale_ticks(&self) -> &[u32; NEEDS] {
         &self.stale_ticks
     }
@@ -779,6 +898,7 @@ where
     /// they are.
     pub fn reset(&mut self) {
         self.stale_ticks = [0; NEEDS];
+        self.stale_colour = [0; NEEDS];
         self.chromotaxis.reset();
         for d in &mut self.internal_events {
             d.reset();

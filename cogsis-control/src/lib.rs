@@ -26,6 +26,9 @@
 //! [`TickInput`]: crate::controller::TickInput
 //! [`TickRecord`]: crate::controller::TickRecord
 //! [`LearningConfig::forget_after`]: crate::controller::LearningConfig::forget_after
+//! [`LearningConfig::forget_rule`]: crate::controller::LearningConfig::forget_rule
+//! [`ForgetRule::AllRecalled`]: crate::controller::ForgetRule::AllRecalled
+//! [`ForgetRule::Sought`]: crate::controller::ForgetRule::Sought
 //! [`TickRecord::forgot`]: crate::controller::TickRecord::forgot
 //! [`CogsisController::stale_ticks`]: crate::controller::CogsisController::stale_ticks
 //! [`paper`]: crate::paper
@@ -56,8 +59,8 @@ pub mod threshold;
 pub use actuator::{Actuator, Command, LastCommand, Motion};
 pub use chromotaxis::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase, Step, WallTurn};
 pub use controller::{
-    Behaviour, CogsisController, ControllerConfig, LearningConfig, NeedConfig, Polarity, TickInput,
-    TickRecord,
+    Behaviour, CogsisController, ControllerConfig, ForgetRule, LearningConfig, NeedConfig,
+    Polarity, TickInput, TickRecord,
 };
 pub use ensemble::{
     Combine, Ensemble, EnsembleConfigError, EnsembleError, Members, OneOf2, OneOf3, OneOf4,

@@ -1,18 +1,21 @@
 //! Forgetting a stale association (`LearningConfig::forget_after`): the counter's rules tick
 //! by tick, the default that changes nothing, relearning after forgetting, a charger that
-//! stopped charging in the paper's arena, and the configurations refused. Needs in the paper
-//! order (0 = temperature, 1 = charge), colours `[r, g, b]`.
+//! stopped charging in the paper's arena, and the configurations refused; then the same for
+//! `ForgetRule::Sought` (forget the colour being sought) against the default
+//! `ForgetRule::AllRecalled`. Needs in the paper order (0 = temperature, 1 = charge), colours
+//! `[r, g, b]`.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 mod common;
 
 use std::cell::Cell;
 
+use cogsis_cdm::NeedSet;
 use cogsis_cmm::InternalImage;
 use cogsis_cmm::image::ErrorType;
 use cogsis_control::{
-    Behaviour, CogsisController, ControllerConfig, Goal, LearningConfig, Obstacle, TickInput,
-    TickRecord, paper,
+    Behaviour, CogsisController, ControllerConfig, ForgetRule, Goal, LearningConfig, Obstacle,
+    TickInput, TickRecord, paper,
 };
 use cogsis_sensors::{HomeostaticVariable, Status, Zone, presets};
 use common::{Lamp, Recording, Scripted, TinyMemory, rows_of, set};
@@ -657,4 +660,412 @@ fn bad_configurations_are_refused() {
     assert_eq!(ctl.tick(&at_blue(2.0, 50.0)).unwrap().forgot, set(&[C]));
     drop(ctl);
     assert_eq!(memory.to_string(), "1 0 0\n0 0 0");
+}
+
+// ---------------------------------------------------------------------------------------
+// `ForgetRule::Sought`: forget the colour the controller is steering by for the need.
+// ---------------------------------------------------------------------------------------
+
+/// [`config`] with the forgetting rule `rule`.
+fn config_rule(forget_after: Option<u32>, rule: ForgetRule) -> ControllerConfig<2, 3> {
+    let mut config = config(forget_after);
+    config.learning.forget_rule = rule;
+    config
+}
+
+/// The threshold arm (homeostasis), the trained memory (warmth → red, charge → blue), the
+/// rule `rule`.
+fn threshold_arm_rule(
+    forget_after: u32,
+    rule: ForgetRule,
+) -> paper::ThresholdController<Recording> {
+    CogsisController::new(
+        paper::homeostasis_threshold(),
+        paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
+        Recording::default(),
+        config_rule(Some(forget_after), rule),
+    )
+    .unwrap()
+}
+
+/// Warm enough, charge `charge`, in green light `green` and blue light `blue`.
+fn at_green_blue(charge: f32, green: f32, blue: f32) -> TickInput<2, 3> {
+    TickInput::new([22.0, charge], [0.0, green, blue], TICK)
+}
+
+/// The relocation case: charge is stored against green (the old charger, first in channel
+/// order) and blue (the new one). The robot seeks green and stands in its light, blue dark,
+/// the charge flat. `AllRecalled` never counts (the robot is not at blue); `Sought` counts at
+/// green, forgets charge → green alone on the `n`-th tick, and the next tick seeks blue. At
+/// the blue charger the charge rises and blue is kept.
+#[test]
+fn sought_forgets_the_stale_first_colour_where_all_recalled_never_fires() {
+    let n = 12;
+    for rule in [ForgetRule::AllRecalled, ForgetRule::Sought] {
+        let mut ctl = threshold_arm_rule(n, rule);
+        assert_eq!(ctl.forget_rule(), rule);
+        ctl.image_mut()
+            .learn(&[false, true], &[false, true, false])
+            .unwrap();
+        assert_eq!(rows_of(ctl.image())[C], [false, true, true]);
+        let stale = at_green_blue(2.0, 50.0, 0.0);
+        let mut forgot_at = None;
+        for t in 0..5 * n {
+            let rec = ctl.tick(&stale).unwrap();
+            if !rec.forgot.is_empty() {
+                assert_eq!((rec.forgot, rec.goal), (set(&[C]), Goal::Seek(1)));
+                forgot_at = Some(t);
+                break;
+            }
+            assert_eq!(rec.goal, Goal::Seek(1));
+            let expected = if rule == ForgetRule::Sought { t + 1 } else { 0 };
+            assert_eq!(ctl.stale_ticks()[C], expected, "{rule:?}, tick {t}");
+        }
+        match rule {
+            ForgetRule::AllRecalled => {
+                assert_eq!(forgot_at, None, "never at every recalled colour");
+                assert_eq!(rows_of(ctl.image())[C], [false, true, true]);
+            }
+            ForgetRule::Sought => {
+                assert_eq!(forgot_at, Some(n - 1), "the n-th tick in a row");
+                assert_eq!(
+                    rows_of(ctl.image()),
+                    [[true, false, false], [false, false, true]],
+                    "only charge -> green goes; charge -> blue and warmth -> red stay"
+                );
+                assert_eq!(ctl.stale_ticks(), &[0, 0]);
+                // Still at green: green is no longer recalled, the robot now seeks blue.
+                let rec = ctl.tick(&stale).unwrap();
+                assert_eq!((rec.recalled, rec.goal), ([0, 0, 1], Goal::Seek(2)));
+                assert_eq!(ctl.stale_ticks()[C], 0, "not at blue");
+                // At the working blue charger: the charge rises every sensor period.
+                let mut charge = 1.0;
+                for t in 0..100u32 {
+                    if t % paper::TICKS_PER_SENSOR_PERIOD == 0 {
+                        charge += 0.2;
+                        if charge > 2.4 {
+                            charge = 1.0; // stay active: fall back below the threshold
+                        }
+                    }
+                    let rec = ctl.tick(&at_green_blue(charge, 0.0, 80.0)).unwrap();
+                    assert!(rec.forgot.is_empty(), "tick {t}: a working charger is kept");
+                    assert!(ctl.stale_ticks()[C] < n);
+                }
+                assert_eq!(rows_of(ctl.image())[C], [false, false, true]);
+            }
+        }
+    }
+}
+
+/// A working association that rises is never forgotten: at a charger that charges (a rise
+/// of 0.2 every sensor period, 5 ticks), `forget_after` 12 never fires under `Sought`, and
+/// the counter never passes 9 (the charge falls back to 0.5 after 2.3, and rises again a
+/// sensor period later: two periods without a rise).
+#[test]
+fn sought_keeps_a_rising_association() {
+    let mut ctl = threshold_arm_rule(12, ForgetRule::Sought);
+    let mut charge = 0.5f32;
+    let mut most = 0;
+    for t in 0..400u32 {
+        if t % paper::TICKS_PER_SENSOR_PERIOD == 0 {
+            charge += 0.2;
+            if charge > 2.4 {
+                charge = 0.5;
+            }
+        }
+        let rec = ctl.tick(&at_blue(charge, 80.0)).unwrap();
+        assert_eq!(rec.goal, Goal::Seek(2));
+        assert!(rec.forgot.is_empty(), "tick {t}");
+        most = most.max(ctl.stale_ticks()[C]);
+    }
+    assert_eq!(most, 2 * paper::TICKS_PER_SENSOR_PERIOD - 1);
+    assert_eq!(ctl.image().to_string(), "1 0 0\n0 0 1");
+}
+
+/// With one colour recalled per need, and the goal that colour whenever the robot is at it,
+/// `Sought` is `AllRecalled`: the same records, counters and memory tick by tick through a
+/// script of stale ticks, a rise, leaving the light, the other need, dwelling, forgetting,
+/// learning a new colour and forgetting it again.
+#[test]
+fn sought_with_one_recalled_colour_is_all_recalled() {
+    let mut script: Vec<TickInput<2, 3>> = Vec::new();
+    // Warm (warmth inactive), charge active, in the blue light.
+    script.extend([at_blue(2.0, 50.0); 3]);
+    script.push(at_blue(2.2, 50.0)); // a rise: learned under blue, the count restarts
+    script.extend([at_blue(2.2, 50.0); 2]);
+    script.extend([at_blue(2.2, 5.0); 2]); // left the light
+    script.push(at_blue(2.2, 50.0));
+    // The environment says "charging" (dwelling), the value flat: forgotten while dwelling.
+    let mut dwell = at_blue(2.2, 50.0);
+    dwell.met = Some(set(&[C]));
+    script.extend([dwell; 4]);
+    script.extend([at_blue(2.2, 50.0); 3]); // nothing recalled for charge
+    // Cold, in the red light: warmth counts under red and is forgotten.
+    script.extend([TickInput::new([15.0, 2.2], [50.0, 0.0, 0.0], TICK); 5]);
+    // A charger under green: the charge rises once (learned), then stays flat.
+    script.push(TickInput::new([15.0, 1.0], [0.0, 60.0, 0.0], TICK));
+    script.push(TickInput::new([15.0, 1.2], [0.0, 60.0, 0.0], TICK));
+    script.extend([TickInput::new([15.0, 1.2], [0.0, 60.0, 0.0], TICK); 5]);
+    let run = |rule: ForgetRule| {
+        let mut ctl = threshold_arm_rule(4, rule);
+        let log: Vec<(TickRecord<2, 3>, [u32; 2])> = script
+            .iter()
+            .map(|input| (ctl.tick(input).unwrap(), *ctl.stale_ticks()))
+            .collect();
+        (
+            log,
+            ctl.image().to_string(),
+            ctl.actuator().commands.clone(),
+        )
+    };
+    let all = run(ForgetRule::AllRecalled);
+    let sought = run(ForgetRule::Sought);
+    let forgot: Vec<(u64, NeedSet)> = all
+        .0
+        .iter()
+        .filter(|(r, _)| !r.forgot.is_empty())
+        .map(|(r, _)| (r.tick, r.forgot))
+        .collect();
+    assert_eq!(
+        forgot,
+        [(11, set(&[C])), (19, set(&[T])), (26, set(&[C]))],
+        "charge -> blue while dwelling, warmth -> red, charge -> green"
+    );
+    assert!(matches!(all.0[11].0.behaviour, Behaviour::Dwelling { .. }));
+    assert_eq!(all.0[22].0.learned_needs, set(&[C]));
+    assert_eq!(all.1, "0 0 0\n0 0 0");
+    assert_eq!(sought, all);
+}
+
+/// The goal belongs to another need: cold and flat, in red and blue light, the robot seeks
+/// red for warmth (red is first). `AllRecalled` counts charge at blue all the same and
+/// forgets it; under `Sought` charge has no sought colour and its counter rests, while
+/// warmth, whose colour is the goal, counts and is forgotten.
+#[test]
+fn sought_counts_only_the_colour_the_robot_steers_by() {
+    let both = TickInput::new([15.0, 2.0], [50.0, 0.0, 50.0], TICK);
+    let mut all = threshold_arm_rule(3, ForgetRule::AllRecalled);
+    let mut sought = threshold_arm_rule(3, ForgetRule::Sought);
+    for k in 1..=2 {
+        assert_eq!(all.tick(&both).unwrap().goal, Goal::Seek(0));
+        assert_eq!(sought.tick(&both).unwrap().goal, Goal::Seek(0));
+        assert_eq!(all.stale_ticks(), &[k, k]);
+        assert_eq!(sought.stale_ticks(), &[k, 0]);
+    }
+    assert_eq!(all.tick(&both).unwrap().forgot, set(&[T, C]));
+    assert_eq!(sought.tick(&both).unwrap().forgot, set(&[T]));
+    assert_eq!(sought.image().to_string(), "0 0 0\n0 0 1");
+    // Warmth gone, the goal is blue for charge: now charge counts, from 1.
+    let rec = sought.tick(&both).unwrap();
+    assert_eq!((rec.goal, *sought.stale_ticks()), (Goal::Seek(2), [0, 1]));
+}
+
+/// A change of the colour sought starts a new run. Conflict setup (heat avoided, charge
+/// approached), decisions scripted; charge stored against green and blue, heat against
+/// green. Charge alone seeks green; with heat active too, green cancels (+1 − 1) and charge
+/// seeks blue. The robot stands in green and blue light, nothing rising.
+#[test]
+fn a_new_sought_colour_restarts_the_count() {
+    let c = set(&[C]);
+    let both = set(&[T, C]);
+    let mut script = Vec::new();
+    for s in [c, c, c, both, c, c, c, c] {
+        script.extend([s, s]);
+    }
+    let mut config = paper::conflict_threshold_config();
+    config.learning.enabled = true;
+    config.learning.forget_after = Some(4);
+    config.learning.forget_rule = ForgetRule::Sought;
+    let mut memory = paper::memory(None).unwrap();
+    memory.learn(&[false, true], &[false, true, true]).unwrap();
+    memory.learn(&[true, false], &[false, true, false]).unwrap();
+    let mut ctl =
+        CogsisController::new(Scripted::new(script), memory, Recording::default(), config).unwrap();
+    let input = TickInput::new([30.0, 9.0], [0.0, 50.0, 50.0], TICK);
+    let mut seen = Vec::new();
+    for _ in 0..8 {
+        let rec = ctl.tick(&input).unwrap();
+        seen.push((rec.goal, ctl.stale_ticks()[C], rec.forgot));
+    }
+    let none = set(&[]);
+    assert_eq!(
+        seen,
+        [
+            (Goal::Seek(1), 1, none),
+            (Goal::Seek(1), 2, none),
+            (Goal::Seek(1), 3, none),
+            (Goal::Seek(2), 1, none), // blue, a new run
+            (Goal::Seek(1), 1, none), // green again, a new run
+            (Goal::Seek(1), 2, none),
+            (Goal::Seek(1), 3, none),
+            (Goal::Seek(1), 0, c), // the 4th tick at green in a row
+        ]
+    );
+    assert_eq!(ctl.stale_ticks()[T], 0, "heat never had a sought colour");
+    assert_eq!(
+        rows_of(ctl.image()),
+        [[false, true, false], [false, false, true]]
+    );
+}
+
+/// The avoided need under `Sought`: hot in red light that no longer heats, the robot flees
+/// red (heat's colour, `Goal::Flee`), and forgets heat -> red alone; charge -> red is kept.
+#[test]
+fn sought_forgets_the_colour_an_avoided_need_flees() {
+    let mut config = paper::conflict_threshold_config();
+    config.learning.enabled = true;
+    config.learning.forget_after = Some(3);
+    config.learning.forget_rule = ForgetRule::Sought;
+    let mut ctl = CogsisController::new(
+        paper::conflict_threshold(),
+        paper::memory(Some(&paper::CONFLICT_ASSOCIATIONS)).unwrap(),
+        Recording::default(),
+        config,
+    )
+    .unwrap();
+    let hot_in_red = TickInput::new([30.0, 9.0], [50.0, 0.0, 0.0], TICK);
+    assert_eq!(ctl.tick(&hot_in_red).unwrap().goal, Goal::Flee(0));
+    assert_eq!(ctl.stale_ticks(), &[1, 0]);
+    ctl.tick(&hot_in_red).unwrap();
+    assert_eq!(ctl.tick(&hot_in_red).unwrap().forgot, set(&[T]));
+    assert_eq!(ctl.image().to_string(), "0 0 0\n1 0 0");
+}
+
+/// With learning off `Sought` forgets nothing either: no counting, no recall, no forget,
+/// and the same records as without forgetting; switched on, it counts.
+#[test]
+fn sought_with_learning_off_forgets_nothing() {
+    let start = STARTS[0];
+    let mut off = config_rule(Some(5), ForgetRule::Sought);
+    off.learning.enabled = false;
+    let mut off_none = config(None);
+    off_none.learning.enabled = false;
+    let (a, a_image, _) = arena(counting(), off, false, start);
+    let (b, ..) = arena(counting(), off_none, false, start);
+    assert_eq!(a, b);
+    assert!(a.iter().all(|(r, ..)| r.forgot.is_empty()));
+    assert_eq!((a_image.recall.get(), a_image.forget.get()), (0, 0));
+
+    let mut config = config_rule(Some(3), ForgetRule::Sought);
+    config.learning.enabled = false;
+    let mut ctl = CogsisController::new(
+        paper::homeostasis_threshold(),
+        paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
+        Recording::default(),
+        config,
+    )
+    .unwrap();
+    for _ in 0..10 {
+        assert!(ctl.tick(&at_blue(2.0, 50.0)).unwrap().forgot.is_empty());
+        assert_eq!(ctl.stale_ticks(), &[0, 0]);
+    }
+    assert_eq!(ctl.image().to_string(), "1 0 0\n0 0 1");
+    ctl.set_learning(true);
+    ctl.tick(&at_blue(2.0, 50.0)).unwrap();
+    assert_eq!(ctl.stale_ticks(), &[0, 1]);
+}
+
+/// In the paper's arena `Sought` keeps both working lamps like `AllRecalled` (delays 20 and
+/// 40, five starts: every record is the one without forgetting). At a dead charger it
+/// forgets charge -> blue at most once, while seeking blue, on the same tick as
+/// `AllRecalled` from four starts. From the fourth it never does: the robot seeks blue for
+/// 30 ticks (156–185), then the cold makes red the goal again (red comes first) while it is
+/// still in the blue light; `AllRecalled` goes on counting there and forgets at tick 215,
+/// heading for red.
+#[test]
+fn sought_in_the_arena() {
+    let forgot_at = |log: &[(TickRecord<2, 3>, f32, f32)]| -> Vec<(u64, NeedSet, Goal)> {
+        log.iter()
+            .map(|(r, ..)| r)
+            .filter(|r| !r.forgot.is_empty())
+            .map(|r| (r.tick, r.forgot, r.goal))
+            .collect()
+    };
+    let mut seen = Vec::new();
+    for start in STARTS {
+        let (keep, keep_image, _) = arena(counting(), config(None), true, start);
+        for n in [20, 40] {
+            let (log, image, _) = arena(
+                counting(),
+                config_rule(Some(n), ForgetRule::Sought),
+                true,
+                start,
+            );
+            assert!(log == keep, "forget_after {n}, start {start:?}");
+            assert_eq!((image.inner, image.forget.get()), (keep_image.inner, 0));
+        }
+        let (dead, dead_image, _) = arena(
+            counting(),
+            config_rule(Some(40), ForgetRule::Sought),
+            false,
+            start,
+        );
+        let (all, ..) = arena(counting(), config(Some(40)), false, start);
+        let sought = forgot_at(&dead);
+        for &(_, needs, goal) in &sought {
+            assert_eq!((needs, goal), (set(&[C]), Goal::Seek(2)));
+        }
+        if !sought.is_empty() {
+            assert_eq!(
+                rows_of(&dead_image.inner),
+                [[true, false, false], [false; 3]]
+            );
+        }
+        seen.push((sought, forgot_at(&all)));
+    }
+    let at_164 = vec![(164, set(&[C]), Goal::Seek(2))];
+    for (i, (sought, all)) in seen.iter().enumerate() {
+        if i == 3 {
+            assert_eq!(
+                (sought.len(), all.clone()),
+                (0, vec![(215, set(&[C]), Goal::Seek(0))])
+            );
+        } else {
+            assert_eq!((sought, all), (&at_164, &at_164), "start {i}");
+        }
+    }
+}
+
+/// `Sought` without a forgetting delay has nothing to run: refused with a typed error. The
+/// default rule without a delay is the default configuration.
+#[test]
+fn sought_without_forget_after_is_refused() {
+    assert_eq!(
+        LearningConfig::<2, 3>::DEFAULT.forget_rule,
+        ForgetRule::AllRecalled
+    );
+    assert_eq!(ForgetRule::default(), ForgetRule::AllRecalled);
+    let err = CogsisController::new(
+        paper::homeostasis_threshold(),
+        paper::memory(None).unwrap(),
+        Recording::default(),
+        config_rule(None, ForgetRule::Sought),
+    )
+    .unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "invalid configuration: forget_rule Sought needs forget_after Some(n) (without it \
+         nothing is forgotten)"
+    );
+    // The other refusals hold under `Sought` as well.
+    let err = CogsisController::new(
+        paper::homeostasis_threshold(),
+        TinyMemory::default(),
+        Recording::default(),
+        config_rule(Some(10), ForgetRule::Sought),
+    )
+    .unwrap_err();
+    assert_eq!(
+        err.what(),
+        "forget_after needs an internal image that can forget (InternalImage::can_forget)"
+    );
+    assert!(
+        CogsisController::new(
+            paper::homeostasis_threshold(),
+            paper::memory(None).unwrap(),
+            Recording::default(),
+            config_rule(Some(0), ForgetRule::Sought),
+        )
+        .is_err()
+    );
 }

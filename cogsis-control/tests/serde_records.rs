@@ -98,3 +98,21 @@ fn forgetting_fields_round_trip_and_default() {
     let back: TickRecord<2, 3> = serde_json::from_str(&old).unwrap();
     assert_eq!(back, rec);
 }
+
+/// `forget_rule` round-trips, and a learning configuration written before it existed reads
+/// as the default rule, `AllRecalled`.
+#[test]
+fn forget_rule_round_trips_and_defaults() {
+    use cogsis_control::{ForgetRule, LearningConfig};
+    let mut config = paper::homeostasis_threshold_config();
+    config.learning.forget_after = Some(40);
+    config.learning.forget_rule = ForgetRule::Sought;
+    let json = serde_json::to_string(&config.learning).unwrap();
+    assert!(json.contains("\"forget_rule\":\"Sought\""), "{json}");
+    let back: LearningConfig<2, 3> = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, config.learning);
+    let old = json.replace(",\"forget_rule\":\"Sought\"", "");
+    assert!(!old.contains("forget_rule"), "{old}");
+    let back: LearningConfig<2, 3> = serde_json::from_str(&old).unwrap();
+    assert_eq!(back.forget_rule, ForgetRule::AllRecalled);
+}
