@@ -364,6 +364,59 @@ impl DwellArms {
     }
 }
 
+/// Which colours the controller's stale-association counter watches and forgets
+/// (`robot.forget_rule`; `cogsis-control`'s `ForgetRule`, used with
+/// `robot.forget_after_ticks`). In files `"all_recalled"` or `"sought"`; a value other than
+/// these is refused naming the field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ForgetRule {
+    /// Count while the robot is at every colour the memory recalls for the need, and forget
+    /// them all (the default, left out of files).
+    #[default]
+    AllRecalled,
+    /// Count while the robot is at the colour it is seeking (or fleeing) for the need, and
+    /// forget that colour alone.
+    Sought,
+}
+
+impl ForgetRule {
+    /// The name in files.
+    pub const fn name(self) -> &'static str {
+        match self {
+            ForgetRule::AllRecalled => "all_recalled",
+            ForgetRule::Sought => "sought",
+        }
+    }
+
+    /// Whether this is the default, [`ForgetRule::AllRecalled`] (left out of files).
+    pub fn is_default(&self) -> bool {
+        *self == ForgetRule::AllRecalled
+    }
+}
+
+impl<'de> Deserialize<'de> for ForgetRule {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Name;
+        impl serde::de::Visitor<'_> for Name {
+            type Value = ForgetRule;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("robot.forget_rule: \"all_recalled\" or \"sought\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<ForgetRule, E> {
+                match v {
+                    "all_recalled" => Ok(ForgetRule::AllRecalled),
+                    "sought" => Ok(ForgetRule::Sought),
+                    other => Err(E::custom(format!(
+                        "robot.forget_rule must be \"all_recalled\" or \"sought\", got \"{other}\""
+                    ))),
+                }
+            }
+        }
+        d.deserialize_str(Name)
+    }
+}
+
 /// The robot's body and its fixed reflexes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -391,6 +444,12 @@ pub struct Robot {
     /// of files): a binary memory never forgets.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub forget_after_ticks: Option<u32>,
+    /// Which colours that forgetting watches and drops: `all_recalled` (the default, left
+    /// out of files: the need's every recalled colour, forgotten only while the robot is at
+    /// all of them) or `sought` (the colour the robot is seeking for the need, alone). Only
+    /// with `forget_after_ticks`; intended model only.
+    #[serde(default, skip_serializing_if = "ForgetRule::is_default")]
+    pub forget_rule: ForgetRule,
     /// Start: x uniform in arena centre ± this, cm. Reference 50.
     pub start_half_width: f64,
     /// The robot's body radius, cm, where robots meet each other ([`sharing`]; walls stop
@@ -641,6 +700,7 @@ impl Config {
                 dwell_ticks: 10,
                 dwell_arms: DwellArms::Both,
                 forget_after_ticks: None,
+                forget_rule: ForgetRule::AllRecalled,
                 start_half_width: 50.0,
                 start_half_height: 40.0,
                 radius: sharing::DEFAULT_RADIUS,
@@ -764,9 +824,11 @@ impl Config {
     }
 
     /// Whether it uses what only the intended model has: sensor faults, environment
-    /// events, zones tied to a lamp, several robots, sharing.
+    /// events, zones tied to a lamp, several robots, sharing, a forgetting rule other than
+    /// the default (`robot.forget_rule`).
     pub fn uses_intended_only(&self) -> bool {
         !self.faults.is_empty()
+            || !self.robot.forget_rule.is_default()
             || !self.events.is_empty()
             || self.arena.robots > 1
             || !self.sharing.is_none()

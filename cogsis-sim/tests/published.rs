@@ -271,6 +271,42 @@ fn bad_models_and_mechanisms_are_refused() {
         "sensingg",
         &out_dir,
     );
+    // A forgetting rule is the intended model's: named when the published model is asked.
+    let mut rule: serde_json::Value =
+        serde_json::from_str(&Config::homeostasis().to_json().unwrap()).unwrap();
+    rule["robot"]["forget_after_ticks"] = 40.into();
+    rule["robot"]["forget_rule"] = "sought".into();
+    let file = dir.join("forget-rule.json");
+    std::fs::write(&file, rule.to_string()).unwrap();
+    assert_refused(
+        &run(&[
+            "experiment",
+            "homeostasis",
+            "--model",
+            "published",
+            "-c",
+            file.to_str().unwrap(),
+            "-o",
+            o,
+        ]),
+        "robot.forget_rule \"sought\" is the intended model's",
+        &out_dir,
+    );
+    // And a bad value is named by its path.
+    rule["robot"]["forget_rule"] = "forgetful".into();
+    std::fs::write(&file, rule.to_string()).unwrap();
+    assert_refused(
+        &run(&[
+            "experiment",
+            "homeostasis",
+            "-c",
+            file.to_str().unwrap(),
+            "-o",
+            o,
+        ]),
+        "robot.forget_rule must be \"all_recalled\" or \"sought\", got \"forgetful\"",
+        &out_dir,
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

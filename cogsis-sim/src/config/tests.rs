@@ -370,3 +370,44 @@ fn config_files_are_regular_and_small() {
     assert_eq!(Config::load(&link).unwrap(), Config::conflict());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `robot.forget_rule`: left out of files at its default (every preset's file as before),
+/// `sought` round-trips, a bad value is named by its path, and `sought` without
+/// `robot.forget_after_ticks` is refused.
+#[test]
+fn forget_rule_is_left_out_at_its_default_and_named_when_bad() {
+    for s in [Setup::Homeostasis, Setup::Conflict, Setup::Triad] {
+        let c = Config::preset(s);
+        assert_eq!(c.robot.forget_rule, ForgetRule::AllRecalled);
+        let json = c.to_json().unwrap();
+        assert!(!json.contains("forget_rule"), "{json}");
+    }
+    let mut c = Config::homeostasis();
+    c.robot.forget_after_ticks = Some(40);
+    c.robot.forget_rule = ForgetRule::Sought;
+    let json = c.to_json().unwrap();
+    assert!(json.contains("\"forget_rule\": \"sought\""), "{json}");
+    assert_eq!(Config::from_json(&json).unwrap(), c);
+    let written = json.replace("\"sought\"", "\"all_recalled\"");
+    assert_eq!(
+        Config::from_json(&written).unwrap().robot.forget_rule,
+        ForgetRule::AllRecalled
+    );
+    for bad in ["\"forgetful\"", "\"Sought\"", "3", "null"] {
+        let text = json.replace("\"sought\"", bad);
+        let e = Config::from_json(&text).unwrap_err();
+        assert_eq!(e.kind(), ConfigErrorKind::Parse, "{bad}");
+        let m = e.to_string();
+        assert!(m.contains("robot.forget_rule"), "{bad}: {m}");
+        assert!(m.contains("\"all_recalled\" or \"sought\""), "{bad}: {m}");
+    }
+    c.robot.forget_after_ticks = None;
+    let m = message(&c);
+    readable(&m);
+    assert_eq!(
+        m,
+        "robot.forget_rule \"sought\" needs robot.forget_after_ticks (the ticks before forgetting): set it, or leave forget_rule out"
+    );
+    assert!(c.uses_intended_only());
+    assert!(!Config::homeostasis().uses_intended_only());
+}

@@ -2,7 +2,8 @@
 //! channels, lamps and memory checked, each error naming its field by its path.
 
 use super::{
-    Channel, Config, ConfigError, ConfigErrorKind, MAX_CHANNELS, MAX_NEEDS, limits, num, wide,
+    Channel, Config, ConfigError, ConfigErrorKind, ForgetRule, MAX_CHANNELS, MAX_NEEDS, limits,
+    num, wide,
 };
 
 /// An invalid-value error with `msg`.
@@ -173,6 +174,14 @@ impl Config {
                 "robot.forget_after_ticks must be at least 1 tick (leave it out never to forget), got 0"
                     .into(),
             );
+        }
+        if self.robot.forget_rule != ForgetRule::AllRecalled
+            && self.robot.forget_after_ticks.is_none()
+        {
+            return bad(format!(
+                "robot.forget_rule \"{}\" needs robot.forget_after_ticks (the ticks before forgetting): set it, or leave forget_rule out",
+                self.robot.forget_rule.name()
+            ));
         }
         if t.cdm_steps_per_tick == 0 {
             return bad("timing.cdm_steps_per_tick must be at least 1, got 0".into());

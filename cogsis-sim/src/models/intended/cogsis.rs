@@ -15,13 +15,16 @@ use cogsis_cdm::{DecisionMaker, Flock, FlockConfig, NeedSet, attractors_for};
 use cogsis_cmm::{FixedCmm, words_for};
 use cogsis_control::{
     Behaviour as CtlBehaviour, ChromotaxisConfig, CogsisController, Combine, Command,
-    ControllerConfig, Ensemble, Goal, LastCommand, LearningConfig, MotivationConfig, MotivationWta,
-    NeedConfig, Obstacle, Polarity as CtlPolarity, Rule, ThresholdControl, WallTurn as CtlWallTurn,
+    ControllerConfig, Ensemble, ForgetRule as CtlForgetRule, Goal, LastCommand, LearningConfig,
+    MotivationConfig, MotivationWta, NeedConfig, Obstacle, Polarity as CtlPolarity, Rule,
+    ThresholdControl, WallTurn as CtlWallTurn,
 };
 use cogsis_sensors::UrgencyMapping;
 use rand_core::SeedableRng;
 
-use crate::config::{Channel, Config, MAX_CHANNELS, MAX_NEEDS, Need, Polarity, WallTurn};
+use crate::config::{
+    Channel, Config, ForgetRule, MAX_CHANNELS, MAX_NEEDS, Need, Polarity, WallTurn,
+};
 use crate::error::{SimError, SimErrorKind};
 use crate::models::Behaviour;
 use crate::models::intended::brain::{Act, Brain, BrainError, Senses};
@@ -154,6 +157,10 @@ fn controller_config<const N: usize>(
             enabled: learning,
             cue_level,
             forget_after: config.robot.forget_after_ticks,
+            forget_rule: match config.robot.forget_rule {
+                ForgetRule::AllRecalled => CtlForgetRule::AllRecalled,
+                ForgetRule::Sought => CtlForgetRule::Sought,
+            },
             ..LearningConfig::DEFAULT
         },
     }
@@ -709,6 +716,28 @@ mod tests {
         v["robot"].as_object_mut().unwrap().remove("dwell_arms");
         let c: Config = serde_json::from_value(v).unwrap();
         assert_eq!(c.robot.dwell_arms, DwellArms::Both);
+    }
+
+    /// `robot.forget_after_ticks` and `robot.forget_rule` reach the controller's learning
+    /// configuration.
+    #[test]
+    fn the_forgetting_rule_reaches_the_controller() {
+        let mut c = Config::homeostasis();
+        let l = controller_config::<2>(&c, Need::urgency_mapping, true, true).learning;
+        assert_eq!(
+            (l.forget_after, l.forget_rule),
+            (None, CtlForgetRule::AllRecalled)
+        );
+        c.robot.forget_after_ticks = Some(40);
+        for (rule, ctl) in [
+            (ForgetRule::AllRecalled, CtlForgetRule::AllRecalled),
+            (ForgetRule::Sought, CtlForgetRule::Sought),
+        ] {
+            c.robot.forget_rule = rule;
+            let l = controller_config::<2>(&c, Need::urgency_mapping, true, true).learning;
+            assert_eq!((l.forget_after, l.forget_rule), (Some(40), ctl));
+            assert!(CogsisBrain::<_, 2>::with_urgencies(&c, cdm(1).unwrap(), true).is_ok());
+        }
     }
 
     #[test]

@@ -144,6 +144,12 @@ impl Params {
                 config.setup.name()
             ))
         })?;
+        if !config.robot.forget_rule.is_default() {
+            return Err(bad(format!(
+                "the published model does not learn, so it has no forgetting rule: robot.forget_rule \"{}\" is the intended model's (leave it out, or run the intended model)",
+                config.robot.forget_rule.name()
+            )));
+        }
         if config.uses_intended_only() {
             return Err(bad(
                 "the published model has no sensor faults, environment events, zones tied to a lamp, several robots or sharing (faults, events, needs[].zone_lamp, arena.robots, sharing): run the intended model".into(),
@@ -271,5 +277,19 @@ mod tests {
         let mut one = Config::conflict();
         one.needs.pop();
         assert!(Params::new(&one).is_err());
+    }
+
+    /// A forgetting rule other than the default is the intended model's: refused by name.
+    #[test]
+    fn a_forgetting_rule_is_refused() {
+        let mut c = Config::homeostasis();
+        c.robot.forget_after_ticks = Some(40);
+        assert!(Params::new(&c).is_ok());
+        c.robot.forget_rule = crate::config::ForgetRule::Sought;
+        let e = Params::new(&c).unwrap_err().to_string();
+        assert!(
+            e.contains("robot.forget_rule \"sought\"") && e.contains("intended model"),
+            "{e}"
+        );
     }
 }
