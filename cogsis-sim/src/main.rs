@@ -41,8 +41,8 @@ enum Command {
         /// needs, intended model), traversal (time to reach each lamp from the other),
         /// ablation (the published model with each mechanism switched off alone; needs
         /// --setup), faults (both arms under sensor faults of growing size, intended model),
-        /// relocation (the charger moves; both arms with and without forgetting a stale
-        /// association), sharing (several untrained robots in one arena, with and without
+        /// relocation (the charger moves; both arms never forgetting a stale association,
+        /// and forgetting it under each of two rules), sharing (several untrained robots in one arena, with and without
         /// sharing their internal images).
         #[arg(value_enum)]
         experiment: ExperimentArg,

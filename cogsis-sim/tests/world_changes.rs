@@ -1,12 +1,13 @@
 //! Environment events and the relocation experiment: events apply at their time and in
 //! time order, bad events are refused naming their field, the relocated charger charges and
-//! the decoy does not, and `experiment relocation` writes its files.
+//! the decoy does not, and `experiment relocation` writes its files (three memories per
+//! arm).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use std::process::Command;
 
 use cogsis_sim::config::{Change, Config, Event, Lamp};
-use cogsis_sim::experiments::relocation::{MOVE_AT, relocated};
+use cogsis_sim::experiments::relocation::{MOVE_AT, Memory, relocated};
 use cogsis_sim::models::intended::{run_arm, world::World};
 use cogsis_sim::models::{Arm, Cause};
 
@@ -147,7 +148,7 @@ fn events_apply_in_time_order_and_are_checked() {
         assert!(e.contains(needle), "{needle:?} not in {e:?}");
     }
     // The published model refuses them.
-    let c = relocated(&base, true).unwrap();
+    let c = relocated(&base, Memory::AllRecalled).unwrap();
     let e = cogsis_sim::models::published::run_arm(&c, Arm::Cdm, 1, false).unwrap_err();
     assert!(e.to_string().contains("environment events"), "{e}");
     // Files with events round-trip; files without read as before.
@@ -167,12 +168,29 @@ fn the_relocation_experiment_writes_its_files() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let table = String::from_utf8_lossy(&o.stdout);
-    assert!(table.contains("forgetting against not"), "{table}");
+    for memory in ["forgets (all recalled)", "forgets the sought colour"] {
+        assert!(
+            table.contains(&format!("{memory:<25} against never forgets")),
+            "{table}"
+        );
+    }
     let csv = std::fs::read_to_string(out.join("relocation.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 2 * 2 * 4);
+    assert_eq!(csv.lines().count(), 1 + 2 * 3 * 4);
+    assert!(csv.starts_with("arm,memory,"), "{csv}");
+    for memory in ["never", "all_recalled", "sought"] {
+        assert_eq!(
+            csv.lines()
+                .filter(|l| l.split(',').nth(1) == Some(memory))
+                .count(),
+            2 * 4,
+            "{memory}"
+        );
+    }
     let s: serde_json::Value =
         serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(s["groups"].as_array().unwrap().len(), 4);
+    assert_eq!(s["groups"].as_array().unwrap().len(), 6);
+    assert_eq!(s["coping"].as_array().unwrap().len(), 4);
+    assert_eq!(s["coping"][1]["memory"], "sought");
     assert_eq!(s["move_minutes"], MOVE_AT / 60.0);
     assert!(out.join("boxplot.svg").is_file());
     let _ = std::fs::remove_dir_all(&dir);

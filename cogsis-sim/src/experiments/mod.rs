@@ -47,9 +47,9 @@ pub enum Experiment {
     /// Both arms under each kind of sensor fault at growing sizes (intended model), in the
     /// homeostasis setup unless given a configuration.
     Faults,
-    /// The charger moves under a lamp of another colour; both arms with and without the
-    /// option to forget a stale association (intended model, homeostasis setup unless given
-    /// a configuration).
+    /// The charger moves under a lamp of another colour; both arms with a memory that never
+    /// forgets and with forgetting a stale association under each rule (intended model,
+    /// homeostasis setup unless given a configuration).
     Relocation,
     /// Several untrained robots in one arena learning online, with and without sharing
     /// their internal images ([`sharing`]).
@@ -340,7 +340,7 @@ pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) 
         Experiment::Traversal => replicates * config.lamps.len() as u128 * intended,
         Experiment::Ablation(_) => replicates * 2 * ablation::rows() as u128 * published,
         Experiment::Faults => faults::runs(opts.replicates) as u128 * intended,
-        Experiment::Relocation => 4 * replicates * intended,
+        Experiment::Relocation => 6 * replicates * intended,
         Experiment::Sharing => {
             let robots = match config.arena.robots {
                 0 | 1 => sharing::DEFAULT_ROBOTS,
@@ -407,7 +407,7 @@ pub fn total_runs(experiment: Experiment, opts: &Options) -> usize {
         Experiment::Traversal => opts.config.as_ref().map_or(2, |c| c.lamps.len().max(1)),
         Experiment::Ablation(_) => 2 * ablation::rows(),
         Experiment::Faults => faults::runs(1),
-        Experiment::Relocation => 4,
+        Experiment::Relocation => 6,
         Experiment::Sharing => 2,
         _ => opts
             .models

@@ -10,19 +10,21 @@
 //! beside the stale charge → blue does not by itself turn the robot to the new charger (a
 //! new colour earlier in the order would, and the stale association would not matter). A binary
 //! memory never forgets, so the robot keeps seeking blue when its charge runs low. Each arm
-//! runs without and with the coping option, `robot.forget_after_ticks` = [`FORGET_AFTER`]
-//! (the controller drops an association after that many ticks at the recalled colour without
-//! the need's value rising, and can then learn the new one).
+//! runs with three memories ([`Memory`]): one that never forgets, and two that forget,
+//! `robot.forget_after_ticks` = [`FORGET_AFTER`] (the controller drops an association after
+//! that many ticks at a colour without the need's value rising, and can then learn the new
+//! one) under each `robot.forget_rule`: `all_recalled` (forget while at every colour
+//! recalled for the need) and `sought` (forget the colour being sought, alone).
 //!
-//! Reported per arm and option: survival, and the time from the move until the memory holds
-//! charge → amber (relearned), with the share of replicates that relearned at all; per arm,
-//! p and A of coping against not (X = with the option).
+//! Reported per arm and memory: survival, and the time from the move until the memory holds
+//! charge → amber (relearned), with the share of replicates that relearned at all; per arm
+//! and forgetting memory, p and A against the memory that never forgets (X = forgetting).
 
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::config::lab::LAB_SPREAD;
-use crate::config::{Change, Config, Event, Lamp};
+use crate::config::{Change, Config, Event, ForgetRule, Lamp};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::{Options, Outcome, cause_name};
 use crate::models::intended::cogsis::{self, Decider, Learning};
@@ -37,18 +39,62 @@ pub const MOVE_AT: f64 = 300.0;
 /// The new charger's colour, appended to the configuration's channels.
 pub const NEW_CHANNEL: &str = "amber";
 
-/// The coping option's patience, control ticks (18 s at the reference 0.45 s tick): long
+/// The forgetting memories' patience, control ticks (18 s at the reference 0.45 s tick): long
 /// enough not to drop a working lamp while still approaching it (`cogsis-control`'s
 /// forgetting tests: 10 ticks drops a working warming lamp on the way in).
 pub const FORGET_AFTER: u32 = 40;
 
-/// `base` with the charger relocated at [`MOVE_AT`] (see the module docs), and with or
-/// without the coping option.
+/// The robot's memory in one option of the experiment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Memory {
+    /// Never forgets (`robot.forget_after_ticks` left out).
+    Never,
+    /// Forgets after [`FORGET_AFTER`] ticks under `robot.forget_rule` `all_recalled`.
+    AllRecalled,
+    /// Forgets after [`FORGET_AFTER`] ticks under `robot.forget_rule` `sought`.
+    Sought,
+}
+
+impl Memory {
+    /// The three, in the order of the outputs.
+    pub const ALL: [Memory; 3] = [Memory::Never, Memory::AllRecalled, Memory::Sought];
+
+    /// The name in `relocation.csv` and `summary.json`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Memory::Never => "never",
+            Memory::AllRecalled => "all_recalled",
+            Memory::Sought => "sought",
+        }
+    }
+
+    /// The name in the table.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Memory::Never => "never forgets",
+            Memory::AllRecalled => "forgets (all recalled)",
+            Memory::Sought => "forgets the sought colour",
+        }
+    }
+
+    /// The forgetting rule, `None` for a memory that never forgets.
+    pub const fn rule(self) -> Option<ForgetRule> {
+        match self {
+            Memory::Never => None,
+            Memory::AllRecalled => Some(ForgetRule::AllRecalled),
+            Memory::Sought => Some(ForgetRule::Sought),
+        }
+    }
+}
+
+/// `base` with the charger relocated at [`MOVE_AT`] (see the module docs), and the robot's
+/// memory `memory`.
 ///
 /// # Errors
 /// A configuration without a need called `charge`, or with a channel called amber or no
 /// room for another channel.
-pub fn relocated(base: &Config, coping: bool) -> Result<Config, SimError> {
+pub fn relocated(base: &Config, memory: Memory) -> Result<Config, SimError> {
     let bad = |m: &str| SimError::new(SimErrorKind::Config, m.to_string());
     let charge = base
         .needs
@@ -78,7 +124,8 @@ pub fn relocated(base: &Config, coping: bool) -> Result<Config, SimError> {
             zone_of: Some(charge.name.clone()),
         },
     });
-    c.robot.forget_after_ticks = coping.then_some(FORGET_AFTER);
+    c.robot.forget_after_ticks = memory.rule().map(|_| FORGET_AFTER);
+    c.robot.forget_rule = memory.rule().unwrap_or_default();
     c.validate()?;
     Ok(c)
 }
@@ -88,8 +135,8 @@ pub fn relocated(base: &Config, coping: bool) -> Result<Config, SimError> {
 pub struct RelocationRow {
     /// `cdm` or `threshold`.
     pub arm: String,
-    /// Whether the coping option was on.
-    pub coping: bool,
+    /// `never`, `all_recalled` or `sought`.
+    pub memory: Memory,
     /// Replicate index.
     pub replicate: usize,
     /// Replicate seed.
@@ -107,8 +154,8 @@ pub struct RelocationRow {
 pub struct RelocationGroup {
     /// `cdm` or `threshold`.
     pub arm: String,
-    /// Whether the coping option was on.
-    pub coping: bool,
+    /// `never`, `all_recalled` or `sought`.
+    pub memory: Memory,
     /// Median survival, minutes.
     pub median_minutes: f64,
     /// Replicates alive at the cap.
@@ -121,14 +168,17 @@ pub struct RelocationGroup {
     pub median_relearn_minutes: f64,
 }
 
-/// Coping against not, per arm.
+/// A forgetting memory against the one that never forgets, per arm.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CopingEffect {
     /// `cdm` or `threshold`.
     pub arm: String,
-    /// Two-sided Mann–Whitney p, survival with against without the option.
+    /// The forgetting memory: `all_recalled` or `sought`.
+    pub memory: Memory,
+    /// Two-sided Mann–Whitney p, survival with this memory against the one that never
+    /// forgets.
     pub p: f64,
-    /// Vargha–Delaney A, X = with the option.
+    /// Vargha–Delaney A, X = this memory.
     pub a: f64,
     /// A's 95 % interval.
     pub a_ci95: [f64; 2],
@@ -139,24 +189,24 @@ pub struct CopingEffect {
 pub struct RelocationSummary {
     /// `"relocation"`.
     pub experiment: String,
-    /// Replicates per arm and option.
+    /// Replicates per arm and memory.
     pub replicates: usize,
     /// Experiment seed.
     pub seed: u64,
     /// When the charger moved, minutes.
     pub move_minutes: f64,
-    /// The coping option's patience, ticks.
+    /// The forgetting memories' patience, ticks.
     pub forget_after_ticks: u32,
-    /// Per arm and option.
+    /// Per arm and memory.
     pub groups: Vec<RelocationGroup>,
-    /// Per arm, coping against not.
+    /// Per arm and forgetting memory, against the memory that never forgets.
     pub coping: Vec<CopingEffect>,
 }
 
 /// A relocation outcome.
 #[derive(Debug, Clone)]
 pub struct Relocation {
-    /// The configuration before the move, without the option.
+    /// The configuration before the move, as given (its memory never forgets unless it says so).
     pub config: Config,
     /// `summary.json`.
     pub summary: RelocationSummary,
@@ -169,7 +219,11 @@ pub(crate) fn relocation(
     opts: &Options,
     progress: &(dyn Fn() + Sync),
 ) -> Result<Outcome, SimError> {
-    let configs = [relocated(&base, false)?, relocated(&base, true)?];
+    let configs = [
+        relocated(&base, Memory::Never)?,
+        relocated(&base, Memory::AllRecalled)?,
+        relocated(&base, Memory::Sought)?,
+    ];
     let amber = configs[0]
         .channel(NEW_CHANNEL)
         .map_or(usize::MAX, |c| c.index());
@@ -178,16 +232,15 @@ pub(crate) fn relocation(
         .iter()
         .position(|n| n.name == "charge")
         .unwrap_or(usize::MAX);
-    let worlds = [World::new(&configs[0]), World::new(&configs[1])];
-    let jobs: Vec<(Arm, bool, usize)> = Arm::ALL
+    let worlds = configs.each_ref().map(World::new);
+    let jobs: Vec<(Arm, usize, usize)> = Arm::ALL
         .into_iter()
-        .flat_map(|a| [false, true].map(move |c| (a, c)))
-        .flat_map(|(a, c)| (0..opts.replicates).map(move |i| (a, c, i)))
+        .flat_map(|a| (0..Memory::ALL.len()).map(move |k| (a, k)))
+        .flat_map(|(a, k)| (0..opts.replicates).map(move |i| (a, k, i)))
         .collect();
     let results: Vec<Result<RunResult, SimError>> = jobs
         .par_iter()
-        .map(|&(arm, coping, i)| {
-            let k = usize::from(coping);
+        .map(|&(arm, k, i)| {
             let (config, world) = (&configs[k], &worlds[k]);
             let seed = replicate_seed(opts.seed, i);
             let decider = match arm {
@@ -208,11 +261,11 @@ pub(crate) fn relocation(
         })
         .collect();
     let mut rows = Vec::with_capacity(jobs.len());
-    for (&(arm, coping, i), r) in jobs.iter().zip(results) {
+    for (&(arm, k, i), r) in jobs.iter().zip(results) {
         let r = r?;
         rows.push(RelocationRow {
             arm: arm.name().into(),
-            coping,
+            memory: Memory::ALL[k],
             replicate: i,
             seed: replicate_seed(opts.seed, i),
             survival_minutes: r.seconds / 60.0,
@@ -223,17 +276,17 @@ pub(crate) fn relocation(
                 .map(|t| (t - MOVE_AT) / 60.0),
         });
     }
-    let group = |arm: Arm, coping: bool| -> Vec<&RelocationRow> {
+    let group = |arm: Arm, memory: Memory| -> Vec<&RelocationRow> {
         rows.iter()
-            .filter(|r| r.arm == arm.name() && r.coping == coping)
+            .filter(|r| r.arm == arm.name() && r.memory == memory)
             .collect()
     };
     let mut groups = Vec::new();
     let mut effects = Vec::new();
     for arm in Arm::ALL {
         let mut survival = Vec::new();
-        for coping in [false, true] {
-            let g = group(arm, coping);
+        for memory in Memory::ALL {
+            let g = group(arm, memory);
             let minutes: Vec<f64> = g.iter().map(|r| r.survival_minutes).collect();
             let alive = g
                 .iter()
@@ -242,7 +295,7 @@ pub(crate) fn relocation(
             let relearn: Vec<f64> = g.iter().filter_map(|r| r.relearned_minutes).collect();
             groups.push(RelocationGroup {
                 arm: arm.name().into(),
-                coping,
+                memory,
                 median_minutes: stats::median(&minutes),
                 censored: g.iter().filter(|r| r.cause == "survived").count(),
                 died_before_move: g.len() - alive,
@@ -255,20 +308,23 @@ pub(crate) fn relocation(
             });
             survival.push(minutes);
         }
-        let (without, with) = (&survival[0], &survival[1]);
-        effects.push(CopingEffect {
-            arm: arm.name().into(),
-            p: stats::mann_whitney(with, without)?.p,
-            a: stats::vargha_delaney_a(with, without)?,
-            a_ci95: stats::bootstrap_a(
-                with,
-                without,
-                Bootstrap {
-                    seed: opts.seed,
-                    ..Bootstrap::default()
-                },
-            )?,
-        });
+        let without = &survival[0];
+        for (memory, with) in Memory::ALL.into_iter().zip(&survival).skip(1) {
+            effects.push(CopingEffect {
+                arm: arm.name().into(),
+                memory,
+                p: stats::mann_whitney(with, without)?.p,
+                a: stats::vargha_delaney_a(with, without)?,
+                a_ci95: stats::bootstrap_a(
+                    with,
+                    without,
+                    Bootstrap {
+                        seed: opts.seed,
+                        ..Bootstrap::default()
+                    },
+                )?,
+            });
+        }
     }
     let summary = RelocationSummary {
         experiment: "relocation".into(),
@@ -293,8 +349,20 @@ mod tests {
     #[test]
     fn the_charger_moves_under_a_new_colour_and_the_blue_lamp_stays() {
         let base = Config::homeostasis();
-        let c = relocated(&base, true).unwrap();
+        let c = relocated(&base, Memory::AllRecalled).unwrap();
         assert_eq!(c.robot.forget_after_ticks, Some(FORGET_AFTER));
+        assert_eq!(c.robot.forget_rule, ForgetRule::AllRecalled);
+        let sought = relocated(&base, Memory::Sought).unwrap();
+        assert_eq!(
+            (sought.robot.forget_after_ticks, sought.robot.forget_rule),
+            (Some(FORGET_AFTER), ForgetRule::Sought)
+        );
+        let mut same = sought.clone();
+        same.robot.forget_rule = ForgetRule::AllRecalled;
+        assert_eq!(
+            same, c,
+            "the two forgetting memories differ in the rule alone"
+        );
         assert_eq!(c.lamps.len(), 2);
         assert_eq!(c.events.len(), 1);
         let mut w = World::new(&c);
@@ -313,12 +381,13 @@ mod tests {
         );
         assert_eq!(c.memory[1], [false, false, true, false]);
         assert!(w.light(224.0, 58.0)[2] > 150.0, "the decoy is still lit");
+        let never = relocated(&base, Memory::Never).unwrap();
         assert_eq!(
-            relocated(&base, false).unwrap().robot.forget_after_ticks,
-            None
+            (never.robot.forget_after_ticks, never.robot.forget_rule),
+            (None, ForgetRule::AllRecalled)
         );
         let mut has_amber = base.clone();
         has_amber.channels[1] = NEW_CHANNEL.into();
-        assert!(relocated(&has_amber, false).is_err());
+        assert!(relocated(&has_amber, Memory::Never).is_err());
     }
 }

@@ -13,10 +13,15 @@ pub use files::{check_writable, publish, write_all, write_file};
 
 use crate::config::num;
 use crate::error::{SimError, SimErrorKind};
+use crate::experiments::relocation::Memory;
 use crate::experiments::sweep::{self, SweepSummary};
 use crate::experiments::{Ablation, Comparison, Model, Outcome, Replayed};
 use crate::models::published::light::Light;
 use crate::models::{Arm, RunResult};
+
+/// The relocation box plot's width, px: six boxes with labels such as "threshold, all
+/// recalled" (the other box plots are 560 px wide).
+const RELOCATION_PLOT_WIDTH: u32 = 960;
 
 /// A rendered output file: its name in the output folder and its contents.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -427,15 +432,16 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                 .groups
                 .iter()
                 .map(|g| {
-                    let label = format!(
-                        "{}, {}",
-                        g.arm,
-                        if g.coping { "forgets" } else { "never forgets" }
-                    );
+                    let memory = match g.memory {
+                        Memory::Never => "never",
+                        Memory::AllRecalled => "all recalled",
+                        Memory::Sought => "sought",
+                    };
+                    let label = format!("{}, {memory}", g.arm);
                     let v = r
                         .rows
                         .iter()
-                        .filter(|x| x.arm == g.arm && x.coping == g.coping)
+                        .filter(|x| x.arm == g.arm && x.memory == g.memory)
                         .map(|x| x.survival_minutes)
                         .collect();
                     (label, v)
@@ -451,17 +457,18 @@ pub fn render(outcome: &Outcome) -> Result<Vec<File>, SimError> {
                 csv("relocation.csv", &r.rows)?,
                 svg(
                     "boxplot.svg",
-                    plot::boxplot(
+                    plot::boxplot_wide(
                         &format!(
                             "relocation, intended model: the charger moves at {} min",
                             num(s.move_minutes)
                         ),
                         &format!(
-                            "survival, {} replicates per arm and option, seed {}; forgetting after {} ticks; dashed: cap",
+                            "survival, {} replicates per arm and memory, seed {}; forgetting after {} ticks at every recalled colour (all recalled) or at the sought one (sought); dashed: cap",
                             s.replicates, s.seed, s.forget_after_ticks
                         ),
                         &arms,
                         cap,
+                        RELOCATION_PLOT_WIDTH,
                     )?,
                 ),
             ])

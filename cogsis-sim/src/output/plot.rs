@@ -97,6 +97,31 @@ pub fn boxplot(
         "survival (simulated minutes)",
         "decision maker",
         &[cap_minutes],
+        BOXPLOT_WIDTH,
+    )
+}
+
+/// [`boxplot`] `width` px wide (for more or longer labels than 560 px hold), the x axis
+/// named "arm, memory" (relocation).
+///
+/// # Errors
+/// Drawing errors.
+pub fn boxplot_wide(
+    title: &str,
+    subtitle: &str,
+    arms: &[(&str, &[f64])],
+    cap_minutes: f64,
+    width: u32,
+) -> Result<String, SimError> {
+    boxplot_inner(
+        title,
+        subtitle,
+        arms,
+        cap_minutes * 1.05,
+        "survival (simulated minutes)",
+        "arm, memory",
+        &[cap_minutes],
+        width,
     )
 }
 
@@ -202,6 +227,7 @@ pub fn boxplot_seconds(
         "time to reach the lamp (simulated seconds)",
         "target",
         &[45.0, 54.0],
+        BOXPLOT_WIDTH,
     )
 }
 
@@ -241,6 +267,10 @@ impl BoxStats {
     }
 }
 
+/// The box plots' width, px, unless wider is asked for ([`boxplot_wide`]).
+const BOXPLOT_WIDTH: u32 = 560;
+
+#[allow(clippy::too_many_arguments)]
 fn boxplot_inner(
     title: &str,
     subtitle: &str,
@@ -249,11 +279,12 @@ fn boxplot_inner(
     y_desc: &str,
     x_desc: &str,
     lines: &[f64],
+    width: u32,
 ) -> Result<String, SimError> {
     register();
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (560, 460)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (width, 460)).into_drawing_area();
         root.fill(&WHITE).map_err(err("boxplot"))?;
         let (top, body) = root.split_vertically(46);
         top.draw_text(title, &(FAMILY, 19).into_font().color(&BLACK), (14, 6))
@@ -302,14 +333,16 @@ fn boxplot_inner(
             let Some(b) = BoxStats::new(data) else {
                 continue;
             };
-            // The paper's two arms blue and red, the others a colour each.
+            // The paper's two arms blue and red, the others a colour each (a sixth box,
+            // relocation's, grey-blue).
             let colour = [
                 DARK_BLUE,
                 DARK_RED,
                 RGBColor(0, 140, 110),
                 RGBColor(150, 100, 0),
                 RGBColor(130, 50, 160),
-            ][i % 5];
+                RGBColor(70, 110, 130),
+            ][i % 6];
             let x = i as f64;
             let (w, cap) = (0.28, 0.12);
             let [q1, med, q3] = b.quartiles.map(|v| clip(v, 0.0, ymax));

@@ -183,22 +183,22 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             let s = &r.summary;
             let _ = writeln!(
                 out,
-                "relocation: the charger moves at {} min; {} replicates per arm and option, seed {} ({secs:.2} s wall, {jobs})",
+                "relocation: the charger moves at {} min; {} replicates per arm and memory, seed {} ({secs:.2} s wall, {jobs})",
                 crate::config::num(s.move_minutes),
                 s.replicates,
                 s.seed
             );
             let _ = writeln!(
                 out,
-                "  {:<10} {:<14} {:>8} {:>5} {:>8} {:>10} {:>14}",
+                "  {:<10} {:<25} {:>8} {:>5} {:>8} {:>10} {:>14}",
                 "arm", "memory", "median", "cap", "dead", "relearned", "relearn (min)"
             );
             for g in &s.groups {
                 let _ = writeln!(
                     out,
-                    "  {:<10} {:<14} {:>8.2} {:>5} {:>8} {:>9.0}% {:>14.2}",
+                    "  {:<10} {:<25} {:>8.2} {:>5} {:>8} {:>9.0}% {:>14.2}",
                     g.arm,
-                    if g.coping { "forgets" } else { "never forgets" },
+                    g.memory.label(),
                     g.median_minutes,
                     g.censored,
                     g.died_before_move,
@@ -209,8 +209,9 @@ pub fn table(outcome: &Outcome, elapsed: Duration, jobs: usize) -> String {
             for e in &s.coping {
                 let _ = writeln!(
                     out,
-                    "  {:<10} forgetting against not: {}, p = {}",
+                    "  {:<10} {:<25} against never forgets: {}, p = {}",
                     e.arm,
+                    e.memory.label(),
                     a_text(e.a, e.a_ci95),
                     p_text(e.p)
                 );
