@@ -292,6 +292,28 @@ fn bad_models_and_mechanisms_are_refused() {
         "robot.forget_rule \"sought\" is the intended model's",
         &out_dir,
     );
+    // So is a forgetting delay on its own: refused, not ignored.
+    let mut delay = rule.clone();
+    delay["robot"]
+        .as_object_mut()
+        .unwrap()
+        .remove("forget_rule");
+    let delay_file = dir.join("forget-delay.json");
+    std::fs::write(&delay_file, delay.to_string()).unwrap();
+    assert_refused(
+        &run(&[
+            "experiment",
+            "homeostasis",
+            "--model",
+            "published",
+            "-c",
+            delay_file.to_str().unwrap(),
+            "-o",
+            o,
+        ]),
+        "robot.forget_after_ticks 40 is the intended model's",
+        &out_dir,
+    );
     // And a bad value is named by its path.
     rule["robot"]["forget_rule"] = "forgetful".into();
     std::fs::write(&file, rule.to_string()).unwrap();

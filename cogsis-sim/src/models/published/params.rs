@@ -150,6 +150,11 @@ impl Params {
                 config.robot.forget_rule.name()
             )));
         }
+        if let Some(n) = config.robot.forget_after_ticks {
+            return Err(bad(format!(
+                "the published model does not learn, so it does not forget: robot.forget_after_ticks {n} is the intended model's (leave it out, or run the intended model)"
+            )));
+        }
         if config.uses_intended_only() {
             return Err(bad(
                 "the published model has no sensor faults, environment events, zones tied to a lamp, several robots or sharing (faults, events, needs[].zone_lamp, arena.robots, sharing): run the intended model".into(),
@@ -279,12 +284,18 @@ mod tests {
         assert!(Params::new(&one).is_err());
     }
 
-    /// A forgetting rule other than the default is the intended model's: refused by name.
+    /// Forgetting is the intended model's (the published model does not learn): a delay or
+    /// a rule other than the default is refused by name, not ignored.
     #[test]
-    fn a_forgetting_rule_is_refused() {
+    fn forgetting_is_refused() {
         let mut c = Config::homeostasis();
-        c.robot.forget_after_ticks = Some(40);
         assert!(Params::new(&c).is_ok());
+        c.robot.forget_after_ticks = Some(40);
+        let e = Params::new(&c).unwrap_err().to_string();
+        assert!(
+            e.contains("robot.forget_after_ticks 40") && e.contains("intended model"),
+            "{e}"
+        );
         c.robot.forget_rule = crate::config::ForgetRule::Sought;
         let e = Params::new(&c).unwrap_err().to_string();
         assert!(
