@@ -147,8 +147,9 @@ fn events_apply_in_time_order_and_are_checked() {
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains(needle), "{needle:?} not in {e:?}");
     }
-    // The published model refuses them.
-    let c = relocated(&base, Memory::AllRecalled).unwrap();
+    // The published model refuses them (a memory that never forgets: a forgetting delay
+    // would be refused first, by its own name).
+    let c = relocated(&base, Memory::Never).unwrap();
     let e = cogsis_sim::models::published::run_arm(&c, Arm::Cdm, 1, false).unwrap_err();
     assert!(e.to_string().contains("environment events"), "{e}");
     // Files with events round-trip; files without read as before.
