@@ -11,6 +11,9 @@ use crate::image::InternalImage;
 use crate::pattern::{Pattern, PatternMut, for_each_one, word_mask};
 use crate::storage::{Storage, StorageMut};
 
+#[cfg(feature = "alloc")]
+pub use heap::{Cmm, MAX_HEAP_WORDS};
+
 /// Output words per block in the Willshaw AND (a 128-byte stack buffer).
 const AND_BLOCK_WORDS: usize = 16;
 /// Output words per block when sums are needed (256 outputs, a 1 KiB stack buffer).
@@ -110,16 +113,6 @@ pub type FixedCmm<const W: usize> = CmmBase<[u64; W]>;
 pub type CmmView<'a> = CmmBase<&'a [u64]>;
 /// A borrowed, writable memory: train without being generic over the storage.
 pub type CmmViewMut<'a> = CmmBase<&'a mut [u64]>;
-/// A run-time sized, heap-backed memory.
-#[cfg(feature = "alloc")]
-#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
-pub type Cmm = CmmBase<alloc::vec::Vec<u64>>;
-
-/// The most words a heap-backed [`Cmm`] can ask for: a `Vec<u64>` may not exceed
-/// `isize::MAX` bytes.
-#[cfg(feature = "alloc")]
-#[cfg_attr(docsrs, doc(cfg(feature = "alloc")))]
-pub const MAX_HEAP_WORDS: usize = isize::MAX.unsigned_abs() / core::mem::size_of::<u64>();
 
 /// Checks a shape and returns (words per row, words needed).
 fn shape_words(inputs: usize, outputs: usize, capacity: usize) -> Result<(usize, usize), CmmError> {
@@ -187,66 +180,6 @@ impl<const W: usize> CmmBase<[u64; W]> {
         let mut m = Self::new(other.inputs, other.outputs)?;
         m.merge(other)?;
         Ok(m)
-    }
-}
-
-#[cfg(feature = "alloc")]
-impl CmmBase<alloc::vec::Vec<u64>> {
-    /// An empty `inputs × outputs` memory on the heap.
-    ///
-    /// The allocation is fallible: a shape the heap cannot hold is an error, never a panic or
-    /// an abort.
-    ///
-    /// # Errors
-    /// [`CmmError::EmptyShape`] if a side is zero; [`CmmError::Capacity`] if the word count
-    /// overflows `usize` or exceeds [`MAX_HEAP_WORDS`] (then `capacity_words` is
-    /// [`MAX_HEAP_WORDS`]), or if the allocator refuses the words (then `capacity_words` is 0).
-    pub fn new(inputs: usize, outputs: usize) -> Result<Self, CmmError> {
-        let (wpr, needed) = shape_words(inputs, outputs, MAX_HEAP_WORDS)?;
-        let mut words = alloc::vec::Vec::new();
-        if words.try_reserve_exact(needed).is_err() {
-            return Err(CmmError::Capacity {
-                inputs,
-                outputs,
-                needed_words: needed,
-                capacity_words: 0,
-            });
-        }
-        words.resize(needed, 0);
-        Ok(Self {
-            inputs,
-            outputs,
-            wpr,
-            words,
-        })
-    }
-
-    /// Wraps raw words after the checks of [`CmmView::from_words`].
-    #[cfg(feature = "serde")]
-    pub(crate) fn from_raw_words(
-        inputs: usize,
-        outputs: usize,
-        words: alloc::vec::Vec<u64>,
-    ) -> Result<Self, CmmError> {
-        let (wpr, _) = shape_words(inputs, outputs, usize::MAX - 1)?;
-        check_words(inputs, outputs, wpr, &words)?;
-        Ok(Self {
-            inputs,
-            outputs,
-            wpr,
-            words,
-        })
-    }
-
-    /// A heap copy of any memory.
-    #[must_use]
-    pub fn from_memory<T: Storage>(other: &CmmBase<T>) -> Self {
-        Self {
-            inputs: other.inputs,
-            outputs: other.outputs,
-            wpr: other.wpr,
-            words: other.used().to_vec(),
-        }
     }
 }
 
@@ -1370,6 +1303,9 @@ impl<S: Storage> fmt::Display for CmmBase<S> {
         Ok(())
     }
 }
+
+#[cfg(feature = "alloc")]
+mod heap;
 
 mod internal_image;
 
