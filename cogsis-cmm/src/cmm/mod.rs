@@ -11,6 +11,9 @@ use crate::image::InternalImage;
 use crate::pattern::{Pattern, PatternMut, for_each_one, word_mask};
 use crate::storage::{Storage, StorageMut};
 
+use active::{Active, for_each_nonzero};
+use planes::{PLANE_BLOCK_WORDS, Planes, planes_for};
+
 #[cfg(feature = "alloc")]
 pub use heap::{Cmm, MAX_HEAP_WORDS};
 
@@ -833,198 +836,6 @@ impl<S: Storage> CmmBase<S> {
 /// instead of bit-sliced counters.
 const SMALL_WORK: usize = 64;
 
-/// Output words per block of bit-sliced counters.
-const PLANE_BLOCK_WORDS: usize = 2;
-/// Bit planes of the counters (288 bytes of stack per counter): enough for cues with fewer
-/// than 2¹⁶ active inputs; larger cues fall back to integer sums.
-const MAX_PLANES: usize = 18;
-
-/// Planes needed for counts and signed sums of `active` rows, shifted by a θ ≤ `active`:
-/// values in [−2k, 2k] need bits(k) + 2 planes in two's complement.
-fn planes_for(active: usize) -> Option<usize> {
-    let used = (usize::BITS - active.leading_zeros()) as usize + 2;
-    (used <= MAX_PLANES).then_some(used)
-}
-
-/// Bit-sliced counters for a block of outputs: plane `p`, word `w` holds bit `p` (two's
-/// complement) of the counters of outputs `64 w .. 64 w + 63` of the block.
-struct Planes {
-    p: [[u64; PLANE_BLOCK_WORDS]; MAX_PLANES],
-    used: usize,
-}
-
-impl Planes {
-    #[inline]
-    fn new(used: usize) -> Self {
-        Self {
-            p: [[0; PLANE_BLOCK_WORDS]; MAX_PLANES],
-            used: used.min(MAX_PLANES),
-        }
-    }
-
-    /// Zeroes the planes in use (the others are never touched).
-    #[inline]
-    fn zero(&mut self) {
-        for plane in self.p.iter_mut().take(self.used) {
-            *plane = [0; PLANE_BLOCK_WORDS];
-        }
-    }
-
-    /// Adds 1 to the counters of the lanes set in `row` (up to one block of words).
-    #[inline]
-    fn inc(&mut self, row: &[u64]) {
-        let mut carry = [0u64; PLANE_BLOCK_WORDS];
-        for (c, &x) in carry.iter_mut().zip(row) {
-            *c = x;
-        }
-        for plane in self.p.iter_mut().take(self.used) {
-            let mut any = 0;
-            for (a, c) in plane.iter_mut().zip(carry.iter_mut()) {
-                let t = *a & *c;
-                *a ^= *c;
-                *c = t;
-                any |= t;
-            }
-            if any == 0 {
-                break;
-            }
-        }
-    }
-
-    /// `self −= other`, lane by lane (bit-serial two's-complement subtraction).
-    #[inline]
-    fn sub_assign(&mut self, other: &Planes) {
-        let mut borrow = [0u64; PLANE_BLOCK_WORDS];
-        for (plane, sub) in self.p.iter_mut().zip(&other.p).take(self.used) {
-            for ((a, &b), br) in plane.iter_mut().zip(sub).zip(borrow.iter_mut()) {
-                let d = *a ^ b ^ *br;
-                *br = (!*a & b) | (!(*a ^ b) & *br);
-                *a = d;
-            }
-        }
-    }
-
-    /// The lanes whose counter + `c` is negative (the sign plane of a bit-serial add of the
-    /// constant), without changing the counters.
-    #[inline]
-    fn negative_after_add(&self, c: i64) -> [u64; PLANE_BLOCK_WORDS] {
-        let mut carry = [0u64; PLANE_BLOCK_WORDS];
-        let mut sum = [0u64; PLANE_BLOCK_WORDS];
-        for (p, plane) in self.p.iter().take(self.used).enumerate() {
-            let cb = if (c >> p.min(63)) & 1 == 1 { !0 } else { 0 };
-            for ((s, k), &a) in sum.iter_mut().zip(carry.iter_mut()).zip(plane) {
-                *s = a ^ cb ^ *k;
-                *k = (a & cb) | (*k & (a ^ cb));
-            }
-        }
-        sum
-    }
-}
-
-/// Active inputs remembered once per recall, so the blocks of outputs need not rescan the
-/// cue; cues with more than this many active inputs are rescanned per block instead.
-const ACTIVE_CAP: usize = 64;
-
-/// The active inputs of a cue, if there are at most [`ACTIVE_CAP`] of them.
-struct Active {
-    idx: [u32; ACTIVE_CAP],
-    sign: [i8; ACTIVE_CAP],
-    len: usize,
-    /// Active inputs in all, also past the cap.
-    count: usize,
-    overflow: bool,
-}
-
-impl Active {
-    fn empty() -> Self {
-        Self {
-            idx: [0; ACTIVE_CAP],
-            sign: [0; ACTIVE_CAP],
-            len: 0,
-            count: 0,
-            overflow: false,
-        }
-    }
-
-    #[inline]
-    fn push(&mut self, i: usize, c: i8) {
-        self.count += 1;
-        match (
-            u32::try_from(i),
-            self.idx.get_mut(self.len),
-            self.sign.get_mut(self.len),
-        ) {
-            (Ok(i), Some(slot), Some(sg)) => {
-                *slot = i;
-                *sg = c;
-                self.len += 1;
-            }
-            _ => self.overflow = true,
-        }
-    }
-
-    fn binary<P: Pattern + ?Sized>(input: &P, len: usize) -> Self {
-        let mut a = Self::empty();
-        for_each_one(input, len, |i| a.push(i, 1));
-        a
-    }
-
-    fn signed(cue: &[i8]) -> Self {
-        let mut a = Self::empty();
-        for_each_nonzero(cue, |i, c| a.push(i, c));
-        a
-    }
-
-    #[inline]
-    fn for_each_binary<P: Pattern + ?Sized>(
-        &self,
-        input: &P,
-        len: usize,
-        mut f: impl FnMut(usize),
-    ) {
-        if self.overflow {
-            for_each_one(input, len, f);
-        } else {
-            for &i in self.idx.iter().take(self.len) {
-                f(i as usize);
-            }
-        }
-    }
-
-    #[inline]
-    fn for_each_signed(&self, cue: &[i8], mut f: impl FnMut(usize, i8)) {
-        if self.overflow {
-            for_each_nonzero(cue, f);
-        } else {
-            for (&i, &c) in self.idx.iter().zip(&self.sign).take(self.len) {
-                f(i as usize, c);
-            }
-        }
-    }
-}
-
-/// Calls `f(i, cue[i])` for every non-zero entry, skipping zero runs eight at a time.
-#[inline]
-fn for_each_nonzero(cue: &[i8], mut f: impl FnMut(usize, i8)) {
-    let mut chunks = cue.chunks_exact(8);
-    let mut base = 0;
-    for ch in chunks.by_ref() {
-        if ch.iter().fold(0u8, |acc, &c| acc | c as u8) != 0 {
-            for (k, &c) in ch.iter().enumerate() {
-                if c != 0 {
-                    f(base + k, c);
-                }
-            }
-        }
-        base += 8;
-    }
-    for (k, &c) in chunks.remainder().iter().enumerate() {
-        if c != 0 {
-            f(base + k, c);
-        }
-    }
-}
-
 /// Adds `step` to `sums[64 w + b]` for every set bit `b` of word `w` of `row`.
 #[inline]
 fn add_row_bits<T: Copy>(row: &[u64], sums: &mut [T], step: T, add: fn(T, T) -> T) {
@@ -1307,7 +1118,9 @@ impl<S: Storage> fmt::Display for CmmBase<S> {
 #[cfg(feature = "alloc")]
 mod heap;
 
+mod active;
 mod internal_image;
+mod planes;
 
 #[cfg(test)]
 #[cfg(feature = "alloc")]
