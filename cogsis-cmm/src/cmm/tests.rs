@@ -1,6 +1,9 @@
 //! Unit tests of the private recall paths: the bit-sliced counters against integer sums,
 //! L-max's binary search, the integer-sum fallback past the planes, the non-zero scan.
 
+use super::active::for_each_nonzero;
+use super::planes::planes_for;
+use super::recall::write_block;
 use super::*;
 use alloc::vec;
 use alloc::vec::Vec;

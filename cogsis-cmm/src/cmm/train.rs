@@ -2,7 +2,8 @@
 //! [`untrain`](CmmBase::untrain) (forgetting, `M &= !outer(input, output)`), single bits,
 //! clearing, merging, and the writable view.
 
-use super::{AND_BLOCK_WORDS, CmmBase, CmmViewMut};
+use super::recall::AND_BLOCK_WORDS;
+use super::{CmmBase, CmmViewMut};
 use crate::error::CmmError;
 #[cfg(doc)]
 use crate::image::InternalImage;
