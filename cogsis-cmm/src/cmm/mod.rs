@@ -1,4 +1,15 @@
 //! The binary Correlation Matrix Memory: [`CmmBase`] and its storages.
+//!
+//! This file holds the type itself: [`CmmBase`] and its aliases, the shape and word checks,
+//! the constructors of the fixed and borrowed memories, read access, [`Associations`] and
+//! the `PartialEq`, `Debug` and `Display` impls. The rest, one idea a file:
+//!
+//! * `heap.rs`: the run-time sized [`Cmm`] (feature `alloc`);
+//! * `train.rs`: writing (train, untrain, set, clear, merge);
+//! * `recall.rs`: [`Threshold`], the sums and every recall path, on top of
+//!   `planes.rs` (bit-sliced counters) and `active.rs` (the active inputs of a cue);
+//! * `internal_image.rs`: the [`InternalImage`](crate::InternalImage) impl;
+//! * `tests.rs`: unit tests of the private recall paths.
 
 use core::fmt;
 
@@ -9,10 +20,20 @@ use crate::error::CmmError;
 use crate::pattern::{Pattern, PatternMut, word_mask};
 use crate::storage::Storage;
 
-pub use recall::Threshold;
+mod active;
+#[cfg(feature = "alloc")]
+mod heap;
+mod internal_image;
+mod planes;
+mod recall;
+#[cfg(test)]
+#[cfg(feature = "alloc")]
+mod tests;
+mod train;
 
 #[cfg(feature = "alloc")]
 pub use heap::{Cmm, MAX_HEAP_WORDS};
+pub use recall::Threshold;
 
 /// Words needed by an `inputs × outputs` memory: `inputs × ⌈outputs / 64⌉`
 /// (`usize::MAX` if that overflows). Use it to size a [`FixedCmm`]:
@@ -431,16 +452,3 @@ impl<S: Storage> fmt::Display for CmmBase<S> {
         Ok(())
     }
 }
-
-#[cfg(feature = "alloc")]
-mod heap;
-
-mod active;
-mod internal_image;
-mod planes;
-mod recall;
-mod train;
-
-#[cfg(test)]
-#[cfg(feature = "alloc")]
-mod tests;
