@@ -1,11 +1,12 @@
 //! The run-time sized memory (feature `alloc`): [`Cmm`], `Vec`-backed, and its
 //! constructors. Its allocation is fallible: a shape the heap cannot hold is an error.
 
+use super::CmmBase;
 #[cfg(doc)]
 use super::CmmView;
 #[cfg(feature = "serde")]
-use super::check_words;
-use super::{CmmBase, shape_words};
+use super::base::check_words;
+use super::base::shape_words;
 use crate::error::CmmError;
 use crate::storage::Storage;
 
