@@ -12,7 +12,9 @@ use crate::storage::{Storage, StorageMut};
 
 /// Applies `op(row_word, output_word)` to every active input's row of `words`
 /// (`shape` = inputs, outputs, words per row), the output packed 1024 bits at a time (a block
-/// with no active output is skipped): training ORs, forgetting clears.
+/// with no active output is skipped): training ORs, forgetting clears. `#[inline]`: in its
+/// own module it would otherwise be compiled apart from `train`, one call more per training.
+#[inline]
 fn apply_blocks<P, Q>(
     words: &mut [u64],
     (inputs, outputs, wpr): (usize, usize, usize),
