@@ -271,15 +271,12 @@ fn bad_models_and_mechanisms_are_refused() {
         "sensingg",
         &out_dir,
     );
-    // A forgetting rule is the intended model's: named when the published model is asked.
-    let mut rule: serde_json::Value =
-        serde_json::from_str(&Config::homeostasis().to_json().unwrap()).unwrap();
-    rule["robot"]["forget_after_ticks"] = 40.into();
-    rule["robot"]["forget_rule"] = "sought".into();
-    let file = dir.join("forget-rule.json");
-    std::fs::write(&file, rule.to_string()).unwrap();
-    assert_refused(
-        &run(&[
+    // Forgetting is the intended model's: a rule, or a delay on its own, is named (not
+    // ignored) when the published model is asked.
+    let published_with = |cfg: &serde_json::Value, name: &str| {
+        let file = dir.join(name);
+        std::fs::write(&file, cfg.to_string()).unwrap();
+        run(&[
             "experiment",
             "homeostasis",
             "--model",
@@ -288,32 +285,24 @@ fn bad_models_and_mechanisms_are_refused() {
             file.to_str().unwrap(),
             "-o",
             o,
-        ]),
+        ])
+    };
+    let mut rule: serde_json::Value =
+        serde_json::from_str(&Config::homeostasis().to_json().unwrap()).unwrap();
+    rule["robot"]["forget_after_ticks"] = 40.into();
+    let delay = rule.clone();
+    rule["robot"]["forget_rule"] = "sought".into();
+    assert_refused(
+        &published_with(&rule, "forget-rule.json"),
         "robot.forget_rule \"sought\" is the intended model's",
         &out_dir,
     );
-    // So is a forgetting delay on its own: refused, not ignored.
-    let mut delay = rule.clone();
-    delay["robot"]
-        .as_object_mut()
-        .unwrap()
-        .remove("forget_rule");
-    let delay_file = dir.join("forget-delay.json");
-    std::fs::write(&delay_file, delay.to_string()).unwrap();
     assert_refused(
-        &run(&[
-            "experiment",
-            "homeostasis",
-            "--model",
-            "published",
-            "-c",
-            delay_file.to_str().unwrap(),
-            "-o",
-            o,
-        ]),
+        &published_with(&delay, "forget-delay.json"),
         "robot.forget_after_ticks 40 is the intended model's",
         &out_dir,
     );
+    let file = dir.join("forget-rule.json");
     // And a bad value is named by its path.
     rule["robot"]["forget_rule"] = "forgetful".into();
     std::fs::write(&file, rule.to_string()).unwrap();
