@@ -340,6 +340,18 @@ impl<S: Storage> CmmBase<S> {
         }
     }
 
+    /// The output pattern of an association to train or untrain (read, not written).
+    pub(super) fn check_taught_output<Q: Pattern + ?Sized>(&self, q: &Q) -> Result<(), CmmError> {
+        if q.fits_len(self.outputs) {
+            Ok(())
+        } else {
+            Err(CmmError::OutputLength {
+                expected: self.outputs,
+                found: q.reported_len(),
+            })
+        }
+    }
+
     pub(super) fn check_output<O: PatternMut + ?Sized>(&self, o: &O) -> Result<(), CmmError> {
         if o.fits_out_len(self.outputs) {
             Ok(())

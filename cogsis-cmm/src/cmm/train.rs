@@ -76,12 +76,7 @@ impl<S: StorageMut> CmmBase<S> {
         Q: Pattern + ?Sized,
     {
         self.check_input(input)?;
-        if !output.fits_len(self.outputs) {
-            return Err(CmmError::OutputLength {
-                expected: self.outputs,
-                found: output.reported_len(),
-            });
-        }
+        self.check_taught_output(output)?;
         let (inputs, outputs, wpr) = (self.inputs, self.outputs, self.wpr);
         let words = self.used_mut();
         let last_mask = word_mask(wpr - 1, outputs);
@@ -127,12 +122,7 @@ impl<S: StorageMut> CmmBase<S> {
         Q: Pattern + ?Sized,
     {
         self.check_input(input)?;
-        if !output.fits_len(self.outputs) {
-            return Err(CmmError::OutputLength {
-                expected: self.outputs,
-                found: output.reported_len(),
-            });
-        }
+        self.check_taught_output(output)?;
         let shape = (self.inputs, self.outputs, self.wpr);
         let words = self.used_mut();
         // Bits past the last output read as zero, so the padding stays zero.
