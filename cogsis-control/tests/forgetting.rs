@@ -36,11 +36,16 @@ fn config(forget_after: Option<u32>) -> ControllerConfig<2, 3> {
 /// The threshold arm with the memory trained as after meeting both lamps
 /// (warmth → red, charge → blue).
 fn threshold_arm(forget_after: Option<u32>) -> paper::ThresholdController<Recording> {
+    trained_threshold_arm(config(forget_after))
+}
+
+/// The homeostasis threshold arm with the trained memory and the configuration `config`.
+fn trained_threshold_arm(config: ControllerConfig<2, 3>) -> paper::ThresholdController<Recording> {
     CogsisController::new(
         paper::homeostasis_threshold(),
         paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
         Recording::default(),
-        config(forget_after),
+        config,
     )
     .unwrap()
 }
@@ -297,13 +302,7 @@ fn after_forgetting_the_new_colour_is_learned() {
 fn learning_off_never_forgets() {
     let mut config = config(Some(3));
     config.learning.enabled = false;
-    let mut ctl = CogsisController::new(
-        paper::homeostasis_threshold(),
-        paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
-        Recording::default(),
-        config,
-    )
-    .unwrap();
+    let mut ctl = trained_threshold_arm(config);
     for _ in 0..10 {
         assert!(ctl.tick(&at_blue(2.0, 50.0)).unwrap().forgot.is_empty());
         assert_eq!(ctl.stale_ticks(), &[0, 0]);
@@ -679,13 +678,7 @@ fn threshold_arm_rule(
     forget_after: u32,
     rule: ForgetRule,
 ) -> paper::ThresholdController<Recording> {
-    CogsisController::new(
-        paper::homeostasis_threshold(),
-        paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
-        Recording::default(),
-        config_rule(Some(forget_after), rule),
-    )
-    .unwrap()
+    trained_threshold_arm(config_rule(Some(forget_after), rule))
 }
 
 /// Warm enough, charge `charge`, in green light `green` and blue light `blue`.
@@ -948,13 +941,7 @@ fn sought_with_learning_off_forgets_nothing() {
 
     let mut config = config_rule(Some(3), ForgetRule::Sought);
     config.learning.enabled = false;
-    let mut ctl = CogsisController::new(
-        paper::homeostasis_threshold(),
-        paper::memory(Some(&paper::HOMEOSTASIS_ASSOCIATIONS)).unwrap(),
-        Recording::default(),
-        config,
-    )
-    .unwrap();
+    let mut ctl = trained_threshold_arm(config);
     for _ in 0..10 {
         assert!(ctl.tick(&at_blue(2.0, 50.0)).unwrap().forgot.is_empty());
         assert_eq!(ctl.stale_ticks(), &[0, 0]);
