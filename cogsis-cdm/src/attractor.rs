@@ -13,8 +13,15 @@ use crate::scalar::{Real, Vec2};
 use crate::world::World;
 
 /// The largest number of attractors a flock holds: one per need plus the neutral one. This is
-/// the capacity of [`DynFlock`](crate::DynFlock); a fixed-size [`Flock`](crate::Flock) has its
+/// the capacity of [`DynFlock`] (feature `alloc`); a fixed-size [`Flock`](crate::Flock) has its
 /// own capacity parameter (default [`DEFAULT_ATTRACTORS`]).
+///
+// Without `alloc` the link goes to docs.rs, whose build has every feature.
+#[cfg_attr(feature = "alloc", doc = "[`DynFlock`]: crate::DynFlock")]
+#[cfg_attr(
+    not(feature = "alloc"),
+    doc = "[`DynFlock`]: https://docs.rs/cogsis-cdm/latest/cogsis_cdm/flock/struct.DynFlock.html"
+)]
 pub const MAX_ATTRACTORS: usize = crate::decision::MAX_NEEDS + 1;
 
 /// The default attractor capacity of a fixed-size [`Flock`](crate::Flock): 3, the reference

@@ -13,7 +13,7 @@
 //! [`decision`]: crate::decision
 //! [`NeedSet`]: crate::decision::NeedSet
 //! [`Flock`]: crate::flock::Flock
-//! [`DynFlock`]: crate::flock::DynFlock
+#![cfg_attr(feature = "alloc", doc = "[`DynFlock`]: crate::flock::DynFlock")]
 //! [`MAX_ATTRACTORS`]: crate::attractor::MAX_ATTRACTORS
 //! [`FlockConfig`]: crate::config::FlockConfig
 //! [`FlockConfig::validate`]: crate::config::FlockConfig::validate
@@ -26,8 +26,14 @@
 //! [`Flock::occupancies`]: crate::flock::Flock::occupancies
 //! [`Flock::field_at`]: crate::flock::Flock::field_at
 //! [`Flock::neighbour_pairs`]: crate::flock::Flock::neighbour_pairs
-//! [`Flock::snapshot`]: crate::flock::Flock::snapshot
-//! [`FlockSnapshot`]: crate::flock::FlockSnapshot
+#![cfg_attr(
+    feature = "alloc",
+    doc = "[`Flock::snapshot`]: crate::flock::Flock::snapshot"
+)]
+#![cfg_attr(
+    feature = "alloc",
+    doc = "[`FlockSnapshot`]: crate::flock::FlockSnapshot"
+)]
 //! [`world`]: crate::world
 //! [`attractor`]: crate::attractor
 //! [`lattice`]: crate::lattice

@@ -8,7 +8,7 @@
 //! [`FixedCmm<W>`]: crate::FixedCmm
 //! [`CmmView`]: crate::CmmView
 //! [`CmmViewMut`]: crate::CmmViewMut
-//! [`Cmm`]: crate::Cmm
+#![cfg_attr(feature = "alloc", doc = "[`Cmm`]: crate::Cmm")]
 //! [`CmmBase<S>`]: crate::CmmBase
 //! [`CmmError`]: crate::CmmError
 //! [`CmmError::kind`]: crate::CmmError::kind

@@ -4,8 +4,15 @@
 ///
 /// Implemented for `[u64; N]` (the no-heap [`FixedCmm`](crate::FixedCmm)), `&[u64]` (the
 /// borrowed [`CmmView`](crate::CmmView)), `&mut [u64]` ([`CmmViewMut`](crate::CmmViewMut)) and,
-/// with `alloc`, `Vec<u64>` ([`Cmm`](crate::Cmm)). The trait is sealed: the memories rely on
+/// with `alloc`, `Vec<u64>` ([`Cmm`]). The trait is sealed: the memories rely on
 /// its length never changing behind their back.
+///
+// Without `alloc` the link goes to docs.rs, whose build has every feature.
+#[cfg_attr(feature = "alloc", doc = "[`Cmm`]: crate::Cmm")]
+#[cfg_attr(
+    not(feature = "alloc"),
+    doc = "[`Cmm`]: https://docs.rs/cogsis-cmm/latest/cogsis_cmm/type.Cmm.html"
+)]
 pub trait Storage: sealed::Sealed {
     /// All the words of the storage (a memory may use only a prefix).
     fn words(&self) -> &[u64];
@@ -17,13 +24,25 @@ pub trait StorageMut: Storage {
     fn words_mut(&mut self) -> &mut [u64];
 }
 
-mod sealed {
-    pub trait Sealed {}
-    impl<const N: usize> Sealed for [u64; N] {}
-    impl Sealed for &[u64] {}
-    impl Sealed for &mut [u64] {}
+pub(crate) mod sealed {
+    /// Keeps [`Storage`](super::Storage) to this crate's storages.
+    pub trait Sealed {
+        /// The name of the memory over this storage, for `Debug`.
+        const ALIAS: &'static str;
+    }
+    impl<const N: usize> Sealed for [u64; N] {
+        const ALIAS: &'static str = "FixedCmm";
+    }
+    impl Sealed for &[u64] {
+        const ALIAS: &'static str = "CmmView";
+    }
+    impl Sealed for &mut [u64] {
+        const ALIAS: &'static str = "CmmViewMut";
+    }
     #[cfg(feature = "alloc")]
-    impl Sealed for alloc::vec::Vec<u64> {}
+    impl Sealed for alloc::vec::Vec<u64> {
+        const ALIAS: &'static str = "Cmm";
+    }
 }
 
 impl<const N: usize> Storage for [u64; N] {

@@ -7,16 +7,15 @@ use crate::config::FlockConfig;
 use crate::scalar::{Real, Vec2};
 
 use super::Core;
-#[cfg(all(doc, feature = "alloc"))]
-use super::DynFlock;
 use super::agent::Agent;
 
 /// Agents that start in the configured square as they are (the reference flock).
 pub const START_REFERENCE_AGENTS: usize = 15;
 
 impl<T: Real> FlockConfig<T> {
-    /// The most agents [`DynFlock::new`] places in this world: four per d² lattice cell
-    /// (`⌊4 · world_size² / d²⌋`; 2,304 in the reference world of side 60 with d = 2.5).
+    /// The most agents [`DynFlock::new`] (feature `alloc`) places in this world: four per d²
+    /// lattice cell (`⌊4 · world_size² / d²⌋`; 2,304 in the reference world of side 60 with
+    /// d = 2.5).
     /// Beyond it no start can keep the flock sparse: every agent would neighbour hundreds of
     /// others wherever it starts and a step would be quadratic in practice (100,000 agents in
     /// the reference world: about 6,000 neighbours each, 10 s a step). A larger flock needs a
@@ -30,6 +29,13 @@ impl<T: Real> FlockConfig<T> {
     /// c.world_size = 400.0;
     /// assert_eq!(c.placement_capacity(), 102_400);
     /// ```
+    ///
+    // Without `alloc` the link goes to docs.rs, whose build has every feature.
+    #[cfg_attr(feature = "alloc", doc = "[`DynFlock::new`]: super::DynFlock::new")]
+    #[cfg_attr(
+        not(feature = "alloc"),
+        doc = "[`DynFlock::new`]: https://docs.rs/cogsis-cdm/latest/cogsis_cdm/flock/struct.DynFlock.html#method.new"
+    )]
     pub fn placement_capacity(&self) -> usize {
         let side = self.world_size.to_f64();
         let d = self.lattice.d.to_f64();

@@ -47,6 +47,13 @@ pub const fn words_for(inputs: usize, outputs: usize) -> usize {
 ///
 /// All methods exist once, here, for every storage. None allocates or panics; bad input returns
 /// a [`CmmError`].
+///
+// Without `alloc` the link goes to docs.rs, whose build has every feature.
+#[cfg_attr(feature = "alloc", doc = "[`Cmm`]: crate::Cmm")]
+#[cfg_attr(
+    not(feature = "alloc"),
+    doc = "[`Cmm`]: https://docs.rs/cogsis-cmm/latest/cogsis_cmm/type.Cmm.html"
+)]
 #[derive(Clone, Copy)]
 pub struct CmmBase<S> {
     pub(super) inputs: usize,
@@ -423,7 +430,8 @@ impl<S: Storage> Eq for CmmBase<S> {}
 
 impl<S: Storage> fmt::Debug for CmmBase<S> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.debug_struct("Cmm")
+        // Named by its alias (`FixedCmm`, `Cmm`, `CmmView`, `CmmViewMut`).
+        f.debug_struct(<S as crate::storage::sealed::Sealed>::ALIAS)
             .field("inputs", &self.inputs)
             .field("outputs", &self.outputs)
             .field("ones", &self.count_ones())

@@ -144,3 +144,23 @@ fn nonzero_scan_finds_every_entry() {
     for_each_nonzero(&cue, |i, c| seen.push((i, c)));
     assert_eq!(seen, [(0, 1), (9, -1), (20, 1)]);
 }
+
+#[test]
+fn debug_names_the_storage() {
+    use alloc::format;
+    let mut heap = Cmm::new(2, 3).unwrap();
+    heap.set(1, 2, true).unwrap();
+    let want = "{ inputs: 2, outputs: 3, ones: 1, capacity_words: ";
+    assert_eq!(format!("{heap:?}"), format!("Cmm {want}2 }}"));
+    assert_eq!(
+        format!("{:?}", heap.as_view()),
+        format!("CmmView {want}2 }}")
+    );
+    assert_eq!(
+        format!("{:?}", heap.as_view_mut()),
+        format!("CmmViewMut {want}2 }}")
+    );
+    let mut fixed = FixedCmm::<4>::new(2, 3).unwrap();
+    fixed.set(1, 2, true).unwrap();
+    assert_eq!(format!("{fixed:?}"), format!("FixedCmm {want}4 }}"));
+}
