@@ -456,7 +456,8 @@ impl<S: Storage> CmmBase<S> {
             (c, max)
         };
         let (positive, max) = count_at(1);
-        let theta = if l == 0 || positive == 0 {
+        // (l = 0 returned above.)
+        let theta = if positive == 0 {
             u32::MAX // nothing is recalled
         } else if positive <= l {
             1
