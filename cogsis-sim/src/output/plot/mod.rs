@@ -24,7 +24,7 @@ use crate::models::intended::world::display_weights;
 use crate::models::record::{EXCERPT_LENGTH, EXCERPT_START};
 use crate::models::{Behaviour, RunResult, TracePoint};
 
-static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+static FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
 
 const FAMILY: &str = "sans-serif";

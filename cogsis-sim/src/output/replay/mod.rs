@@ -6,7 +6,7 @@
 //! `replay.html` for one model), for the first [`Options::replays`] replicates of each arm
 //! ([`Replayed`]). The page is one file: its script, styles and data are inline, it loads
 //! nothing (no network, no fonts: it uses the system's sans-serif). The template is
-//! `src/output/replay.html`; [`page`] puts the data ([`PageData`], JSON) into it.
+//! `src/output/replay/replay.html`; [`page`] puts the data ([`PageData`], JSON) into it.
 //!
 //! The data is quantised to integers and packed by column ([`pack`]): each column is
 //! delta-coded once or twice (whichever is shorter, or not at all), zig-zag mapped and
