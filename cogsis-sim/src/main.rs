@@ -81,8 +81,8 @@ enum Command {
         /// and A.
         #[arg(long, value_enum, value_name = "ARMS", value_delimiter = ',')]
         arms: Vec<ArmArg>,
-        /// Replicates per arm that replay.html replays (the first K; at most 10, and at
-        /// most --replicates); 0 writes no replay.html. The ablation replays its row
+        /// Replicates per arm that replay.html replays (the first K; at most 10; a K above
+        /// --replicates replays them all); 0 writes no replay.html. The ablation replays its row
         /// `none` (the published model as is).
         #[arg(long, value_name = "K", default_value_t = experiments::DEFAULT_REPLAYS)]
         replay_replicates: usize,

@@ -573,3 +573,45 @@ fn read_only_output_folder_leaves_nothing() {
     std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o755)).unwrap();
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A configuration of another setup than the comparison (or the ablation's `--setup`) it is
+/// given to is refused: its results would be filed under the wrong setup and set beside the
+/// wrong paper figures.
+#[test]
+fn a_configuration_of_another_setup_is_refused_by_name() {
+    let dir = scratch("setup");
+    let out = dir.join("out");
+    let o = out.to_str().unwrap();
+    let conflict = dir.join("conflict.json");
+    std::fs::write(
+        &conflict,
+        cogsis_sim::config::Config::conflict().to_json().unwrap(),
+    )
+    .unwrap();
+    let c = conflict.to_str().unwrap();
+    assert_bad(
+        &run(&["experiment", "homeostasis", "-n", "1", "-c", c, "-o", o]),
+        "experiment homeostasis runs the homeostasis setup, but the configuration's setup is conflict",
+    );
+    assert_bad(
+        &run(&["experiment", "triad", "-n", "1", "-c", c, "-o", o]),
+        "experiment triad runs the triad setup, but the configuration's setup is conflict",
+    );
+    assert_bad(
+        &run(&[
+            "experiment",
+            "ablation",
+            "--setup",
+            "homeostasis",
+            "-n",
+            "1",
+            "-c",
+            c,
+            "-o",
+            o,
+        ]),
+        "give --setup conflict",
+    );
+    assert!(!out.exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

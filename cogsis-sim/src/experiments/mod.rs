@@ -308,6 +308,7 @@ pub fn run_experiment(
         }
         None => Config::preset(experiment.setup()),
     };
+    check_setup(experiment, &config)?;
     check_swarm(experiment, &config)?;
     check_work(experiment, opts, &config)?;
     let pool = pool(opts.jobs)?;
@@ -362,6 +363,32 @@ pub fn total_cdm_steps(experiment: Experiment, opts: &Options, config: &Config) 
             })
             .sum(),
     }
+}
+
+/// Refuses a configuration of another setup than the comparison or ablation it is given to:
+/// their outputs are named after the experiment's setup and set beside that setup's paper
+/// figures, so `experiment homeostasis` with a conflict configuration would file the conflict
+/// runs as homeostasis. (The other experiments run in whatever arena they are given.)
+pub(crate) fn check_setup(experiment: Experiment, config: &Config) -> Result<(), SimError> {
+    let named = experiment.is_comparison() || matches!(experiment, Experiment::Ablation(_));
+    if !named || config.setup == experiment.setup() {
+        return Ok(());
+    }
+    let (wants, has) = (experiment.setup().name(), config.setup.name());
+    let fix = match experiment {
+        Experiment::Ablation(_) => format!("give --setup {has}"),
+        _ => format!("run experiment {has}"),
+    };
+    Err(SimError::new(
+        SimErrorKind::Config,
+        format!(
+            "{} runs the {wants} setup, but the configuration's setup is {has}: {fix}, or set `setup` in the file",
+            match experiment {
+                Experiment::Ablation(_) => format!("ablation --setup {wants}"),
+                e => format!("experiment {}", e.name()),
+            }
+        ),
+    ))
 }
 
 /// Refuses several robots (`arena.robots` > 1) or sharing in an experiment other than
@@ -448,5 +475,44 @@ mod tests {
             total_cdm_steps(Experiment::Conflict, &opts(10), &config),
             10 * 2 * 7733 * 2
         );
+    }
+
+    /// A configuration of another setup is refused by comparisons and the ablation (their
+    /// outputs carry the experiment's setup and its paper figures), not by the others.
+    #[test]
+    fn a_configuration_of_another_setup_is_refused_where_the_setup_names_the_results() {
+        let opts = |config: Config| Options {
+            replicates: 1,
+            seed: 1,
+            jobs: 1,
+            config: Some(config),
+            models: Models::Intended,
+            replays: 0,
+            arms: Vec::new(),
+        };
+        let conflict = Config::conflict();
+        for (experiment, want) in [
+            (
+                Experiment::Homeostasis,
+                "experiment homeostasis runs the homeostasis setup, but the configuration's setup is conflict: run experiment conflict, or set `setup` in the file",
+            ),
+            (
+                Experiment::Triad,
+                "experiment triad runs the triad setup, but the configuration's setup is conflict: run experiment conflict, or set `setup` in the file",
+            ),
+            (
+                Experiment::Ablation(Setup::Homeostasis),
+                "ablation --setup homeostasis runs the homeostasis setup, but the configuration's setup is conflict: give --setup conflict, or set `setup` in the file",
+            ),
+        ] {
+            let e = run_experiment(experiment, &opts(conflict.clone()), &|| {}).unwrap_err();
+            assert_eq!(e.kind(), SimErrorKind::Config);
+            assert!(e.to_string().contains(want), "{e}");
+        }
+        // Matching setups, and an experiment that runs in any arena, pass the check.
+        assert!(check_setup(Experiment::Conflict, &conflict).is_ok());
+        assert!(check_setup(Experiment::Ablation(Setup::Conflict), &conflict).is_ok());
+        assert!(check_setup(Experiment::Training, &conflict).is_ok());
+        assert!(check_setup(Experiment::Relocation, &conflict).is_ok());
     }
 }
