@@ -23,6 +23,7 @@ use serde::{Deserialize, Serialize};
 
 pub mod events;
 pub mod faults;
+pub(crate) mod json;
 pub mod lab;
 pub mod sharing;
 pub mod triad;
@@ -366,8 +367,7 @@ impl DwellArms {
 
 /// Which colours the controller's stale-association counter watches and forgets
 /// (`robot.forget_rule`; `cogsis-control`'s `ForgetRule`, used with
-/// `robot.forget_after_ticks`). In files `"all_recalled"` or `"sought"`; a value other than
-/// these is refused naming the field.
+/// `robot.forget_after_ticks`). In files `"all_recalled"` or `"sought"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ForgetRule {
@@ -395,21 +395,22 @@ impl ForgetRule {
     }
 }
 
+/// Read by hand, not derived: for a value that is not a name (`null`, `3`) a derived enum
+/// gets serde_json's bare "expected value"; this one says which names it takes.
 impl<'de> Deserialize<'de> for ForgetRule {
     fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        const NAMES: &[&str] = &["all_recalled", "sought"];
         struct Name;
         impl serde::de::Visitor<'_> for Name {
             type Value = ForgetRule;
             fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-                f.write_str("robot.forget_rule: \"all_recalled\" or \"sought\"")
+                f.write_str("`all_recalled` or `sought`")
             }
             fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<ForgetRule, E> {
                 match v {
                     "all_recalled" => Ok(ForgetRule::AllRecalled),
                     "sought" => Ok(ForgetRule::Sought),
-                    other => Err(E::custom(format!(
-                        "robot.forget_rule must be \"all_recalled\" or \"sought\", got \"{other}\""
-                    ))),
+                    other => Err(E::unknown_variant(other, NAMES)),
                 }
             }
         }
@@ -869,7 +870,7 @@ impl Config {
     /// # Errors
     /// [`ConfigErrorKind::Parse`] or [`ConfigErrorKind::Invalid`].
     pub fn from_json(text: &str) -> Result<Self, ConfigError> {
-        let c: Config = serde_json::from_str(text).map_err(|e| {
+        let c: Config = json::from_str(text).map_err(|e| {
             ConfigError::new(ConfigErrorKind::Parse, format!("invalid config: {e}"))
         })?;
         c.validate()?;

@@ -315,7 +315,7 @@ fn bad_models_and_mechanisms_are_refused() {
             "-o",
             o,
         ]),
-        "robot.forget_rule must be \"all_recalled\" or \"sought\", got \"forgetful\"",
+        "robot.forget_rule: unknown variant `forgetful`, expected `all_recalled` or `sought`",
         &out_dir,
     );
     let _ = std::fs::remove_dir_all(&dir);

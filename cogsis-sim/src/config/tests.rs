@@ -103,6 +103,68 @@ fn invalid_values_are_named() {
     );
 }
 
+/// `json` with `edit` made to it, as text.
+fn edited(json: &str, edit: impl FnOnce(&mut serde_json::Value)) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(json).unwrap();
+    edit(&mut v);
+    serde_json::to_string_pretty(&v).unwrap()
+}
+
+/// A value serde cannot read is named by its path (list entries in brackets, as the
+/// sweep's paths), with what is wrong and the line and column, on one line.
+#[test]
+fn parse_errors_name_the_path() {
+    let json = Config::homeostasis().to_json().unwrap();
+    for (edit, start) in [
+        (
+            edited(&json, |v| v["robot"]["wall_turn"] = "bogus".into()),
+            "invalid config: robot.wall_turn: unknown variant `bogus`, expected `reflect` or `face_away` (line ",
+        ),
+        (
+            edited(&json, |v| v["needs"][1]["zone_threshold"] = "x".into()),
+            "invalid config: needs[1].zone_threshold: invalid type: string \"x\", expected f32 (line ",
+        ),
+        (
+            edited(&json, |v| v["lamps"][0]["position"][1] = true.into()),
+            "invalid config: lamps[0].position[1]: invalid type: boolean `true`, expected f64 (line ",
+        ),
+        (
+            edited(&json, |v| v["robot"]["speeed"] = 5.into()),
+            "invalid config: robot.speeed: unknown field `speeed`, expected one of `step`,",
+        ),
+        (
+            edited(&json, |v| {
+                v["robot"].as_object_mut().unwrap().remove("step");
+            }),
+            "invalid config: robot: missing field `step` (line ",
+        ),
+        (
+            edited(&json, |v| v["needs"][0]["fail"]["value"] = "high".into()),
+            "invalid config: needs[0].fail.value: invalid type: string \"high\"",
+        ),
+        (
+            edited(&json, |v| v["robot"]["forget_rule"] = "sometimes".into()),
+            "invalid config: robot.forget_rule: unknown variant `sometimes`, expected `all_recalled` or `sought` (line ",
+        ),
+        // The whole text: no path.
+        (
+            "{".to_string(),
+            "invalid config: EOF while parsing an object (line 1, column 1)",
+        ),
+        (
+            format!("{json} x"),
+            "invalid config: trailing characters (line ",
+        ),
+    ] {
+        let e = Config::from_json(&edit).unwrap_err();
+        assert_eq!(e.kind(), ConfigErrorKind::Parse);
+        let m = e.to_string();
+        assert!(m.starts_with(start), "{start}\n{m}");
+        assert!(!m.contains(" at line "), "{m}");
+        assert_eq!(m.lines().count(), 1, "{m}");
+    }
+}
+
 fn message(c: &Config) -> String {
     let e = c.validate().unwrap_err();
     assert_eq!(e.kind(), ConfigErrorKind::Invalid);
@@ -399,7 +461,10 @@ fn forget_rule_is_left_out_at_its_default_and_named_when_bad() {
         assert_eq!(e.kind(), ConfigErrorKind::Parse, "{bad}");
         let m = e.to_string();
         assert!(m.contains("robot.forget_rule"), "{bad}: {m}");
-        assert!(m.contains("\"all_recalled\" or \"sought\""), "{bad}: {m}");
+        assert!(
+            m.contains("expected `all_recalled` or `sought`"),
+            "{bad}: {m}"
+        );
     }
     c.robot.forget_after_ticks = None;
     let m = message(&c);

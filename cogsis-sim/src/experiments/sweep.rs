@@ -20,7 +20,7 @@ use std::path::Path;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{Config, kind_of, num};
+use crate::config::{Config, json, kind_of, num};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::comparison::{Comparison, compare_with};
 use crate::experiments::{Model, Models, Options, check_options, pool};
@@ -434,7 +434,7 @@ pub fn read_summary(dir: &Path) -> Result<SweepSummary, SimError> {
         ));
     }
     let text = std::fs::read_to_string(&file).map_err(io)?;
-    let s: SweepSummary = serde_json::from_str(&text)
+    let s: SweepSummary = json::from_str(&text)
         .map_err(|e| invalid(format!("{shown} is not a sweep's sweep.json: {e}")))?;
     if s.experiment != "sweep" {
         return Err(invalid(format!("{shown} is not a sweep's sweep.json")));
@@ -593,10 +593,19 @@ mod tests {
         assert!(!parts[0].1.complete());
         assert_eq!(merge(&parts).unwrap(), whole);
         // Through JSON, as `merge` reads the shards, bit for bit.
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("sweep.json");
         let text = serde_json::to_string(&parts[0].1).unwrap();
-        assert_eq!(
-            serde_json::from_str::<SweepSummary>(&text).unwrap(),
-            parts[0].1
+        std::fs::write(&file, &text).unwrap();
+        assert_eq!(read_summary(dir.path()).unwrap(), parts[0].1);
+        // A bad value is named by its path.
+        std::fs::write(&file, text.replace("\"reflect\"", "\"bounce\"")).unwrap();
+        let m = read_summary(dir.path()).unwrap_err().to_string();
+        assert!(
+            m.contains(
+                "is not a sweep's sweep.json: base.robot.wall_turn: unknown variant `bounce`"
+            ),
+            "{m}"
         );
         // A missing shard, a shard twice, a shard of another sweep.
         let m = merge(&parts[..2]).unwrap_err().to_string();

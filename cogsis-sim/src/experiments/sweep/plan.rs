@@ -14,7 +14,7 @@
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use crate::config::{Config, num};
+use crate::config::{Config, json, num};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::sweep::path::{FieldPath, Kind};
 
@@ -239,8 +239,8 @@ fn configure(base: &Value, paths: &[&FieldPath], values: &[&Value]) -> Result<Co
     for (p, x) in paths.iter().zip(values) {
         p.set(&mut v, (*x).clone())?;
     }
-    let c: Config = serde_json::from_value(v)
-        .map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
+    let c: Config =
+        json::from_value(v).map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
     c.validate()?;
     if c.arena.robots > 1 || !c.sharing.is_none() {
         return Err(SimError::new(
@@ -299,9 +299,16 @@ impl Plan {
         let check_one = |flag: &str, p: &FieldPath, v: &Value, base: &Value| {
             let mut j = base.clone();
             p.set(&mut j, v.clone())?;
-            serde_json::from_value::<Config>(j)
-                .map(|_| ())
-                .map_err(|e| invalid(format!("{flag} {}={}: {e}", p.as_str(), value_text(v))))
+            json::from_value::<Config>(j).map(|_| ()).map_err(|e| {
+                // The flag names the path already; name a deeper one (a field of a value
+                // given as JSON) too.
+                let what = if e.path() == p.as_str() {
+                    e.what().to_string()
+                } else {
+                    e.to_string()
+                };
+                invalid(format!("{flag} {}={}: {what}", p.as_str(), value_text(v)))
+            })
         };
         let mut set_list = Vec::new();
         let mut set_paths = Vec::new();
@@ -626,6 +633,18 @@ mod tests {
             assert!(m.contains(needle), "{needle}: {m}");
             assert_eq!(m.lines().count(), 1, "{m}");
         }
+        // A value given as JSON is named down to the field inside it that is wrong.
+        let e = Plan::with_sets(
+            &Config::homeostasis(),
+            &args(&[r#"needs[0].fail={"value": "hot", "at_or_above": true}"#]),
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains(
+                r#"--set needs[0].fail={"at_or_above":true,"value":"hot"}: needs[0].fail.value: invalid type: string "hot", expected f32"#
+            ),
+            "{e}"
+        );
         let e = plan(&[], &["robot.step=1:2:1000", "lamps[0].spread=1:2:1000"]).unwrap_err();
         assert!(e.to_string().contains("more than 100000 cells"), "{e}");
     }
