@@ -106,7 +106,8 @@ enum Command {
     /// p, A and its 95% interval) and an entry of sweep.json; a complete sweep over one
     /// field also draws line.svg, over two heatmap.svg. PATH names a field as the preset's
     /// JSON spells it: needs[1].zone_threshold, lamps[0].spread, robot.wall_turn,
-    /// published.sensing, ...
+    /// published.sensing, ...; or one the preset leaves out at its default, as a
+    /// configuration file may set it: robot.forget_rule, robot.forget_after_ticks, ...
     Sweep {
         /// The preset every cell starts from.
         #[arg(

@@ -245,6 +245,67 @@ fn one_field_draws_a_line_and_the_published_model_sweeps_its_switches() {
     );
 }
 
+/// Fields the preset's JSON leaves out at their default (`robot.forget_rule`,
+/// `robot.forget_after_ticks`) are varied like the others, labelled with their values, and
+/// their shards merge byte for byte.
+#[test]
+fn fields_left_out_of_the_preset_are_varied_and_merge() {
+    let dir = scratch("absent");
+    let sweep = |out: &Path, extra: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            "--setup",
+            "homeostasis",
+            "--vary",
+            "robot.forget_rule=all_recalled,sought",
+            "--vary",
+            "robot.forget_after_ticks=20:60:3",
+            "--set",
+            "timing.cap=60",
+            "-n",
+            "2",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        run(&args)
+    };
+    let whole = dir.join("whole");
+    ok(&sweep(&whole, &[]));
+    let csv = std::fs::read_to_string(whole.join("sweep.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert!(
+        rows[0].starts_with("cell,robot.forget_rule,robot.forget_after_ticks,"),
+        "{}",
+        rows[0]
+    );
+    assert_eq!(rows.len(), 7);
+    assert!(rows[1].starts_with("0,all_recalled,20,"), "{}", rows[1]);
+    assert!(rows[6].starts_with("5,sought,60,"), "{}", rows[6]);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(whole.join("sweep.json")).unwrap()).unwrap();
+    assert_eq!(
+        json["vary"][0]["values"],
+        serde_json::json!(["all_recalled", "sought"])
+    );
+    assert_eq!(json["vary"][1]["values"], serde_json::json!([20, 40, 60]));
+    // The base is still the preset: the varied fields stay left out of it.
+    assert!(json["base"]["robot"].get("forget_rule").is_none());
+    let parts: Vec<PathBuf> = (1..=2).map(|k| dir.join(format!("part{k}"))).collect();
+    for (k, d) in parts.iter().enumerate() {
+        ok(&sweep(d, &["--shard", &format!("{}/2", k + 1)]));
+    }
+    let merged = dir.join("merged");
+    ok(&run(&[
+        "merge",
+        parts[0].to_str().unwrap(),
+        parts[1].to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+    ]));
+    assert_eq!(contents(&merged), contents(&whole));
+}
+
 /// Exit code 2, exactly one line on stderr containing `needle`, nothing on stdout.
 fn assert_bad(out: &Output, needle: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -268,6 +329,19 @@ fn bad_input_exits_2_naming_the_path_and_writes_nothing() {
         (
             &["--vary", "robot.wheels=1:2:2"],
             "unknown path robot.wheels: robot has no field wheels",
+        ),
+        (
+            &["--vary", "robot.forget_rules=sought"],
+            "unknown path robot.forget_rules: robot has no field forget_rules (its fields: dwell_arms, dwell_ticks, forget_after_ticks, forget_rule,",
+        ),
+        (
+            &[
+                "--vary",
+                "robot.step=1,2",
+                "--set",
+                "robot.forget_rule=sometimes",
+            ],
+            "--set robot.forget_rule=sometimes: unknown variant `sometimes`, expected `all_recalled` or `sought`",
         ),
         (
             &["--vary", "robot.wall_turn=0:1:2"],

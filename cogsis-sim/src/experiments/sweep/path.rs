@@ -3,6 +3,11 @@
 //! `published.sensing`). A path is read and written on the configuration's JSON
 //! ([`serde_json::Value`]); the configuration itself is then read back from the edited JSON,
 //! so that every value passes the same checks as a configuration file's.
+//!
+//! The last field of a path may be one the JSON leaves out, as files leave out a field at
+//! its default (`robot.forget_rule`, `robot.forget_after_ticks`): [`FieldPath::absent`]
+//! tells, and [`FieldPath::set`] adds it. Whether the configuration has such a field, the
+//! read-back decides.
 
 use serde_json::Value;
 
@@ -122,16 +127,9 @@ impl FieldPath {
     fn missing(&self, n: usize, here: &Value) -> SimError {
         let at = self.prefix(n);
         let what = match (&self.steps[n], here) {
-            (Step::Field(f), Value::Object(map)) => {
+            (Step::Field(_), Value::Object(map)) => {
                 let fields: Vec<&str> = map.keys().map(String::as_str).collect();
-                if at.is_empty() {
-                    format!(
-                        "the configuration has no field {f} (its fields: {})",
-                        fields.join(", ")
-                    )
-                } else {
-                    format!("{at} has no field {f} (its fields: {})", fields.join(", "))
-                }
+                return self.no_field_at(n, &fields);
             }
             (Step::Index(_), Value::Array(list)) if list.is_empty() => {
                 format!("{at} is an empty list")
@@ -152,6 +150,52 @@ impl FieldPath {
         invalid(format!("unknown path {}: {what}", self.text))
     }
 
+    /// The error for a path whose last field the group it is in does not have, `fields`
+    /// being the group's fields (`unknown path robot.stepp: robot has no field stepp (its
+    /// fields: …)`).
+    pub fn no_such_field(&self, fields: &[&str]) -> SimError {
+        self.no_field_at(self.steps.len() - 1, fields)
+    }
+
+    /// The error for step `n`, a field the group the steps before it reach does not have.
+    fn no_field_at(&self, n: usize, fields: &[&str]) -> SimError {
+        let mut fields = fields.to_vec();
+        fields.sort_unstable();
+        let f = match &self.steps[n] {
+            Step::Field(f) => f.as_str(),
+            Step::Index(_) => "?",
+        };
+        let at = self.prefix(n);
+        let what = if at.is_empty() {
+            format!(
+                "the configuration has no field {f} (its fields: {})",
+                fields.join(", ")
+            )
+        } else {
+            format!("{at} has no field {f} (its fields: {})", fields.join(", "))
+        };
+        invalid(format!("unknown path {}: {what}", self.text))
+    }
+
+    /// Whether the path's last step is a field that the group the other steps reach in
+    /// `root` leaves out (a field at its default, left out of files).
+    pub fn absent(&self, root: &Value) -> bool {
+        let Some((Step::Field(last), parents)) = self.steps.split_last() else {
+            return false;
+        };
+        let mut here = root;
+        for step in parents {
+            let next = match (step, here) {
+                (Step::Field(f), Value::Object(map)) => map.get(f),
+                (Step::Index(i), Value::Array(list)) => list.get(*i),
+                _ => None,
+            };
+            let Some(next) = next else { return false };
+            here = next;
+        }
+        matches!(here, Value::Object(map) if !map.contains_key(last))
+    }
+
     /// The value the path names in `root`.
     ///
     /// # Errors
@@ -170,16 +214,25 @@ impl FieldPath {
         Ok(here)
     }
 
-    /// Sets the value the path names in `root` (which must exist: see [`FieldPath::get`]).
+    /// Sets the value the path names in `root`: one that exists (see [`FieldPath::get`]),
+    /// or a last field that its group leaves out ([`FieldPath::absent`]), which is added.
     ///
     /// # Errors
-    /// As [`FieldPath::get`].
+    /// As [`FieldPath::get`], for a path that is neither.
     pub fn set(&self, root: &mut Value, value: Value) -> Result<(), SimError> {
+        let last = self.steps.len() - 1;
         let mut here = root;
         for (n, step) in self.steps.iter().enumerate() {
             let missing = self.missing(n, here);
             let next = match (step, here) {
-                (Step::Field(f), Value::Object(map)) => map.get_mut(f),
+                (Step::Field(f), Value::Object(map)) => {
+                    if n == last {
+                        // The last field is added if its group leaves it out.
+                        Some(map.entry(f.as_str()).or_insert(Value::Null))
+                    } else {
+                        map.get_mut(f)
+                    }
+                }
                 (Step::Index(i), Value::Array(list)) => list.get_mut(*i),
                 _ => None,
             };
@@ -256,6 +309,33 @@ mod tests {
         let c: Config = serde_json::from_value(v).unwrap();
         assert_eq!(c.lamps[1].spread, 20.0);
         assert_eq!(p.as_str(), "lamps[1].spread");
+    }
+
+    #[test]
+    fn a_last_field_left_out_is_absent_and_set_adds_it() {
+        let mut v = preset();
+        let p = FieldPath::parse("robot.forget_rule").unwrap();
+        assert!(p.absent(&v));
+        assert!(p.get(&v).is_err());
+        p.set(&mut v, Value::from("sought")).unwrap();
+        assert!(!p.absent(&v));
+        assert_eq!(p.get(&v).unwrap(), &Value::from("sought"));
+        // Only a last field of a group that is there.
+        for text in [
+            "robot.step",
+            "faults.light",
+            "needs[2].zone_lamp",
+            "robot.step.x",
+            "lamps[5]",
+        ] {
+            assert!(!FieldPath::parse(text).unwrap().absent(&v), "{text}");
+        }
+        let m = FieldPath::parse("faults.light")
+            .unwrap()
+            .set(&mut v, Value::Null)
+            .unwrap_err()
+            .to_string();
+        assert!(m.contains("the configuration has no field faults"), "{m}");
     }
 
     #[test]

@@ -10,6 +10,11 @@
 //! the control tick at 0.45 s): the two make one dimension of the grid. `--set PATH=VALUE`
 //! fixes one field for every cell. Cells are numbered with the first dimension outermost:
 //! with `--vary a=… --vary b=…`, cell `i · |b| + j` takes a's value i and b's value j.
+//!
+//! A field the base configuration's JSON leaves out at its default (`robot.forget_rule`,
+//! `robot.forget_after_ticks`) is set and varied like the others: its kind is the first of
+//! real number, whole number, `true`/`false` whose value reading the configuration back
+//! takes, else a name; a field the configuration does not have is an unknown path.
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -233,6 +238,56 @@ fn range(path: &FieldPath, kind: Kind, spec: &str) -> Result<Vec<Value>, SimErro
         .collect()
 }
 
+/// The kind of value `path` names in `base`: from its value there, or for a field `base`
+/// leaves out ([`FieldPath::absent`]: a field at its default, such as `robot.forget_rule`),
+/// from the values reading it back takes.
+fn field_kind(path: &FieldPath, base: &Value) -> Result<Kind, SimError> {
+    if !path.absent(base) {
+        return path.kind(base);
+    }
+    let takes = |probe: Value| -> Result<Result<(), json::JsonError>, SimError> {
+        let mut v = base.clone();
+        path.set(&mut v, probe)?;
+        Ok(json::from_value::<Config>(v).map(|_| ()))
+    };
+    // Any value of a field the configuration does not have is refused as unknown.
+    if let Err(e) = takes(Value::Null)?
+        && let Some(fields) = unknown_field_expected(e.what())
+    {
+        return Err(path.no_such_field(&fields));
+    }
+    // 1 reads as a real number too, and 0.5 as no whole number.
+    for (probe, kind) in [
+        (Value::from(0.5), Kind::Real),
+        (Value::from(1), Kind::Integer),
+        (Value::Bool(true), Kind::Boolean),
+    ] {
+        if takes(probe)?.is_ok() {
+            return Ok(kind);
+        }
+    }
+    for (probe, what) in [
+        (Value::Object(serde_json::Map::new()), "a group of fields"),
+        (Value::Array(Vec::new()), "a list"),
+    ] {
+        if takes(probe)?.is_ok() {
+            return Err(invalid(format!(
+                "path {} names {what}, not one value, and the base configuration leaves it out (empty), so a sweep cannot name a value inside it",
+                path.as_str()
+            )));
+        }
+    }
+    Ok(Kind::Name)
+}
+
+/// The fields serde's `unknown field `x`, expected one of `a`, `b`` names as expected (none
+/// for another message).
+fn unknown_field_expected(what: &str) -> Option<Vec<&str>> {
+    let rest = what.strip_prefix("unknown field `")?;
+    let (_, expected) = rest.split_once('`')?;
+    Some(expected.split('`').skip(1).step_by(2).collect())
+}
+
 /// `base` with `values` set at `paths`, read back as a configuration and validated.
 fn configure(base: &Value, paths: &[&FieldPath], values: &[&Value]) -> Result<Config, SimError> {
     let mut v = base.clone();
@@ -315,7 +370,7 @@ impl Plan {
         for arg in sets {
             let (p, text) = split("--set", arg, "PATH=VALUE")?;
             note(&p, "--set")?;
-            let kind = p.kind(&json)?;
+            let kind = field_kind(&p, &json)?;
             if kind != Kind::Unset && (text.contains(':') || text.contains(',')) {
                 return Err(invalid(format!(
                     "--set {}={text}: --set takes one value (vary a field with --vary)",
@@ -339,7 +394,7 @@ impl Plan {
             };
             let (p, spec) = split("--vary", arg, "PATH=LO:HI:STEPS or PATH=a,b,c")?;
             note(&p, "--vary")?;
-            let kind = p.kind(&json)?;
+            let kind = field_kind(&p, &json)?;
             let values = if spec.contains(':') {
                 range(&p, kind, spec)?
             } else {
@@ -556,6 +611,102 @@ mod tests {
         assert!(m.contains("--vary +robot.wall_margin: it moves with robot.step, so it needs as many values (2), got 3"), "{m}");
         let m = plan(&[], &["+robot.step=1,2"]).unwrap_err().to_string();
         assert!(m.contains("and there is none"), "{m}");
+    }
+
+    /// A field the preset's JSON leaves out at its default is varied and set like the
+    /// others, its kind found by reading values back; an unknown one is still refused.
+    #[test]
+    fn fields_left_out_of_the_preset_are_varied() {
+        use crate::config::ForgetRule;
+        let h = Config::homeostasis();
+        let p = Plan::new(
+            &h,
+            &args(&["robot.forget_after_ticks=40"]),
+            &args(&[
+                "robot.forget_rule=all_recalled,sought",
+                "robot.radius=4:8:3",
+            ]),
+        )
+        .unwrap();
+        assert_eq!(p.cells(), 6);
+        assert_eq!(p.base.robot.forget_after_ticks, Some(40));
+        assert_eq!(
+            p.config(0).unwrap().robot.forget_rule,
+            ForgetRule::AllRecalled
+        );
+        let c = p.config(5).unwrap();
+        assert_eq!(
+            (c.robot.forget_rule, c.robot.radius),
+            (ForgetRule::Sought, 8.0)
+        );
+        assert_eq!(
+            p.axes[1].values,
+            [Value::from(4.0), Value::from(6.0), Value::from(8.0)]
+        );
+        // A whole-number field takes a range of whole numbers, and null (never forget).
+        let p = Plan::new(&h, &[], &args(&["robot.forget_after_ticks=20:60:3"])).unwrap();
+        assert_eq!(
+            p.axes[0].values,
+            [Value::from(20), Value::from(40), Value::from(60)]
+        );
+        assert_eq!(p.config(2).unwrap().robot.forget_after_ticks, Some(60));
+        let p = Plan::new(&h, &[], &args(&["robot.forget_after_ticks=null,100"])).unwrap();
+        assert_eq!(p.config(0).unwrap().robot.forget_after_ticks, None);
+        assert_eq!(
+            Plan::with_sets(&h, &args(&["needs[1].zone_lamp=1"]))
+                .unwrap()
+                .needs[1]
+                .zone_lamp,
+            Some(1)
+        );
+        for (sets, vary, needle) in [
+            (
+                &[][..],
+                &["robot.forget_rules=sought"][..],
+                "unknown path robot.forget_rules: robot has no field forget_rules (its fields: dwell_arms, dwell_ticks, forget_after_ticks, forget_rule, probe_angle_deg,",
+            ),
+            (
+                &["robot.colour=1"],
+                &["robot.step=1,2"],
+                "unknown path robot.colour",
+            ),
+            (
+                &[],
+                &["robot.forget_rule=3"],
+                "--vary robot.forget_rule=3: robot.forget_rule holds a name, not a number",
+            ),
+            (
+                &[],
+                &["robot.forget_rule=sought"],
+                "cell 0 (robot.forget_rule=sought): robot.forget_rule \"sought\" needs robot.forget_after_ticks",
+            ),
+            (
+                &[],
+                &["robot.forget_after_ticks=2.5"],
+                "robot.forget_after_ticks holds whole numbers",
+            ),
+            (
+                &[],
+                &["robot.forget_after_ticks=0,10"],
+                "robot.forget_after_ticks must be at least 1 tick",
+            ),
+            (
+                &[],
+                &["faults=1,2"],
+                "path faults names a group of fields, not one value, and the base configuration leaves it out",
+            ),
+            (
+                &[],
+                &["events=1"],
+                "path events names a list, not one value",
+            ),
+        ] {
+            let m = Plan::new(&h, &args(sets), &args(vary))
+                .unwrap_err()
+                .to_string();
+            assert!(m.contains(needle), "{needle}: {m}");
+            assert_eq!(m.lines().count(), 1, "{m}");
+        }
     }
 
     #[test]
