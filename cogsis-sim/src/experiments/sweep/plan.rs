@@ -10,11 +10,16 @@
 //! the control tick at 0.45 s): the two make one dimension of the grid. `--set PATH=VALUE`
 //! fixes one field for every cell. Cells are numbered with the first dimension outermost:
 //! with `--vary a=… --vary b=…`, cell `i · |b| + j` takes a's value i and b's value j.
+//!
+//! A field the base configuration's JSON leaves out at its default (`robot.forget_rule`,
+//! `robot.forget_after_ticks`) is set and varied like the others: its kind is the first of
+//! real number, whole number, `true`/`false` whose value reading the configuration back
+//! takes, else a name; a field the configuration does not have is an unknown path.
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use crate::config::{Config, num};
+use crate::config::{Config, json, num};
 use crate::error::{SimError, SimErrorKind};
 use crate::experiments::sweep::path::{FieldPath, Kind};
 
@@ -233,14 +238,64 @@ fn range(path: &FieldPath, kind: Kind, spec: &str) -> Result<Vec<Value>, SimErro
         .collect()
 }
 
+/// The kind of value `path` names in `base`: from its value there, or for a field `base`
+/// leaves out ([`FieldPath::absent`]: a field at its default, such as `robot.forget_rule`),
+/// from the values reading it back takes.
+fn field_kind(path: &FieldPath, base: &Value) -> Result<Kind, SimError> {
+    if !path.absent(base) {
+        return path.kind(base);
+    }
+    let takes = |probe: Value| -> Result<Result<(), json::JsonError>, SimError> {
+        let mut v = base.clone();
+        path.set(&mut v, probe)?;
+        Ok(json::from_value::<Config>(v).map(|_| ()))
+    };
+    // Any value of a field the configuration does not have is refused as unknown.
+    if let Err(e) = takes(Value::Null)?
+        && let Some(fields) = unknown_field_expected(e.what())
+    {
+        return Err(path.no_such_field(&fields));
+    }
+    // 1 reads as a real number too, and 0.5 as no whole number.
+    for (probe, kind) in [
+        (Value::from(0.5), Kind::Real),
+        (Value::from(1), Kind::Integer),
+        (Value::Bool(true), Kind::Boolean),
+    ] {
+        if takes(probe)?.is_ok() {
+            return Ok(kind);
+        }
+    }
+    for (probe, what) in [
+        (Value::Object(serde_json::Map::new()), "a group of fields"),
+        (Value::Array(Vec::new()), "a list"),
+    ] {
+        if takes(probe)?.is_ok() {
+            return Err(invalid(format!(
+                "path {} names {what}, not one value, and the base configuration leaves it out (empty), so a sweep cannot name a value inside it",
+                path.as_str()
+            )));
+        }
+    }
+    Ok(Kind::Name)
+}
+
+/// The fields serde's `unknown field `x`, expected one of `a`, `b`` names as expected (none
+/// for another message).
+fn unknown_field_expected(what: &str) -> Option<Vec<&str>> {
+    let rest = what.strip_prefix("unknown field `")?;
+    let (_, expected) = rest.split_once('`')?;
+    Some(expected.split('`').skip(1).step_by(2).collect())
+}
+
 /// `base` with `values` set at `paths`, read back as a configuration and validated.
 fn configure(base: &Value, paths: &[&FieldPath], values: &[&Value]) -> Result<Config, SimError> {
     let mut v = base.clone();
     for (p, x) in paths.iter().zip(values) {
         p.set(&mut v, (*x).clone())?;
     }
-    let c: Config = serde_json::from_value(v)
-        .map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
+    let c: Config =
+        json::from_value(v).map_err(|e| SimError::new(SimErrorKind::Config, e.to_string()))?;
     c.validate()?;
     if c.arena.robots > 1 || !c.sharing.is_none() {
         return Err(SimError::new(
@@ -299,16 +354,23 @@ impl Plan {
         let check_one = |flag: &str, p: &FieldPath, v: &Value, base: &Value| {
             let mut j = base.clone();
             p.set(&mut j, v.clone())?;
-            serde_json::from_value::<Config>(j)
-                .map(|_| ())
-                .map_err(|e| invalid(format!("{flag} {}={}: {e}", p.as_str(), value_text(v))))
+            json::from_value::<Config>(j).map(|_| ()).map_err(|e| {
+                // The flag names the path already; name a deeper one (a field of a value
+                // given as JSON) too.
+                let what = if e.path() == p.as_str() {
+                    e.what().to_string()
+                } else {
+                    e.to_string()
+                };
+                invalid(format!("{flag} {}={}: {what}", p.as_str(), value_text(v)))
+            })
         };
         let mut set_list = Vec::new();
         let mut set_paths = Vec::new();
         for arg in sets {
             let (p, text) = split("--set", arg, "PATH=VALUE")?;
             note(&p, "--set")?;
-            let kind = p.kind(&json)?;
+            let kind = field_kind(&p, &json)?;
             if kind != Kind::Unset && (text.contains(':') || text.contains(',')) {
                 return Err(invalid(format!(
                     "--set {}={text}: --set takes one value (vary a field with --vary)",
@@ -332,7 +394,7 @@ impl Plan {
             };
             let (p, spec) = split("--vary", arg, "PATH=LO:HI:STEPS or PATH=a,b,c")?;
             note(&p, "--vary")?;
-            let kind = p.kind(&json)?;
+            let kind = field_kind(&p, &json)?;
             let values = if spec.contains(':') {
                 range(&p, kind, spec)?
             } else {
@@ -453,180 +515,4 @@ pub fn coordinates(axes: &[Axis], cell: usize) -> Vec<usize> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn args(list: &[&str]) -> Vec<String> {
-        list.iter().map(|s| (*s).to_string()).collect()
-    }
-
-    fn plan(sets: &[&str], vary: &[&str]) -> Result<Plan, SimError> {
-        Plan::new(&Config::conflict(), &args(sets), &args(vary))
-    }
-
-    #[test]
-    fn ranges_lists_and_sets_give_the_cells() {
-        let p = plan(
-            &["robot.wall_turn=face_away", "timing.cap=60"],
-            &[
-                "needs[1].zone_threshold=10:30:5",
-                "timing.cdm_steps_per_tick=1,2,5,10",
-            ],
-        )
-        .unwrap();
-        assert_eq!(p.cells(), 20);
-        assert_eq!(
-            p.axes[0].values,
-            vec![
-                Value::from(10.0),
-                Value::from(15.0),
-                Value::from(20.0),
-                Value::from(25.0),
-                Value::from(30.0)
-            ]
-        );
-        assert_eq!(p.coordinates(7), vec![1, 3]);
-        let c = p.config(7).unwrap();
-        assert_eq!(c.needs[1].zone_threshold, 15.0);
-        assert_eq!(c.timing.cdm_steps_per_tick, 10);
-        assert_eq!(c.robot.wall_turn, crate::config::WallTurn::FaceAway);
-        assert_eq!(c.timing.cap, 60.0);
-        assert_eq!(p.base.timing.cap, 60.0);
-        // Steps read as written, not 0.30000000000000004.
-        let p = plan(&[], &["lamps[0].spread=0.1:0.5:5"]).unwrap();
-        let texts: Vec<String> = p.axes[0].values.iter().map(value_text).collect();
-        assert_eq!(texts, ["0.1", "0.2", "0.3", "0.4", "0.5"]);
-        let p = plan(
-            &[],
-            &[
-                "robot.dwell_ticks=0:20:5",
-                "published.sensing=quarter_offset,true_position",
-                "needs[0].control_threshold=25,null",
-            ],
-        )
-        .unwrap();
-        assert_eq!(p.cells(), 20);
-        assert_eq!(p.config(19).unwrap().needs[0].control_threshold, None);
-        assert_eq!(p.config(19).unwrap().robot.dwell_ticks, 20);
-        assert_eq!(plan(&[], &["robot.step=5:5:1"]).unwrap().cells(), 1);
-        let c = Plan::with_sets(&Config::conflict(), &args(&["robot.step=4"])).unwrap();
-        assert_eq!(c.robot.step, 4.0);
-        assert!(Plan::with_sets(&Config::conflict(), &args(&["robot.x=4"])).is_err());
-    }
-
-    #[test]
-    fn a_linked_axis_moves_with_the_one_before() {
-        let p = plan(
-            &["timing.cap=60"],
-            &[
-                "robot.step=2,5",
-                "timing.cdm_steps_per_tick=1,2,5",
-                "+timing.cdm_step=0.45,0.225,0.09",
-            ],
-        )
-        .unwrap();
-        assert_eq!(p.cells(), 6);
-        assert_eq!(p.coordinates(5), vec![1, 2, 2]);
-        let c = p.config(4).unwrap();
-        assert_eq!(
-            (c.robot.step, c.timing.cdm_steps_per_tick, c.timing.cdm_step),
-            (5.0, 2, 0.225)
-        );
-        assert!((c.timing.tick() - 0.45).abs() < 1e-12);
-        let d = dimensions(&p.axes);
-        assert_eq!(d.len(), 2);
-        assert_eq!(
-            dimension_name(d[1]),
-            "timing.cdm_steps_per_tick + timing.cdm_step"
-        );
-        assert_eq!(
-            dimension_labels(d[1]),
-            ["1 / 0.45", "2 / 0.225", "5 / 0.09"]
-        );
-        let m = plan(&[], &["robot.step=1,2", "+robot.wall_margin=5,10,15"])
-            .unwrap_err()
-            .to_string();
-        assert!(m.contains("--vary +robot.wall_margin: it moves with robot.step, so it needs as many values (2), got 3"), "{m}");
-        let m = plan(&[], &["+robot.step=1,2"]).unwrap_err().to_string();
-        assert!(m.contains("and there is none"), "{m}");
-    }
-
-    #[test]
-    fn bad_input_names_the_path() {
-        for (sets, vary, needle) in [
-            (
-                &[][..],
-                &["needs[3].zone_threshold=1:2:2"][..],
-                "needs[3].zone_threshold",
-            ),
-            (
-                &[],
-                &["robot.wall_turn=0:1:2"],
-                "robot.wall_turn is not numeric",
-            ),
-            (
-                &[],
-                &["robot.step=1:5:0"],
-                "robot.step=1:5:0: STEPS must be",
-            ),
-            (
-                &[],
-                &["robot.step=5:1:3"],
-                "robot.step=5:1:3: LO (5) is above HI (1)",
-            ),
-            (&[], &["robot.step=1:5"], "a range is LO:HI:STEPS"),
-            (&[], &["robot.step=1:5:1"], "STEPS = 1"),
-            (
-                &[],
-                &["robot.dwell_ticks=0:10:4"],
-                "robot.dwell_ticks holds whole numbers",
-            ),
-            (
-                &[],
-                &["robot.dwell_ticks=2.5"],
-                "robot.dwell_ticks holds whole numbers",
-            ),
-            (
-                &[],
-                &["robot.wall_turn=reflect,sideways"],
-                "robot.wall_turn=sideways: unknown variant `sideways`",
-            ),
-            (&[], &["robot.step"], "--vary robot.step: expected PATH="),
-            (
-                &["robot.step=4"],
-                &["robot.step=1:5:3"],
-                "robot.step is given to both --set and --vary",
-            ),
-            (
-                &[],
-                &["robot.step=1,2", "robot.step=3,4"],
-                "--vary names robot.step twice",
-            ),
-            (
-                &["robot.step=1,2"],
-                &["lamps[0].spread=1,2"],
-                "--set takes one value",
-            ),
-            (
-                &[],
-                &["needs[0].start=10,100"],
-                "cell 1 (needs[0].start=100.0): needs[0] (temperature)",
-            ),
-            (&[], &["robot.step=x"], "robot.step holds numbers"),
-            (
-                &[],
-                &["robot.dwell_ticks=-1"],
-                "--vary robot.dwell_ticks=-1: invalid value",
-            ),
-            (&[], &["robot=1,2"], "names a group of fields"),
-            (&[], &[], "at least one --vary"),
-        ] {
-            let e = plan(sets, vary).unwrap_err();
-            let m = e.to_string();
-            assert!(m.contains(needle), "{needle}: {m}");
-            assert_eq!(m.lines().count(), 1, "{m}");
-        }
-        let e = plan(&[], &["robot.step=1:2:1000", "lamps[0].spread=1:2:1000"]).unwrap_err();
-        assert!(e.to_string().contains("more than 100000 cells"), "{e}");
-    }
-}
+mod tests;
