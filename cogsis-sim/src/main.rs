@@ -13,7 +13,7 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use cogsis_sim::config::{Config, Setup};
-use cogsis_sim::error::SimError;
+use cogsis_sim::error::{SimError, SimErrorKind};
 use cogsis_sim::experiments::{self, Experiment, Models, Options, Outcome};
 use cogsis_sim::models::Arm;
 use cogsis_sim::output::{self, table};
@@ -746,6 +746,23 @@ fn merge(signals: &Signals, dirs: &[PathBuf], out: Option<PathBuf>) -> Result<()
         .collect::<Result<Vec<_>, SimError>>()?;
     let summary = sweep::merge(&parts)?;
     let dir = out.unwrap_or_else(|| PathBuf::from("results").join("sweep"));
+    // Merging into one of the shards would replace that shard's files with the whole
+    // sweep's: a later merge of the same shards then finds its cells twice.
+    if let Ok(out) = dir.canonicalize() {
+        if let Some(d) = dirs
+            .iter()
+            .find(|d| d.canonicalize().is_ok_and(|d| d == out))
+        {
+            return Err(SimError::new(
+                SimErrorKind::Invalid,
+                format!(
+                    "the output folder {} is one of the shards being merged ({}): give another --out",
+                    dir.display(),
+                    d.display()
+                ),
+            ));
+        }
+    }
     let files = output::render_sweep(&summary)?;
     {
         let deferred = signals.defer();

@@ -144,6 +144,16 @@ fn shards_merge_byte_for_byte_into_the_unsharded_run() {
         shards[3].to_str().unwrap(),
     ]);
     assert_bad(&o, "cell 0 is in both");
+    // Into one of the shards (spelled another way): refused, the shard left as it was.
+    let before = contents(&shards[1]);
+    let mut args = vec!["merge", "-o"];
+    let into = format!("{}/../part2", shards[1].display());
+    args.push(&into);
+    for d in &shards {
+        args.push(d.to_str().unwrap());
+    }
+    assert_bad(&run(&args), "is one of the shards being merged");
+    assert_eq!(contents(&shards[1]), before);
     // A shard of another sweep.
     let other = dir.join("other");
     ok(&grid(&other, &["--shard", "2/4", "--set", "robot.step=4"]));
