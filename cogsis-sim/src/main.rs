@@ -748,20 +748,19 @@ fn merge(signals: &Signals, dirs: &[PathBuf], out: Option<PathBuf>) -> Result<()
     let dir = out.unwrap_or_else(|| PathBuf::from("results").join("sweep"));
     // Merging into one of the shards would replace that shard's files with the whole
     // sweep's: a later merge of the same shards then finds its cells twice.
-    if let Ok(out) = dir.canonicalize() {
-        if let Some(d) = dirs
-            .iter()
-            .find(|d| d.canonicalize().is_ok_and(|d| d == out))
-        {
-            return Err(SimError::new(
-                SimErrorKind::Invalid,
-                format!(
-                    "the output folder {} is one of the shards being merged ({}): give another --out",
-                    dir.display(),
-                    d.display()
-                ),
-            ));
-        }
+    let out = dir.canonicalize().ok();
+    if let Some(d) = dirs
+        .iter()
+        .find(|d| out.is_some() && d.canonicalize().ok() == out)
+    {
+        return Err(SimError::new(
+            SimErrorKind::Invalid,
+            format!(
+                "the output folder {} is one of the shards being merged ({}): give another --out",
+                dir.display(),
+                d.display()
+            ),
+        ));
     }
     let files = output::render_sweep(&summary)?;
     {
