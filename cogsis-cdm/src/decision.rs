@@ -143,6 +143,9 @@ pub enum ErrorKind {
     NonFiniteUrgency,
     /// An urgency is negative.
     NegativeUrgency,
+    /// A need index (e.g. of [`Flock::set_strength`](crate::Flock::set_strength)) is not one
+    /// of the maker's needs: it is at least [`DecisionMaker::needs`].
+    NeedOutOfRange,
     /// Anything else, specific to the implementation.
     Other,
 }
@@ -153,6 +156,7 @@ impl fmt::Display for ErrorKind {
             ErrorKind::WrongNeedCount => "wrong number of urgencies",
             ErrorKind::NonFiniteUrgency => "urgency is NaN or infinite",
             ErrorKind::NegativeUrgency => "urgency is negative",
+            ErrorKind::NeedOutOfRange => "need index out of range",
             ErrorKind::Other => "decision maker error",
         })
     }
@@ -232,6 +236,16 @@ impl DecisionError {
         }
     }
 
+    /// `need` was given as a need index to a maker of `needs` needs (`need >= needs`).
+    pub const fn need_out_of_range(need: usize, needs: usize) -> Self {
+        DecisionError {
+            kind: ErrorKind::NeedOutOfRange,
+            need: Some(need),
+            expected: needs,
+            got: 0,
+        }
+    }
+
     /// An implementation-specific failure.
     pub const fn other() -> Self {
         DecisionError {
@@ -242,7 +256,8 @@ impl DecisionError {
         }
     }
 
-    /// The need the error concerns, if it concerns one.
+    /// The need the error concerns, if it concerns one (for [`ErrorKind::NeedOutOfRange`],
+    /// the index given).
     pub const fn need(&self) -> Option<usize> {
         self.need
     }
@@ -257,6 +272,15 @@ impl DecisionError {
     pub const fn counts(&self) -> Option<(usize, usize)> {
         match self.kind {
             ErrorKind::WrongNeedCount => Some((self.expected, self.got)),
+            _ => None,
+        }
+    }
+
+    /// The number of needs the maker serves, for the errors that compare with it
+    /// ([`ErrorKind::WrongNeedCount`] and [`ErrorKind::NeedOutOfRange`]).
+    pub const fn need_count(&self) -> Option<usize> {
+        match self.kind {
+            ErrorKind::WrongNeedCount | ErrorKind::NeedOutOfRange => Some(self.expected),
             _ => None,
         }
     }
@@ -276,6 +300,18 @@ impl fmt::Display for DecisionError {
                 "expected {} urgencies (one per need), got {}",
                 self.expected, self.got
             ),
+            (ErrorKind::NeedOutOfRange, need) => {
+                let need = need.unwrap_or(0);
+                match self.expected {
+                    0 => write!(f, "need index {need} out of range: there are no needs"),
+                    1 => write!(f, "need index {need} out of range: 1 need, index 0"),
+                    n => write!(
+                        f,
+                        "need index {need} out of range: {n} needs, indices 0 to {}",
+                        n - 1
+                    ),
+                }
+            }
             (kind, Some(need)) => write!(f, "need {need}: {kind}"),
             (kind, None) => write!(f, "{kind}"),
         }
@@ -443,5 +479,28 @@ mod tests {
             check_urgencies(3, &[0.0]).unwrap_err().kind(),
             ErrorKind::WrongNeedCount
         );
+    }
+
+    #[test]
+    fn need_out_of_range_names_the_index_and_the_needs() {
+        let e = DecisionError::need_out_of_range(5, 3);
+        assert_eq!(
+            (e.kind(), e.need(), e.need_count(), e.counts()),
+            (ErrorKind::NeedOutOfRange, Some(5), Some(3), None)
+        );
+        assert_eq!(
+            std::format!("{e}"),
+            "need index 5 out of range: 3 needs, indices 0 to 2"
+        );
+        assert_eq!(
+            std::format!("{}", DecisionError::need_out_of_range(1, 1)),
+            "need index 1 out of range: 1 need, index 0"
+        );
+        assert_eq!(
+            std::format!("{}", DecisionError::need_out_of_range(0, 0)),
+            "need index 0 out of range: there are no needs"
+        );
+        assert_eq!(DecisionError::wrong_need_count(2, 3).need_count(), Some(2));
+        assert_eq!(DecisionError::negative(0).need_count(), None);
     }
 }

@@ -166,9 +166,19 @@ fn bad_input_is_an_error_and_changes_nothing() {
     assert_eq!(f.agents(), before.agents());
     assert_eq!(f.steps(), before.steps());
     assert_eq!(f.attractor(0), before.attractor(0));
+    // A need index past the last need says the index and the number of needs.
+    let e = f.set_strength(2, 1.0).unwrap_err();
     assert_eq!(
-        f.set_strength(2, 1.0).unwrap_err().kind(),
-        ErrorKind::WrongNeedCount
+        (e.kind(), e.need(), e.need_count()),
+        (ErrorKind::NeedOutOfRange, Some(2), Some(2))
+    );
+    assert_eq!(
+        e.to_string(),
+        "need index 2 out of range: 2 needs, indices 0 to 1"
+    );
+    assert_eq!(
+        f.set_strength(usize::MAX, 1.0).unwrap_err().to_string(),
+        "need index 18446744073709551615 out of range: 2 needs, indices 0 to 1"
     );
     assert_eq!(
         f.set_strength(0, f64::NAN).unwrap_err().kind(),

@@ -242,6 +242,15 @@ macro_rules! common_methods {
         }
 
         /// Sets a need's attractor strength directly (saturated at `max_strength`).
+        ///
+        /// # Errors
+        /// [`ErrorKind::NeedOutOfRange`](crate::decision::ErrorKind::NeedOutOfRange) when
+        /// `need` is not one of the flock's needs, [`NonFiniteUrgency`] or
+        /// [`NegativeUrgency`] for a strength that is NaN, infinite or negative; the flock is
+        /// unchanged.
+        ///
+        /// [`NonFiniteUrgency`]: crate::decision::ErrorKind::NonFiniteUrgency
+        /// [`NegativeUrgency`]: crate::decision::ErrorKind::NegativeUrgency
         pub fn set_strength(&mut self, need: usize, strength: T) -> Result<(), DecisionError> {
             self.core.set_strength(need, strength)
         }

@@ -118,10 +118,7 @@ impl<T: Real, const A: usize> Core<T, A> {
 
     pub(super) fn set_strength(&mut self, need: usize, m: T) -> Result<(), DecisionError> {
         if need >= self.needs {
-            return Err(DecisionError::wrong_need_count(
-                self.needs,
-                need.saturating_add(1),
-            ));
+            return Err(DecisionError::need_out_of_range(need, self.needs));
         }
         if !m.is_finite() {
             return Err(DecisionError::non_finite(need));
