@@ -26,9 +26,10 @@ pub enum ConfigErrorKind {
     Capacity,
 }
 
-/// A configuration value that cannot be used: which field, what kind of problem, the
-/// requirement it breaks and, where there is one, the value it was given
-/// ([`value`](Self::value), or [`count`](Self::count) against [`limit`](Self::limit)).
+/// A configuration value that cannot be used: which field (and, in a list, which
+/// [`index`](Self::index)), what kind of problem, the requirement it breaks and, where there
+/// is one, the value it was given ([`value`](Self::value), or [`count`](Self::count) against
+/// [`limit`](Self::limit)).
 ///
 /// ```
 /// use cogsis_cdm::{Flock, FlockConfig};
@@ -50,6 +51,7 @@ pub enum ConfigErrorKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ConfigError {
     field: &'static str,
+    index: Option<usize>,
     kind: ConfigErrorKind,
     requirement: &'static str,
     given: Given,
@@ -77,6 +79,7 @@ impl ConfigError {
     ) -> Self {
         ConfigError {
             field,
+            index: None,
             kind,
             requirement,
             given: Given::Nothing,
@@ -91,6 +94,15 @@ impl ConfigError {
         }
     }
 
+    /// The same error, for entry `index` of the list `field` names (a need of
+    /// [`FlockConfig::needs`], an agent given to a flock): shown as `needs[2].sigma`.
+    pub const fn with_index(self, index: usize) -> Self {
+        ConfigError {
+            index: Some(index),
+            ..self
+        }
+    }
+
     /// The same error, reporting a count (`count` needs, agents, attractors) against the
     /// largest allowed, `limit`.
     pub const fn with_count(self, count: usize, limit: usize) -> Self {
@@ -100,10 +112,18 @@ impl ConfigError {
         }
     }
 
-    /// The offending field, as a dotted path into [`FlockConfig`] (`"needs[2].sigma"` is
-    /// reported as `"needs.sigma"`), or `"agents"` for the flock size.
+    /// The offending field, as a dotted path into [`FlockConfig`] without the list index
+    /// (`needs[2].sigma` is `"needs.sigma"` with [`index`](Self::index) 2), `"agents"` for
+    /// the flock size, or a field of a given agent (`"agents.position"`, with the agent's
+    /// index).
     pub const fn field(&self) -> &'static str {
         self.field
+    }
+
+    /// Which entry of a list the error concerns: the need of `needs.*` errors, the agent of
+    /// `agents.*` errors; `None` for any other field.
+    pub const fn index(&self) -> Option<usize> {
+        self.index
     }
 
     /// What is wrong.
@@ -148,11 +168,13 @@ impl fmt::Display for ConfigError {
             ConfigErrorKind::OutOfRange => "is out of range",
             ConfigErrorKind::Capacity => "exceeds a capacity",
         };
-        write!(
-            f,
-            "flock config `{}` {what}: must be {}",
-            self.field, self.requirement
-        )?;
+        f.write_str("flock config `")?;
+        match (self.index, self.field.split_once('.')) {
+            (None, _) => f.write_str(self.field)?,
+            (Some(i), None) => write!(f, "{}[{i}]", self.field)?,
+            (Some(i), Some((list, rest))) => write!(f, "{list}[{i}].{rest}")?,
+        }
+        write!(f, "` {what}: must be {}", self.requirement)?;
         match self.given {
             Given::Nothing => Ok(()),
             Given::Value(bits) => write!(f, "; got {}", f64::from_bits(bits)),
@@ -459,11 +481,12 @@ impl<T: Real> FlockConfig<T> {
             }
         }
         let w = positive("world_size", self.world_size)?;
-        for a in &self.needs {
-            finite("needs.centre", a.centre.x)?;
-            finite("needs.centre", a.centre.y)?;
-            positive("needs.sigma", a.sigma)?;
-            non_negative("needs.strength", a.strength)?;
+        for (k, a) in self.needs.iter().enumerate() {
+            let need = |e: ConfigError| e.with_index(k);
+            finite("needs.centre", a.centre.x).map_err(need)?;
+            finite("needs.centre", a.centre.y).map_err(need)?;
+            positive("needs.sigma", a.sigma).map_err(need)?;
+            non_negative("needs.strength", a.strength).map_err(need)?;
         }
         if let Some(a) = &self.neutral {
             finite("neutral.centre", a.centre.x)?;
@@ -577,13 +600,15 @@ impl<T: Real> FlockConfig<T> {
                 * count;
             precision.is_finite() && force.is_finite()
         };
-        for a in &self.needs {
+        for (k, a) in self.needs.iter().enumerate() {
             if !bound(a, max_m) {
                 return Err(ConfigError::new(
                     "needs.sigma",
                     OutOfRange,
                     "large enough that the field and its force at max_strength stay finite",
-                ));
+                )
+                .with_value(a.sigma.to_f64())
+                .with_index(k));
             }
         }
         if let Some(a) = &self.neutral
@@ -640,6 +665,51 @@ mod tests {
         let e = bad.validate().unwrap_err();
         assert_eq!(e.field(), "motion.max_step");
         assert!(std::format!("{e}").contains("motion.max_step"));
+    }
+
+    #[test]
+    fn a_need_is_named_by_its_index() {
+        let c = FlockConfig::<f32>::with_needs(3).unwrap();
+        let mut bad = c.clone();
+        bad.needs[1].centre.y = f32::NAN;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(
+            (e.field(), e.index(), e.kind()),
+            ("needs.centre", Some(1), ConfigErrorKind::NotFinite)
+        );
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `needs[1].centre` is not finite: must be finite; got NaN"
+        );
+        let mut bad = c.clone();
+        bad.needs[2].sigma = -1.0;
+        assert_eq!(
+            std::format!("{}", bad.validate().unwrap_err()),
+            "flock config `needs[2].sigma` is out of range: must be positive; got -1"
+        );
+        let mut bad = c.clone();
+        bad.needs[0].strength = f32::INFINITY;
+        assert_eq!(bad.validate().unwrap_err().index(), Some(0));
+        let mut bad = c.clone();
+        bad.needs[2].sigma = 1e-30;
+        let e = bad.validate().unwrap_err();
+        assert_eq!((e.field(), e.index()), ("needs.sigma", Some(2)));
+        assert!(std::format!("{e}").starts_with("flock config `needs[2].sigma` is out of range"));
+        // Fields outside the list have no index.
+        let mut bad = c;
+        bad.neutral = Some(Attractor::new(f32::NAN, 30.0, 15.0, 0.5));
+        let e = bad.validate().unwrap_err();
+        assert_eq!((e.field(), e.index()), ("neutral.centre", None));
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `neutral.centre` is not finite: must be finite; got NaN"
+        );
+        // An index on a field of one segment follows it.
+        let e = ConfigError::new("agents", ConfigErrorKind::OutOfRange, "positive").with_index(4);
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `agents[4]` is out of range: must be positive"
+        );
     }
 
     #[test]
