@@ -219,9 +219,17 @@ macro_rules! common_methods {
             Some(self.core.world.wrap(a.position + a.goal_offset))
         }
 
-        /// The attraction field at `p` (for plotting the CDM world).
+        /// The attraction field at `p` (for plotting the CDM world): any point with finite
+        /// coordinates, wrapped into the world first, so `p` and `p` plus a multiple of the
+        /// world's side give the same value. NaN when a coordinate of `p` is NaN or infinite
+        /// (such a point has no place on the torus).
         pub fn field_at(&self, p: Vec2<T>) -> T {
-            self.core.field.value(&self.core.world, p)
+            if !p.is_finite() {
+                return T::from_f64(f64::NAN);
+            }
+            self.core
+                .field
+                .value(&self.core.world, self.core.world.wrap(p))
         }
 
         /// Ordered neighbour relations found in the last step (Σ_i |N_i|); divide by
@@ -348,11 +356,29 @@ impl<T: Real, const N: usize, const CELLS: usize, const ATTRACTORS: usize>
         Self::new(cfg, &mut crate::seed::SplitMix64::new(seed))
     }
 
-    /// A flock of the given agents (positions are wrapped into the world).
+    /// A flock of the given agents (positions are wrapped into the world, headings and
+    /// average headings normalised).
+    ///
+    /// # Errors
+    /// As [`new`](Self::new); and for the first agent `i` that no step could use, an error
+    /// on its field with [`ConfigError::index`] `i` (shown as `agents[i].position`): a
+    /// position, heading, average heading, goal offset or divisor that is NaN or infinite
+    /// ([`ConfigErrorKind::NotFinite`], with the value), a zero heading or average heading,
+    /// or a negative divisor ([`ConfigErrorKind::OutOfRange`]).
+    ///
+    /// ```
+    /// use cogsis_cdm::{Agent, Flock, FlockConfig, Vec2};
+    ///
+    /// let east = Vec2::new(1.0, 0.0);
+    /// let agents = [Agent::new(Vec2::new(1.0, 2.0), east), Agent::new(Vec2::new(f32::NAN, 0.0), east)];
+    /// let err = Flock::<f32, 2>::with_agents(&FlockConfig::default(), agents).unwrap_err();
+    /// assert_eq!((err.field(), err.index()), ("agents.position", Some(1)));
+    /// assert_eq!(err.to_string(), "flock config `agents[1].position` is not finite: must be finite; got NaN");
+    /// ```
     pub fn with_agents(cfg: &FlockConfig<T>, agents: [Agent<T>; N]) -> Result<Self, ConfigError> {
         let mut f = Self::blank(cfg)?;
         f.agents = agents;
-        f.core.adopt(&mut f.agents);
+        f.core.adopt(&mut f.agents)?;
         Ok(f)
     }
 
@@ -470,7 +496,12 @@ impl<T: Real> DynFlock<T> {
         Self::new(cfg, agents, &mut crate::seed::SplitMix64::new(seed))
     }
 
-    /// A flock of the given agents (positions are wrapped into the world).
+    /// A flock of the given agents (positions are wrapped into the world, headings and
+    /// average headings normalised).
+    ///
+    /// # Errors
+    /// As [`Flock::with_agents`]: an invalid configuration, no agents, or an agent that no
+    /// step could use (an error on its field, with its index).
     pub fn from_agents(
         cfg: &FlockConfig<T>,
         agents: alloc::vec::Vec<Agent<T>>,
@@ -478,7 +509,7 @@ impl<T: Real> DynFlock<T> {
         let mut f = Self::blank(cfg, agents.len())?;
         f.agents = agents;
         let mut a = core::mem::take(&mut f.agents);
-        f.core.adopt(&mut a);
+        f.core.adopt(&mut a)?;
         f.agents = a;
         Ok(f)
     }

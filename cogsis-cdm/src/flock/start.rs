@@ -3,7 +3,7 @@
 
 use rand_core::Rng;
 
-use crate::config::FlockConfig;
+use crate::config::{ConfigError, FlockConfig};
 use crate::scalar::{Real, Vec2};
 
 use super::Core;
@@ -115,20 +115,12 @@ impl<T: Real, const A: usize> Core<T, A> {
         }
     }
 
-    /// Wraps positions of user-supplied agents and repairs non-unit headings.
-    pub(super) fn adopt(&self, agents: &mut [Agent<T>]) {
-        for a in agents.iter_mut() {
-            let mut b = Agent::new(self.world.wrap(a.position), a.heading);
-            if let Some(avg) = a.average_heading.normalized() {
-                b.average_heading = avg;
-            }
-            if a.goal_offset.is_finite() {
-                b.goal_offset = a.goal_offset;
-            }
-            if a.divisor.is_finite() && a.divisor > T::ZERO {
-                b.divisor = a.divisor;
-            }
-            *a = b;
+    /// Checks user-supplied agents, wraps their positions and normalises their headings; the
+    /// first bad agent is reported with its index.
+    pub(super) fn adopt(&self, agents: &mut [Agent<T>]) -> Result<(), ConfigError> {
+        for (i, a) in agents.iter_mut().enumerate() {
+            *a = a.adopted(&self.world).map_err(|e| e.with_index(i))?;
         }
+        Ok(())
     }
 }

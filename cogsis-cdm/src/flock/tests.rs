@@ -1,4 +1,5 @@
-//! Unit tests of the flock: its size, the sequential order and the attractor capacity.
+//! Unit tests of the flock: its size, the sequential order, the attractor capacity and the
+//! checks on given agents.
 
 use super::*;
 use crate::neighbours::NeighbourSearch;
@@ -141,4 +142,140 @@ fn attractor_capacity_is_checked() {
         ..FlockConfig::default()
     };
     assert!(Flock::<f32, 15, 0, 2>::new(&two, &mut rng).is_ok());
+}
+
+#[test]
+fn given_agents_that_no_step_could_use_are_refused_by_name() {
+    let cfg = FlockConfig::<f32>::default();
+    let good = Agent::new(Vec2::new(1.0, 2.0), Vec2::new(0.0, 3.0));
+    let nan = f32::NAN;
+    let inf = f32::INFINITY;
+    let mut cases: std::vec::Vec<(Agent<f32>, &str, ConfigErrorKind, std::string::String)> =
+        std::vec::Vec::new();
+    let mut case = |a: Agent<f32>, field, kind, text: &str| {
+        cases.push((a, field, kind, std::string::String::from(text)))
+    };
+    use ConfigErrorKind::{NotFinite, OutOfRange};
+    let at = |x, y| Agent::new(Vec2::new(x, y), Vec2::new(1.0, 0.0));
+    case(
+        at(nan, 0.0),
+        "agents.position",
+        NotFinite,
+        "`agents[1].position` is not finite: must be finite; got NaN",
+    );
+    case(
+        at(inf, 0.0),
+        "agents.position",
+        NotFinite,
+        "`agents[1].position` is not finite: must be finite; got inf",
+    );
+    case(
+        at(0.0, -inf),
+        "agents.position",
+        NotFinite,
+        "`agents[1].position` is not finite: must be finite; got -inf",
+    );
+    let heading = |x, y| Agent::new(Vec2::new(1.0, 1.0), Vec2::new(x, y));
+    case(
+        heading(nan, 0.0),
+        "agents.heading",
+        NotFinite,
+        "`agents[1].heading` is not finite: must be finite; got NaN",
+    );
+    case(
+        heading(0.0, inf),
+        "agents.heading",
+        NotFinite,
+        "`agents[1].heading` is not finite: must be finite; got inf",
+    );
+    case(
+        heading(0.0, 0.0),
+        "agents.heading",
+        OutOfRange,
+        "`agents[1].heading` is out of range: must be a non-zero vector (a direction); got 0",
+    );
+    let with = |f: &dyn Fn(&mut Agent<f32>)| {
+        let mut a = good;
+        f(&mut a);
+        a
+    };
+    case(
+        with(&|a| a.average_heading = Vec2::new(nan, 1.0)),
+        "agents.average_heading",
+        NotFinite,
+        "`agents[1].average_heading` is not finite: must be finite; got NaN",
+    );
+    case(
+        with(&|a| a.average_heading = Vec2::ZERO),
+        "agents.average_heading",
+        OutOfRange,
+        "`agents[1].average_heading` is out of range: must be a non-zero vector (a direction); got 0",
+    );
+    case(
+        with(&|a| a.goal_offset = Vec2::new(1.0, -inf)),
+        "agents.goal_offset",
+        NotFinite,
+        "`agents[1].goal_offset` is not finite: must be finite; got -inf",
+    );
+    case(
+        with(&|a| a.divisor = nan),
+        "agents.divisor",
+        NotFinite,
+        "`agents[1].divisor` is not finite: must be finite; got NaN",
+    );
+    case(
+        with(&|a| a.divisor = -0.5),
+        "agents.divisor",
+        OutOfRange,
+        "`agents[1].divisor` is out of range: must be non-negative; got -0.5",
+    );
+    for (bad, field, kind, text) in cases {
+        let e = Flock::<f32, 3>::with_agents(&cfg, [good, bad, good]).unwrap_err();
+        assert_eq!(
+            (e.field(), e.index(), e.kind()),
+            (field, Some(1), kind),
+            "{text}"
+        );
+        assert_eq!(std::format!("{e}"), std::format!("flock config {text}"));
+        let d = DynFlock::from_agents(&cfg, std::vec![good, bad, good]).unwrap_err();
+        assert_eq!(d, e);
+    }
+    // The first bad agent is the one reported.
+    let e = Flock::<f32, 3>::with_agents(&cfg, [good, at(0.0, nan), at(nan, 0.0)]).unwrap_err();
+    assert_eq!(e.index(), Some(1));
+
+    // Any finite non-zero direction is a heading, even one whose squared length over- or
+    // underflows; positions are wrapped; a divisor of -0 is 0.
+    let mut odd = Agent::new(Vec2::new(-1.0, 61.0), Vec2::new(3e30, 0.0));
+    odd.average_heading = Vec2::new(0.0, -1e-40);
+    odd.goal_offset = Vec2::new(5.0, 6.0);
+    odd.divisor = -0.0;
+    let f = Flock::<f32, 3>::with_agents(&cfg, [good, odd, good]).unwrap();
+    let a = f.agents()[1];
+    assert_eq!(a.position(), Vec2::new(59.0, 1.0));
+    assert_eq!(a.heading(), Vec2::new(1.0, 0.0));
+    assert_eq!(a.average_heading(), Vec2::new(0.0, -1.0));
+    assert_eq!(a.goal_offset(), Vec2::new(5.0, 6.0));
+    assert_eq!(a.divisor().to_bits(), 0);
+    assert_eq!(f.agents()[0].heading(), Vec2::new(0.0, 1.0));
+}
+
+#[test]
+fn the_field_at_a_point_wraps_it_and_is_nan_off_the_torus() {
+    let mut f = Flock::<f32, 15>::seeded(&FlockConfig::default(), 1).unwrap();
+    f.set_strength(0, 1.0).unwrap();
+    let centre = f.field_at(Vec2::new(30.0, 15.0));
+    // The peak: need 0 at (30, 15), plus the neutral attractor's tail.
+    assert!(centre > 1.0 && centre < 1.4, "{centre}");
+    for p in [(150.0, 15.0), (-90.0, 15.0), (30.0, 195.0), (30.0, -45.0)] {
+        assert_eq!(f.field_at(Vec2::new(p.0, p.1)), centre, "{p:?}");
+    }
+    for p in [
+        (f32::NAN, 0.0),
+        (0.0, f32::NAN),
+        (f32::INFINITY, 0.0),
+        (0.0, f32::NEG_INFINITY),
+    ] {
+        assert!(f.field_at(Vec2::new(p.0, p.1)).is_nan(), "{p:?}");
+    }
 }
