@@ -22,7 +22,9 @@ pub enum ConfigErrorKind {
     NotFinite,
     /// Outside the allowed range (the error's [`ConfigError::requirement`] says which).
     OutOfRange,
-    /// More needs than [`MAX_NEEDS`], or a flock of 0 agents / too many for its indices.
+    /// More than fits: more needs than [`MAX_NEEDS`], more attractors than a flock's
+    /// capacity, more agents than its indices or its world hold. (A flock of 0 agents is
+    /// [`OutOfRange`](Self::OutOfRange): at least 1.)
     Capacity,
 }
 

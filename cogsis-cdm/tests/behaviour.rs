@@ -195,13 +195,24 @@ fn bad_input_is_an_error_and_changes_nothing() {
         ("motion.max_turn", ConfigErrorKind::OutOfRange)
     );
     let e = Flock::<f32, 0>::new(&FlockConfig::default(), &mut rng(0)).unwrap_err();
-    assert_eq!((e.field(), e.kind()), ("agents", ConfigErrorKind::Capacity));
     assert_eq!(
-        DynFlock::<f32>::new(&FlockConfig::default(), 0, &mut rng(0))
-            .unwrap_err()
-            .field(),
-        "agents"
+        (e.field(), e.kind(), e.value()),
+        ("agents", ConfigErrorKind::OutOfRange, Some(0.0))
     );
+    assert_eq!(
+        e.to_string(),
+        "flock config `agents` is out of range: must be at least 1 agent; got 0"
+    );
+    for e in [
+        DynFlock::<f32>::new(&FlockConfig::default(), 0, &mut rng(0)).unwrap_err(),
+        DynFlock::<f32>::from_agents(&FlockConfig::default(), Vec::new()).unwrap_err(),
+        Flock::<f32, 0>::with_agents(&FlockConfig::default(), []).unwrap_err(),
+    ] {
+        assert_eq!(
+            e.to_string(),
+            "flock config `agents` is out of range: must be at least 1 agent; got 0"
+        );
+    }
 }
 
 #[test]

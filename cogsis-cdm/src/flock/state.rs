@@ -22,11 +22,20 @@ impl<T: Real, const A: usize> Core<T, A> {
         cell_capacity: usize,
     ) -> Result<Self, ConfigError> {
         cfg.validate()?;
-        if agents == 0 || agents > u32::MAX as usize {
+        if agents == 0 {
+            return Err(ConfigError::new(
+                "agents",
+                ConfigErrorKind::OutOfRange,
+                "at least 1 agent",
+            )
+            .with_value(0.0));
+        }
+        // The step indexes agents with `u32`.
+        if agents > u32::MAX as usize {
             return Err(ConfigError::new(
                 "agents",
                 ConfigErrorKind::Capacity,
-                "between 1 and u32::MAX agents",
+                "at most u32::MAX agents",
             )
             .with_count(agents, u32::MAX as usize));
         }
