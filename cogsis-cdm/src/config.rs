@@ -319,9 +319,11 @@ impl<T: Real> Default for DecisionConfig<T> {
 pub struct FlockConfig<T> {
     /// Side of the square periodic world (60).
     pub world_size: T,
-    /// One attractor per need, in need order; at most [`MAX_NEEDS`]. Their `strength` is the
+    /// One attractor per need, in need order; 0 to [`MAX_NEEDS`]. Their `strength` is the
     /// initial value only: [`DecisionMaker::step`](crate::DecisionMaker::step) sets it from
-    /// the urgencies.
+    /// the urgencies. A flock of no needs is valid and decides nothing: its `step` takes an
+    /// empty slice of urgencies and returns the empty set, while the agents flock under the
+    /// neutral attractor alone (or, without it, under the lattice and motive forces only).
     pub needs: heapless::Vec<Attractor<T>, MAX_NEEDS>,
     /// The neutral resting attractor with its fixed strength (at (30, 30), σ = 15, 0.5), or
     /// `None` for none.
@@ -408,28 +410,33 @@ impl<T: Real> FlockConfig<T> {
         }
     }
 
-    /// The reference model with `n` needs (`1..=MAX_NEEDS`) in the default layout: need k's
+    /// The reference model with `n` needs (`0..=MAX_NEEDS`) in the default layout: need k's
     /// attractor (σ = 7) sits on the circle of radius `world_size / 4` (15) around the
     /// world's centre at angle `−90° + k · 360°/n`; the neutral attractor stays at the centre.
     /// For `n = 2` that is exactly the reference model, start included (attractors at
     /// (30, 15) and (30, 45), agents starting near (15, 30) heading east); for `n = 1` a
-    /// single attractor at (30, 15). With many needs the attractors overlap (their spacing
-    /// on the circle is `2π · 15 / n`).
+    /// single attractor at (30, 15); for `n = 0` none, only the neutral attractor, and the
+    /// reference start (a flock that decides nothing, see [`needs`](Self::needs)). With many
+    /// needs the attractors overlap (their spacing on the circle is `2π · 15 / n`).
     ///
-    /// **The start for `n ≠ 2`.** The reference start square (15, 30) lies on the circle, so
-    /// with other counts it would sit on or near an attractor (with four needs, on need 3's)
-    /// and report that need active at zero urgency. For `n ≠ 2` the start square is
+    /// **The start for `n ≠ 0, 2`.** The reference start square (15, 30) lies on the circle,
+    /// so with other counts it would sit on or near an attractor (with four needs, on need
+    /// 3's) and report that need active at zero urgency. For those `n` the start square is
     /// therefore centred on the world's centre (30, 30), 15 units from every need's attractor
     /// (at least 12 for an agent of the ±2 square, beyond the decision radius 7), and the
     /// agents head along the bisector between the attractors of need `n − 1` and need 0
     /// (angle `−90° − 180°/n`), out through the widest gap. With every urgency 0, no need is
     /// active in the first 50 steps for `n = 1..=8` (a test holds this for several seeds).
+    ///
+    /// # Errors
+    /// More than [`MAX_NEEDS`] needs: a [`ConfigErrorKind::Capacity`] error on `"needs"`
+    /// with the count and the limit.
     pub fn with_needs(n: usize) -> Result<Self, ConfigError> {
-        if n == 0 || n > MAX_NEEDS {
+        if n > MAX_NEEDS {
             return Err(ConfigError::new(
                 "needs",
                 ConfigErrorKind::Capacity,
-                "1..=MAX_NEEDS needs",
+                "at most MAX_NEEDS needs",
             )
             .with_count(n, MAX_NEEDS));
         }
@@ -438,6 +445,10 @@ impl<T: Real> FlockConfig<T> {
             return Ok(cfg);
         }
         cfg.needs.clear();
+        if n == 0 {
+            // Nothing to keep clear of: the reference start stays.
+            return Ok(cfg);
+        }
         let c = 30.0;
         for k in 0..n {
             let (x, y) = if k == 0 {
@@ -758,8 +769,27 @@ mod tests {
         assert!((four.needs[1].centre.x - 45.0).abs() < 1e-12);
         assert!((four.needs[2].centre.y - 45.0).abs() < 1e-12);
         assert!(four.validate().is_ok());
-        assert!(FlockConfig::<f32>::with_needs(0).is_err());
-        assert!(FlockConfig::<f32>::with_needs(MAX_NEEDS + 1).is_err());
+        // No needs: the reference without the needs' attractors, as valid as validate says.
+        let none = FlockConfig::<f32>::with_needs(0).unwrap();
+        assert!(none.needs.is_empty());
+        assert_eq!(none.validate(), Ok(()));
+        assert_eq!(
+            FlockConfig {
+                needs: FlockConfig::reference().needs,
+                ..none
+            },
+            FlockConfig::reference()
+        );
+        let e = FlockConfig::<f32>::with_needs(MAX_NEEDS + 1).unwrap_err();
+        assert_eq!(
+            (e.field(), e.kind(), e.count(), e.limit()),
+            ("needs", ConfigErrorKind::Capacity, Some(33), Some(32))
+        );
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `needs` exceeds a capacity: must be at most MAX_NEEDS needs; got 33, \
+             at most 32"
+        );
         assert_eq!(
             FlockConfig::<f32>::with_needs(MAX_NEEDS)
                 .unwrap()

@@ -216,6 +216,49 @@ fn bad_input_is_an_error_and_changes_nothing() {
 }
 
 #[test]
+fn a_flock_of_no_needs_flocks_and_decides_nothing() {
+    // `with_needs(0)` and a cleared `needs` are the same configuration, and valid.
+    let mut cleared = FlockConfig::<f32>::reference();
+    cleared.needs.clear();
+    let none = FlockConfig::<f32>::with_needs(0).unwrap();
+    assert_eq!(none, cleared);
+    for cfg in [
+        none.clone(),
+        FlockConfig {
+            neutral: None,
+            ..none.clone()
+        },
+        FlockConfig {
+            update: cogsis_cdm::UpdateOrder::Sequential,
+            ..none.clone()
+        },
+    ] {
+        let mut f = Flock::<f32, 15>::seeded(&cfg, 3).unwrap();
+        let mut d = DynFlock::<f32>::seeded(&cfg, 40, 3).unwrap();
+        assert_eq!((f.needs(), d.needs()), (0, 0));
+        let start = f.agents()[0];
+        for _ in 0..200 {
+            assert!(f.step(&[], DT).unwrap().is_empty());
+            assert!(d.step(&[], DT).unwrap().is_empty());
+        }
+        assert_ne!(f.agents()[0], start, "the agents still move");
+        assert!(f.agents().iter().all(|a| a.position().is_finite()));
+        assert_eq!(f.support(0), None);
+        assert_eq!(
+            f.step(&[0.0], DT).unwrap_err().kind(),
+            ErrorKind::WrongNeedCount
+        );
+        let e = f.set_strength(0, 1.0).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::NeedOutOfRange);
+        assert_eq!(
+            e.to_string(),
+            "need index 0 out of range: there are no needs"
+        );
+        assert_eq!(f.attractor_count(), usize::from(cfg.neutral.is_some()));
+    }
+}
+
+#[test]
 fn other_need_counts_start_clear_of_every_attractor() {
     for n in 1..=8 {
         let cfg = FlockConfig::<f32>::with_needs(n).unwrap();
