@@ -22,13 +22,16 @@ pub enum ConfigErrorKind {
     NotFinite,
     /// Outside the allowed range (the error's [`ConfigError::requirement`] says which).
     OutOfRange,
-    /// More needs than [`MAX_NEEDS`], or a flock of 0 agents / too many for its indices.
+    /// More than fits: more needs than [`MAX_NEEDS`], more attractors than a flock's
+    /// capacity, more agents than its indices or its world hold. (A flock of 0 agents is
+    /// [`OutOfRange`](Self::OutOfRange): at least 1.)
     Capacity,
 }
 
-/// A configuration value that cannot be used: which field, what kind of problem, the
-/// requirement it breaks and, where there is one, the value it was given
-/// ([`value`](Self::value), or [`count`](Self::count) against [`limit`](Self::limit)).
+/// A configuration value that cannot be used: which field (and, in a list, which
+/// [`index`](Self::index)), what kind of problem, the requirement it breaks and, where there
+/// is one, the value it was given ([`value`](Self::value), or [`count`](Self::count) against
+/// [`limit`](Self::limit)).
 ///
 /// ```
 /// use cogsis_cdm::{Flock, FlockConfig};
@@ -50,6 +53,7 @@ pub enum ConfigErrorKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ConfigError {
     field: &'static str,
+    index: Option<usize>,
     kind: ConfigErrorKind,
     requirement: &'static str,
     given: Given,
@@ -77,6 +81,7 @@ impl ConfigError {
     ) -> Self {
         ConfigError {
             field,
+            index: None,
             kind,
             requirement,
             given: Given::Nothing,
@@ -91,6 +96,15 @@ impl ConfigError {
         }
     }
 
+    /// The same error, for entry `index` of the list `field` names (a need of
+    /// [`FlockConfig::needs`], an agent given to a flock): shown as `needs[2].sigma`.
+    pub const fn with_index(self, index: usize) -> Self {
+        ConfigError {
+            index: Some(index),
+            ..self
+        }
+    }
+
     /// The same error, reporting a count (`count` needs, agents, attractors) against the
     /// largest allowed, `limit`.
     pub const fn with_count(self, count: usize, limit: usize) -> Self {
@@ -100,10 +114,18 @@ impl ConfigError {
         }
     }
 
-    /// The offending field, as a dotted path into [`FlockConfig`] (`"needs[2].sigma"` is
-    /// reported as `"needs.sigma"`), or `"agents"` for the flock size.
+    /// The offending field, as a dotted path into [`FlockConfig`] without the list index
+    /// (`needs[2].sigma` is `"needs.sigma"` with [`index`](Self::index) 2), `"agents"` for
+    /// the flock size, or a field of a given agent (`"agents.position"`, with the agent's
+    /// index).
     pub const fn field(&self) -> &'static str {
         self.field
+    }
+
+    /// Which entry of a list the error concerns: the need of `needs.*` errors, the agent of
+    /// `agents.*` errors; `None` for any other field.
+    pub const fn index(&self) -> Option<usize> {
+        self.index
     }
 
     /// What is wrong.
@@ -148,11 +170,13 @@ impl fmt::Display for ConfigError {
             ConfigErrorKind::OutOfRange => "is out of range",
             ConfigErrorKind::Capacity => "exceeds a capacity",
         };
-        write!(
-            f,
-            "flock config `{}` {what}: must be {}",
-            self.field, self.requirement
-        )?;
+        f.write_str("flock config `")?;
+        match (self.index, self.field.split_once('.')) {
+            (None, _) => f.write_str(self.field)?,
+            (Some(i), None) => write!(f, "{}[{i}]", self.field)?,
+            (Some(i), Some((list, rest))) => write!(f, "{list}[{i}].{rest}")?,
+        }
+        write!(f, "` {what}: must be {}", self.requirement)?;
         match self.given {
             Given::Nothing => Ok(()),
             Given::Value(bits) => write!(f, "; got {}", f64::from_bits(bits)),
@@ -295,9 +319,11 @@ impl<T: Real> Default for DecisionConfig<T> {
 pub struct FlockConfig<T> {
     /// Side of the square periodic world (60).
     pub world_size: T,
-    /// One attractor per need, in need order; at most [`MAX_NEEDS`]. Their `strength` is the
+    /// One attractor per need, in need order; 0 to [`MAX_NEEDS`]. Their `strength` is the
     /// initial value only: [`DecisionMaker::step`](crate::DecisionMaker::step) sets it from
-    /// the urgencies.
+    /// the urgencies. A flock of no needs is valid and decides nothing: its `step` takes an
+    /// empty slice of urgencies and returns the empty set, while the agents flock under the
+    /// neutral attractor alone (or, without it, under the lattice and motive forces only).
     pub needs: heapless::Vec<Attractor<T>, MAX_NEEDS>,
     /// The neutral resting attractor with its fixed strength (at (30, 30), σ = 15, 0.5), or
     /// `None` for none.
@@ -384,28 +410,33 @@ impl<T: Real> FlockConfig<T> {
         }
     }
 
-    /// The reference model with `n` needs (`1..=MAX_NEEDS`) in the default layout: need k's
+    /// The reference model with `n` needs (`0..=MAX_NEEDS`) in the default layout: need k's
     /// attractor (σ = 7) sits on the circle of radius `world_size / 4` (15) around the
     /// world's centre at angle `−90° + k · 360°/n`; the neutral attractor stays at the centre.
     /// For `n = 2` that is exactly the reference model, start included (attractors at
     /// (30, 15) and (30, 45), agents starting near (15, 30) heading east); for `n = 1` a
-    /// single attractor at (30, 15). With many needs the attractors overlap (their spacing
-    /// on the circle is `2π · 15 / n`).
+    /// single attractor at (30, 15); for `n = 0` none, only the neutral attractor, and the
+    /// reference start (a flock that decides nothing, see [`needs`](Self::needs)). With many
+    /// needs the attractors overlap (their spacing on the circle is `2π · 15 / n`).
     ///
-    /// **The start for `n ≠ 2`.** The reference start square (15, 30) lies on the circle, so
-    /// with other counts it would sit on or near an attractor (with four needs, on need 3's)
-    /// and report that need active at zero urgency. For `n ≠ 2` the start square is
+    /// **The start for `n ≠ 0, 2`.** The reference start square (15, 30) lies on the circle,
+    /// so with other counts it would sit on or near an attractor (with four needs, on need
+    /// 3's) and report that need active at zero urgency. For those `n` the start square is
     /// therefore centred on the world's centre (30, 30), 15 units from every need's attractor
     /// (at least 12 for an agent of the ±2 square, beyond the decision radius 7), and the
     /// agents head along the bisector between the attractors of need `n − 1` and need 0
     /// (angle `−90° − 180°/n`), out through the widest gap. With every urgency 0, no need is
     /// active in the first 50 steps for `n = 1..=8` (a test holds this for several seeds).
+    ///
+    /// # Errors
+    /// More than [`MAX_NEEDS`] needs: a [`ConfigErrorKind::Capacity`] error on `"needs"`
+    /// with the count and the limit.
     pub fn with_needs(n: usize) -> Result<Self, ConfigError> {
-        if n == 0 || n > MAX_NEEDS {
+        if n > MAX_NEEDS {
             return Err(ConfigError::new(
                 "needs",
                 ConfigErrorKind::Capacity,
-                "1..=MAX_NEEDS needs",
+                "at most MAX_NEEDS needs",
             )
             .with_count(n, MAX_NEEDS));
         }
@@ -414,6 +445,10 @@ impl<T: Real> FlockConfig<T> {
             return Ok(cfg);
         }
         cfg.needs.clear();
+        if n == 0 {
+            // Nothing to keep clear of: the reference start stays.
+            return Ok(cfg);
+        }
         let c = 30.0;
         for k in 0..n {
             let (x, y) = if k == 0 {
@@ -459,11 +494,12 @@ impl<T: Real> FlockConfig<T> {
             }
         }
         let w = positive("world_size", self.world_size)?;
-        for a in &self.needs {
-            finite("needs.centre", a.centre.x)?;
-            finite("needs.centre", a.centre.y)?;
-            positive("needs.sigma", a.sigma)?;
-            non_negative("needs.strength", a.strength)?;
+        for (k, a) in self.needs.iter().enumerate() {
+            let need = |e: ConfigError| e.with_index(k);
+            finite("needs.centre", a.centre.x).map_err(need)?;
+            finite("needs.centre", a.centre.y).map_err(need)?;
+            positive("needs.sigma", a.sigma).map_err(need)?;
+            non_negative("needs.strength", a.strength).map_err(need)?;
         }
         if let Some(a) = &self.neutral {
             finite("neutral.centre", a.centre.x)?;
@@ -577,13 +613,15 @@ impl<T: Real> FlockConfig<T> {
                 * count;
             precision.is_finite() && force.is_finite()
         };
-        for a in &self.needs {
+        for (k, a) in self.needs.iter().enumerate() {
             if !bound(a, max_m) {
                 return Err(ConfigError::new(
                     "needs.sigma",
                     OutOfRange,
                     "large enough that the field and its force at max_strength stay finite",
-                ));
+                )
+                .with_value(a.sigma.to_f64())
+                .with_index(k));
             }
         }
         if let Some(a) = &self.neutral
@@ -643,6 +681,51 @@ mod tests {
     }
 
     #[test]
+    fn a_need_is_named_by_its_index() {
+        let c = FlockConfig::<f32>::with_needs(3).unwrap();
+        let mut bad = c.clone();
+        bad.needs[1].centre.y = f32::NAN;
+        let e = bad.validate().unwrap_err();
+        assert_eq!(
+            (e.field(), e.index(), e.kind()),
+            ("needs.centre", Some(1), ConfigErrorKind::NotFinite)
+        );
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `needs[1].centre` is not finite: must be finite; got NaN"
+        );
+        let mut bad = c.clone();
+        bad.needs[2].sigma = -1.0;
+        assert_eq!(
+            std::format!("{}", bad.validate().unwrap_err()),
+            "flock config `needs[2].sigma` is out of range: must be positive; got -1"
+        );
+        let mut bad = c.clone();
+        bad.needs[0].strength = f32::INFINITY;
+        assert_eq!(bad.validate().unwrap_err().index(), Some(0));
+        let mut bad = c.clone();
+        bad.needs[2].sigma = 1e-30;
+        let e = bad.validate().unwrap_err();
+        assert_eq!((e.field(), e.index()), ("needs.sigma", Some(2)));
+        assert!(std::format!("{e}").starts_with("flock config `needs[2].sigma` is out of range"));
+        // Fields outside the list have no index.
+        let mut bad = c;
+        bad.neutral = Some(Attractor::new(f32::NAN, 30.0, 15.0, 0.5));
+        let e = bad.validate().unwrap_err();
+        assert_eq!((e.field(), e.index()), ("neutral.centre", None));
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `neutral.centre` is not finite: must be finite; got NaN"
+        );
+        // An index on a field of one segment follows it.
+        let e = ConfigError::new("agents", ConfigErrorKind::OutOfRange, "positive").with_index(4);
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `agents[4]` is out of range: must be positive"
+        );
+    }
+
+    #[test]
     fn published_is_the_reference_updated_sequentially() {
         let p = FlockConfig::<f32>::published();
         assert_eq!(p.validate(), Ok(()));
@@ -686,8 +769,27 @@ mod tests {
         assert!((four.needs[1].centre.x - 45.0).abs() < 1e-12);
         assert!((four.needs[2].centre.y - 45.0).abs() < 1e-12);
         assert!(four.validate().is_ok());
-        assert!(FlockConfig::<f32>::with_needs(0).is_err());
-        assert!(FlockConfig::<f32>::with_needs(MAX_NEEDS + 1).is_err());
+        // No needs: the reference without the needs' attractors, as valid as validate says.
+        let none = FlockConfig::<f32>::with_needs(0).unwrap();
+        assert!(none.needs.is_empty());
+        assert_eq!(none.validate(), Ok(()));
+        assert_eq!(
+            FlockConfig {
+                needs: FlockConfig::reference().needs,
+                ..none
+            },
+            FlockConfig::reference()
+        );
+        let e = FlockConfig::<f32>::with_needs(MAX_NEEDS + 1).unwrap_err();
+        assert_eq!(
+            (e.field(), e.kind(), e.count(), e.limit()),
+            ("needs", ConfigErrorKind::Capacity, Some(33), Some(32))
+        );
+        assert_eq!(
+            std::format!("{e}"),
+            "flock config `needs` exceeds a capacity: must be at most MAX_NEEDS needs; got 33, \
+             at most 32"
+        );
         assert_eq!(
             FlockConfig::<f32>::with_needs(MAX_NEEDS)
                 .unwrap()

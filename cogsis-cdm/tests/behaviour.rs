@@ -166,9 +166,19 @@ fn bad_input_is_an_error_and_changes_nothing() {
     assert_eq!(f.agents(), before.agents());
     assert_eq!(f.steps(), before.steps());
     assert_eq!(f.attractor(0), before.attractor(0));
+    // A need index past the last need says the index and the number of needs.
+    let e = f.set_strength(2, 1.0).unwrap_err();
     assert_eq!(
-        f.set_strength(2, 1.0).unwrap_err().kind(),
-        ErrorKind::WrongNeedCount
+        (e.kind(), e.need(), e.need_count()),
+        (ErrorKind::NeedOutOfRange, Some(2), Some(2))
+    );
+    assert_eq!(
+        e.to_string(),
+        "need index 2 out of range: 2 needs, indices 0 to 1"
+    );
+    assert_eq!(
+        f.set_strength(usize::MAX, 1.0).unwrap_err().to_string(),
+        "need index 18446744073709551615 out of range: 2 needs, indices 0 to 1"
     );
     assert_eq!(
         f.set_strength(0, f64::NAN).unwrap_err().kind(),
@@ -185,13 +195,67 @@ fn bad_input_is_an_error_and_changes_nothing() {
         ("motion.max_turn", ConfigErrorKind::OutOfRange)
     );
     let e = Flock::<f32, 0>::new(&FlockConfig::default(), &mut rng(0)).unwrap_err();
-    assert_eq!((e.field(), e.kind()), ("agents", ConfigErrorKind::Capacity));
     assert_eq!(
-        DynFlock::<f32>::new(&FlockConfig::default(), 0, &mut rng(0))
-            .unwrap_err()
-            .field(),
-        "agents"
+        (e.field(), e.kind(), e.value()),
+        ("agents", ConfigErrorKind::OutOfRange, Some(0.0))
     );
+    assert_eq!(
+        e.to_string(),
+        "flock config `agents` is out of range: must be at least 1 agent; got 0"
+    );
+    for e in [
+        DynFlock::<f32>::new(&FlockConfig::default(), 0, &mut rng(0)).unwrap_err(),
+        DynFlock::<f32>::from_agents(&FlockConfig::default(), Vec::new()).unwrap_err(),
+        Flock::<f32, 0>::with_agents(&FlockConfig::default(), []).unwrap_err(),
+    ] {
+        assert_eq!(
+            e.to_string(),
+            "flock config `agents` is out of range: must be at least 1 agent; got 0"
+        );
+    }
+}
+
+#[test]
+fn a_flock_of_no_needs_flocks_and_decides_nothing() {
+    // `with_needs(0)` and a cleared `needs` are the same configuration, and valid.
+    let mut cleared = FlockConfig::<f32>::reference();
+    cleared.needs.clear();
+    let none = FlockConfig::<f32>::with_needs(0).unwrap();
+    assert_eq!(none, cleared);
+    for cfg in [
+        none.clone(),
+        FlockConfig {
+            neutral: None,
+            ..none.clone()
+        },
+        FlockConfig {
+            update: cogsis_cdm::UpdateOrder::Sequential,
+            ..none.clone()
+        },
+    ] {
+        let mut f = Flock::<f32, 15>::seeded(&cfg, 3).unwrap();
+        let mut d = DynFlock::<f32>::seeded(&cfg, 40, 3).unwrap();
+        assert_eq!((f.needs(), d.needs()), (0, 0));
+        let start = f.agents()[0];
+        for _ in 0..200 {
+            assert!(f.step(&[], DT).unwrap().is_empty());
+            assert!(d.step(&[], DT).unwrap().is_empty());
+        }
+        assert_ne!(f.agents()[0], start, "the agents still move");
+        assert!(f.agents().iter().all(|a| a.position().is_finite()));
+        assert_eq!(f.support(0), None);
+        assert_eq!(
+            f.step(&[0.0], DT).unwrap_err().kind(),
+            ErrorKind::WrongNeedCount
+        );
+        let e = f.set_strength(0, 1.0).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::NeedOutOfRange);
+        assert_eq!(
+            e.to_string(),
+            "need index 0 out of range: there are no needs"
+        );
+        assert_eq!(f.attractor_count(), usize::from(cfg.neutral.is_some()));
+    }
 }
 
 #[test]
