@@ -104,12 +104,14 @@ impl From<Rgb> for [f32; 3] {
     }
 }
 
-/// Checks that every value of `values` is finite; the error names `what`.
+/// Checks that every value of `values` is finite; the error names `what`, the index of the
+/// first value that is not and that value.
 pub fn check_finite<'a>(values: &'a [f32], what: &'static str) -> Result<&'a [f32], SensorError> {
-    if values.iter().all(|v| v.is_finite()) {
-        Ok(values)
-    } else {
-        Err(SensorError::non_finite(what))
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(values),
+        Some(i) => Err(SensorError::non_finite(what)
+            .with_index(i)
+            .with_value("given", values[i])),
     }
 }
 
@@ -188,10 +190,11 @@ impl Zone {
     /// [`ErrorKind::DimensionMismatch`]; a non-finite reading of the zone's channel, or a
     /// non-finite level, is [`ErrorKind::NonFinite`].
     pub fn contains(&self, reading: &[f32]) -> Result<bool, SensorError> {
-        let r = reading.get(self.channel).copied().ok_or(SensorError::new(
-            ErrorKind::DimensionMismatch,
-            "zone channel",
-        ))?;
+        let r = reading.get(self.channel).copied().ok_or(
+            SensorError::new(ErrorKind::DimensionMismatch, "zone channel")
+                .with_value("given", self.channel as f32)
+                .with_value("channels", reading.len() as f32),
+        )?;
         let r = finite(r, "colour reading")?;
         let level = finite(self.above, "zone level")?;
         Ok(r > level)

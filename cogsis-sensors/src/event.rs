@@ -90,7 +90,10 @@ impl ThresholdDetector {
         finite(level, "detector level")?;
         finite(hysteresis, "detector hysteresis")?;
         if hysteresis < 0.0 {
-            return Err(SensorError::config("hysteresis must be non-negative"));
+            return Err(
+                SensorError::config("detector hysteresis must be non-negative")
+                    .with_value("given", hysteresis),
+            );
         }
         Ok(ThresholdDetector {
             crossing,
@@ -189,7 +192,7 @@ impl ChangeDetector {
     pub fn new(min_change: f32) -> Result<Self, SensorError> {
         let m = finite(min_change, "min change")?;
         if m <= 0.0 {
-            return Err(SensorError::config("min change must be positive"));
+            return Err(SensorError::config("min change must be positive").with_value("given", m));
         }
         Ok(ChangeDetector {
             min_change: m,

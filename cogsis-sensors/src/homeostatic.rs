@@ -95,16 +95,25 @@ impl HomeostaticConfig {
             finite(fp.value, "fail point")?;
         }
         if self.rise < 0.0 {
-            return Err(SensorError::config("rise must be non-negative"));
+            return Err(
+                SensorError::config("rise must be non-negative").with_value("given", self.rise)
+            );
         }
         if self.fall < 0.0 {
-            return Err(SensorError::config("fall must be non-negative"));
+            return Err(
+                SensorError::config("fall must be non-negative").with_value("given", self.fall)
+            );
         }
         if self.min > self.max {
-            return Err(SensorError::config("limits: min above max"));
+            return Err(SensorError::config("limits: min above max")
+                .with_value("min", self.min)
+                .with_value("max", self.max));
         }
         if self.start < self.min || self.start > self.max {
-            return Err(SensorError::config("start outside the limits"));
+            return Err(SensorError::config("start outside the limits")
+                .with_value("start", self.start)
+                .with_value("min", self.min)
+                .with_value("max", self.max));
         }
         Ok(())
     }
@@ -155,14 +164,22 @@ impl TryFrom<RawHomeostaticVariable> for HomeostaticVariable {
         let mut v = HomeostaticVariable::new(raw.config)?;
         let value = finite(raw.value, "value")?;
         if value < raw.config.min || value > raw.config.max {
-            return Err(SensorError::config("value outside the limits"));
+            return Err(SensorError::config("value outside the limits")
+                .with_value("value", value)
+                .with_value("min", raw.config.min)
+                .with_value("max", raw.config.max));
         }
         v.value = value;
         v.failed = raw.failed;
-        if !v.failed && raw.config.fail.is_some_and(|fp| fp.fails(value)) {
+        if let Some(fp) = raw.config.fail
+            && !v.failed
+            && fp.fails(value)
+        {
             return Err(SensorError::config(
                 "failed is false but the value is past the fail point",
-            ));
+            )
+            .with_value("value", value)
+            .with_value("fail point", fp.value));
         }
         Ok(v)
     }

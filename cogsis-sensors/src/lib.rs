@@ -4,6 +4,7 @@
 //! [`presets`]: crate::homeostatic::presets
 //! [`urgency`]: crate::urgency
 //! [`UrgencyMapping`]: crate::urgency::UrgencyMapping
+//! [`UrgencyMapping::validate`]: crate::urgency::UrgencyMapping::validate
 //! [`Urgency`]: crate::urgency::Urgency
 //! [`colour`]: crate::colour
 //! [`Rgb`]: crate::colour::Rgb

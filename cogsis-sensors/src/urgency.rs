@@ -84,14 +84,42 @@ impl UrgencyMapping {
     /// Heat (conflict setup): `Excess { baseline: 45 }`.
     pub const HEAT: UrgencyMapping = UrgencyMapping::Excess { baseline: 45.0 };
 
-    fn check_baseline(baseline: f32) -> Result<f32, SensorError> {
+    /// Checks the mapping's parameters: the `baseline` of [`Deficit`](Self::Deficit) and
+    /// [`Excess`](Self::Excess) finite and `> 0`. [`Identity`](Self::Identity) and
+    /// [`Custom`](Self::Custom) have none (a custom function's results are checked as it
+    /// runs). [`urgency`](Urgency::urgency) makes the same check, so a mapping that passes
+    /// fails only on the value it is given.
+    ///
+    /// ```
+    /// use cogsis_sensors::{error::ErrorKind, UrgencyMapping};
+    ///
+    /// assert!(UrgencyMapping::CHARGE.validate().is_ok());
+    /// let err = UrgencyMapping::Deficit { baseline: 0.0 }.validate().unwrap_err();
+    /// assert_eq!((err.kind(), err.value()), (ErrorKind::InvalidConfig, Some(0.0)));
+    /// assert_eq!(
+    ///     err.to_string(),
+    ///     "invalid configuration: urgency mapping: Deficit baseline must be finite and positive: given 0"
+    /// );
+    /// ```
+    pub fn validate(&self) -> Result<(), SensorError> {
+        match *self {
+            UrgencyMapping::Deficit { baseline } => Self::check_baseline(
+                baseline,
+                "urgency mapping: Deficit baseline must be finite and positive",
+            ),
+            UrgencyMapping::Excess { baseline } => Self::check_baseline(
+                baseline,
+                "urgency mapping: Excess baseline must be finite and positive",
+            ),
+            UrgencyMapping::Identity | UrgencyMapping::Custom(_) => Ok(()),
+        }
+    }
+
+    fn check_baseline(baseline: f32, what: &'static str) -> Result<(), SensorError> {
         if baseline.is_finite() && baseline > 0.0 {
-            Ok(baseline)
+            Ok(())
         } else {
-            Err(SensorError::new(
-                ErrorKind::InvalidConfig,
-                "baseline must be finite and positive",
-            ))
+            Err(SensorError::new(ErrorKind::InvalidConfig, what).with_value("given", baseline))
         }
     }
 }
@@ -99,9 +127,9 @@ impl UrgencyMapping {
 impl Urgency for UrgencyMapping {
     fn urgency(&self, value: f32) -> Result<f32, SensorError> {
         let v = finite(value, "sensor value")?;
+        self.validate()?;
         match *self {
-            UrgencyMapping::Deficit { baseline } => {
-                let b = Self::check_baseline(baseline)?;
+            UrgencyMapping::Deficit { baseline: b } => {
                 if v <= 0.0 {
                     return Ok(MAX_URGENCY);
                 }
@@ -109,17 +137,16 @@ impl Urgency for UrgencyMapping {
                 // `u` may be +inf for a subnormal `v`: saturate.
                 Ok(u.clamp(0.0, MAX_URGENCY))
             }
-            UrgencyMapping::Excess { baseline } => {
-                let b = Self::check_baseline(baseline)?;
+            UrgencyMapping::Excess { baseline: b } => {
                 // v and b finite, b > 0: v / b can still overflow for huge v / tiny b.
                 Ok((v / b - 1.0).clamp(0.0, f32::MAX))
             }
             UrgencyMapping::Identity => {
                 if v < 0.0 {
-                    Err(SensorError::new(
-                        ErrorKind::Negative,
-                        "sensor value (identity mapping)",
-                    ))
+                    Err(
+                        SensorError::new(ErrorKind::Negative, "sensor value (identity mapping)")
+                            .with_value("given", v),
+                    )
                 } else {
                     Ok(v + 0.0) // -0.0 becomes +0.0
                 }
@@ -129,10 +156,11 @@ impl Urgency for UrgencyMapping {
                 if u.is_finite() && u >= 0.0 {
                     Ok(u + 0.0)
                 } else {
-                    Err(SensorError::new(
-                        ErrorKind::InvalidUrgency,
-                        "custom mapping result",
-                    ))
+                    Err(
+                        SensorError::new(ErrorKind::InvalidUrgency, "custom mapping result")
+                            .with_value("sensor value", v)
+                            .with_value("result", u),
+                    )
                 }
             }
         }
