@@ -105,10 +105,13 @@ impl Obstacle {
     /// Checks that both fields are finite and the distance non-negative.
     pub fn validate(&self) -> Result<(), SensorError> {
         if !(self.distance.is_finite() && self.bearing.is_finite()) {
-            return Err(SensorError::new(ErrorKind::NonFinite, "obstacle"));
+            return Err(SensorError::new(ErrorKind::NonFinite, "obstacle")
+                .with_value("distance", self.distance)
+                .with_value("bearing", self.bearing));
         }
         if self.distance < 0.0 {
-            return Err(SensorError::new(ErrorKind::Negative, "obstacle distance"));
+            return Err(SensorError::new(ErrorKind::Negative, "obstacle distance")
+                .with_value("given", self.distance));
         }
         Ok(())
     }
@@ -301,12 +304,15 @@ impl Chromotaxis {
         let level = match goal {
             Goal::Wander => None,
             Goal::Seek(ch) | Goal::Flee(ch) => {
-                let v = reading.get(ch).copied().ok_or(SensorError::new(
-                    ErrorKind::DimensionMismatch,
-                    "chromotaxis channel",
-                ))?;
+                let v = reading.get(ch).copied().ok_or(
+                    SensorError::new(ErrorKind::DimensionMismatch, "chromotaxis channel")
+                        .with_value("given", ch as f32)
+                        .with_value("channels", reading.len() as f32),
+                )?;
                 if !v.is_finite() {
-                    return Err(SensorError::new(ErrorKind::NonFinite, "colour reading"));
+                    return Err(SensorError::new(ErrorKind::NonFinite, "colour reading")
+                        .with_index(ch)
+                        .with_value("given", v));
                 }
                 Some(v)
             }

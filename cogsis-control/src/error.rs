@@ -5,6 +5,7 @@
 use core::fmt;
 
 use cogsis_sensors::SensorError;
+use cogsis_sensors::error::ErrorKind as SensorErrorKind;
 
 use crate::ensemble::EnsembleConfigError;
 
@@ -12,7 +13,11 @@ use crate::ensemble::EnsembleConfigError;
 /// [`what`](ConfigError::what) says which parameter and what it must be, and, where the
 /// error is about a count or a number, [`expected`](ConfigError::expected),
 /// [`given`](ConfigError::given) and [`value`](ConfigError::value) say what was expected and
-/// what was given.
+/// what was given. An error about one element of an array field (`needs[1]`,
+/// `learning.internal_rise[0]`) names it with [`field`](ConfigError::field) and
+/// [`index`](ConfigError::index); one found by a sensor check (a need's urgency mapping)
+/// keeps that [`SensorError`] as its [`sensor_error`](ConfigError::sensor_error) and
+/// [`source`](core::error::Error::source).
 ///
 /// ```
 /// use cogsis_cdm::{Flock, FlockConfig};
@@ -39,6 +44,9 @@ pub struct ConfigError {
     expected: Option<usize>,
     given: Option<usize>,
     value: Option<f32>,
+    field: Option<&'static str>,
+    index: Option<usize>,
+    sensor: Option<SensorError>,
 }
 
 impl ConfigError {
@@ -49,32 +57,87 @@ impl ConfigError {
             expected: None,
             given: None,
             value: None,
+            field: None,
+            index: None,
+            sensor: None,
         }
     }
 
     /// An error about a count: `expected` was required, `given` was given.
     pub const fn counts(what: &'static str, expected: usize, given: usize) -> Self {
         ConfigError {
-            what,
             expected: Some(expected),
             given: Some(given),
-            value: None,
+            ..Self::new(what)
         }
     }
 
     /// An error about a number: the parameter was given `value`.
     pub const fn value_of(what: &'static str, value: f32) -> Self {
         ConfigError {
-            what,
-            expected: None,
-            given: None,
             value: Some(value),
+            ..Self::new(what)
         }
     }
 
-    /// Which parameter was wrong, and what it must be.
+    /// An error about element `index` of the array field `field`, which was given `value`;
+    /// `what` is what the element must be. Shown as `invalid configuration:
+    /// learning.internal_rise[0] must be finite and positive: given -1`.
+    pub const fn element(
+        field: &'static str,
+        index: usize,
+        what: &'static str,
+        value: f32,
+    ) -> Self {
+        ConfigError {
+            value: Some(value),
+            ..Self::new(what).at(field, index)
+        }
+    }
+
+    /// A sensor check's error about element `index` of the array field `field` (a need's
+    /// urgency mapping: `needs[1]`), kept as the [`sensor_error`](Self::sensor_error).
+    pub const fn sensor_element(field: &'static str, index: usize, error: SensorError) -> Self {
+        ConfigError {
+            sensor: Some(error),
+            ..Self::new("").at(field, index)
+        }
+    }
+
+    /// The same error, about element `index` of the array field `field`.
+    pub(crate) const fn at(self, field: &'static str, index: usize) -> Self {
+        ConfigError {
+            field: Some(field),
+            index: Some(index),
+            ..self
+        }
+    }
+
+    /// Which parameter was wrong, and what it must be. For an error about an element of an
+    /// array field, what the element must be (the field is [`field`](Self::field)); for one
+    /// from a sensor check, the sensor error's [`what`](SensorError::what).
     pub const fn what(&self) -> &'static str {
-        self.what
+        match (self.what.is_empty(), self.sensor) {
+            (true, Some(e)) => e.what(),
+            _ => self.what,
+        }
+    }
+
+    /// For an error about an element of an array field: the field (`"needs"`,
+    /// `"learning.internal_rise"`).
+    pub const fn field(&self) -> Option<&'static str> {
+        self.field
+    }
+
+    /// For an error about an element of an array field: the element's index.
+    pub const fn index(&self) -> Option<usize> {
+        self.index
+    }
+
+    /// For an error found by a sensor check (a need's urgency mapping, or a [`SensorError`]
+    /// converted with `From`): that error, with its kind and values.
+    pub const fn sensor_error(&self) -> Option<SensorError> {
+        self.sensor
     }
 
     /// For an error about a count: the count required.
@@ -95,7 +158,27 @@ impl ConfigError {
 
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid configuration: {}", self.what)?;
+        f.write_str("invalid configuration: ")?;
+        let mut sep = "";
+        if let Some(field) = self.field {
+            f.write_str(field)?;
+            if let Some(i) = self.index {
+                write!(f, "[{i}]")?;
+            }
+            sep = " ";
+        }
+        if !self.what.is_empty() {
+            write!(f, "{sep}{}", self.what)?;
+            sep = ": ";
+        }
+        if let Some(e) = self.sensor {
+            f.write_str(sep)?;
+            // "invalid configuration" is already said; any other kind is news.
+            if e.kind() != SensorErrorKind::InvalidConfig {
+                write!(f, "{}: ", e.kind())?;
+            }
+            write!(f, "{}", e.detail())?;
+        }
         if let (Some(e), Some(g)) = (self.expected, self.given) {
             write!(f, ": expected {e}, given {g}")?;
         }
@@ -106,11 +189,22 @@ impl fmt::Display for ConfigError {
     }
 }
 
-impl core::error::Error for ConfigError {}
+impl core::error::Error for ConfigError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        self.sensor
+            .as_ref()
+            .map(|e| e as &(dyn core::error::Error + 'static))
+    }
+}
 
+/// Keeps the sensor error whole: its kind, what, index and values show in the message
+/// (`invalid configuration: value is NaN or infinite: min change: given NaN`).
 impl From<SensorError> for ConfigError {
     fn from(e: SensorError) -> Self {
-        ConfigError::new(e.what())
+        ConfigError {
+            sensor: Some(e),
+            ..ConfigError::new("")
+        }
     }
 }
 

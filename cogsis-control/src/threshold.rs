@@ -132,7 +132,8 @@ pub struct ThresholdControl<const N: usize> {
 
 impl<const N: usize> ThresholdControl<N> {
     /// A threshold control with one rule per need; every level finite, every hysteresis
-    /// finite and `≥ 0`, and `N ≤ MAX_NEEDS`.
+    /// finite and `≥ 0`, and `N ≤ MAX_NEEDS`. A bad rule's error names it, with its value:
+    /// `invalid configuration: rules[1] threshold level must be finite: given NaN`.
     pub fn new(rules: [Rule; N]) -> Result<Self, ConfigError> {
         if N > MAX_NEEDS {
             return Err(ConfigError::counts(
@@ -141,8 +142,8 @@ impl<const N: usize> ThresholdControl<N> {
                 N,
             ));
         }
-        for r in &rules {
-            r.validate()?;
+        for (i, r) in rules.iter().enumerate() {
+            r.validate().map_err(|e| e.at("rules", i))?;
         }
         Ok(ThresholdControl {
             rules,
@@ -310,5 +311,24 @@ mod tests {
         assert!(ThresholdControl::new([Rule::below(f32::NAN)]).is_err());
         assert!(ThresholdControl::new([Rule::above(1.0).with_hysteresis(-1.0)]).is_err());
         assert!(ThresholdControl::new([Rule::Never; 33]).is_err());
+    }
+
+    /// The error names the rule by index and gives the value (it named neither).
+    #[test]
+    fn invalid_rule_errors_name_the_rule() {
+        use std::string::ToString;
+        let e = ThresholdControl::new([Rule::below(1.0), Rule::above(f32::NAN)]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid configuration: rules[1] threshold level must be finite: given NaN"
+        );
+        assert_eq!((e.field(), e.index()), (Some("rules"), Some(1)));
+        let e = ThresholdControl::new([Rule::above(1.0).with_hysteresis(-0.5), Rule::Never])
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid configuration: rules[0] threshold hysteresis must be finite and \
+             non-negative: given -0.5"
+        );
     }
 }
