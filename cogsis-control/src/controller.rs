@@ -319,7 +319,8 @@ impl<const NEEDS: usize, const COLOURS: usize> Default for LearningConfig<NEEDS,
 pub struct ControllerConfig<const NEEDS: usize, const COLOURS: usize> {
     /// One entry per need, in the decision maker's need order.
     pub needs: [NeedConfig; NEEDS],
-    /// Decision steps per control tick (`≥ 1`); the published simulation: 2.
+    /// Decision steps per control tick (`1 ≤ decision_steps ≤` [`MAX_DECISION_STEPS`]); the
+    /// published simulation: 2.
     pub decision_steps: u32,
     /// Ticks to stop for while a need is being met; the published simulation: 10.
     pub dwell_ticks: u32,
@@ -438,6 +439,18 @@ pub struct TickRecord<const NEEDS: usize, const COLOURS: usize> {
     pub forgot: NeedSet,
 }
 
+/// The most decision steps per control tick ([`ControllerConfig::decision_steps`]) that
+/// [`CogsisController::new`] accepts: 10,000.
+///
+/// Every tick runs all of them, so this bounds a tick's work: unbounded, `u32::MAX` steps
+/// would make one tick run for hours. The bound is generous: 5,000 times the published
+/// schedule's 2 and 1,000 times the finest schedule the simulator's sweeps study (10 per
+/// 0.45 s tick); at the paper's tick it gives steps of 45 µs, far finer than the flock's
+/// motion needs. The paper's 15-agent flock takes about 10 ms of one core for 10,000 steps;
+/// a step's cost grows with the flock's size and with the decision maker (an ensemble steps
+/// every member), so the tick's time is the bound times the cost of one step.
+pub const MAX_DECISION_STEPS: u32 = 10_000;
+
 /// The CogSis controller (see the [module docs](self)).
 ///
 /// Generic over the decision maker `D`, the internal image `I`, the actuator `A`, the number
@@ -479,9 +492,34 @@ where
 {
     /// Builds a controller. Checks that the decision maker serves `NEEDS` needs, the image
     /// has `NEEDS` motive inputs and `COLOURS` context outputs, `NEEDS ≤ MAX_NEEDS`,
-    /// `decision_steps ≥ 1`, and the chromotaxis and learning parameters: with
+    /// `1 ≤ decision_steps ≤` [`MAX_DECISION_STEPS`], each need's urgency mapping
+    /// ([`UrgencyMapping::validate`]: a `Deficit` or `Excess` baseline finite and `> 0`), and
+    /// the chromotaxis and learning parameters: every `internal_rise` finite and `> 0`, every
+    /// `cue_level` finite, every `cue_hysteresis` finite and `≥ 0`, and with
     /// [`forget_after`](LearningConfig::forget_after) `Some(n)`, `n ≥ 1` and an image that
     /// can forget ([`InternalImage::can_forget`]).
+    ///
+    /// # Errors
+    /// A [`ConfigError`] naming the first check that fails, with the field, index and value
+    /// where it has them:
+    ///
+    /// ```
+    /// use cogsis_control::{paper, CogsisController, LastCommand};
+    /// use cogsis_sensors::UrgencyMapping;
+    ///
+    /// let mut config = paper::conflict_cdm_config();
+    /// config.needs[paper::CHARGE].mapping = UrgencyMapping::Deficit { baseline: f32::NAN };
+    /// let flock = paper::seeded_flock(1)?;
+    /// let err = CogsisController::new(flock, paper::memory(None)?, LastCommand::default(), config)
+    ///     .unwrap_err();
+    /// assert_eq!((err.field(), err.index()), (Some("needs"), Some(1)));
+    /// assert_eq!(
+    ///     err.to_string(),
+    ///     "invalid configuration: needs[1] urgency mapping: Deficit baseline must be finite \
+    ///      and positive: given NaN"
+    /// );
+    /// # Ok::<(), cogsis_control::SetupError>(())
+    /// ```
     pub fn new(
         decision: D,
         image: I,
@@ -517,12 +555,57 @@ where
             ));
         }
         if config.decision_steps == 0 {
-            return Err(ConfigError::new(
-                "decision steps per tick must be at least 1",
+            return Err(ConfigError::counts(
+                "decision_steps (decision steps per tick) must be at least 1",
+                1,
+                0,
             ));
+        }
+        if config.decision_steps > MAX_DECISION_STEPS {
+            return Err(ConfigError::counts(
+                "decision_steps (decision steps per tick) must be at most MAX_DECISION_STEPS",
+                MAX_DECISION_STEPS as usize,
+                config.decision_steps as usize,
+            ));
+        }
+        for (i, need) in config.needs.iter().enumerate() {
+            need.mapping
+                .validate()
+                .map_err(|e| ConfigError::sensor_element("needs", i, e))?;
         }
         let chromotaxis = Chromotaxis::new(config.chromotaxis)?;
         let lc = &config.learning;
+        // Checked here, not by the detectors, so the error names the field and index.
+        for (i, &rise) in lc.internal_rise.iter().enumerate() {
+            if !(rise.is_finite() && rise > 0.0) {
+                return Err(ConfigError::element(
+                    "learning.internal_rise",
+                    i,
+                    "must be finite and positive",
+                    rise,
+                ));
+            }
+        }
+        for (i, &level) in lc.cue_level.iter().enumerate() {
+            if !level.is_finite() {
+                return Err(ConfigError::element(
+                    "learning.cue_level",
+                    i,
+                    "must be finite",
+                    level,
+                ));
+            }
+        }
+        for (i, &h) in lc.cue_hysteresis.iter().enumerate() {
+            if !(h.is_finite() && h >= 0.0) {
+                return Err(ConfigError::element(
+                    "learning.cue_hysteresis",
+                    i,
+                    "must be finite and non-negative",
+                    h,
+                ));
+            }
+        }
         let forget_after = match lc.forget_after {
             None => 0,
             Some(0) => {

@@ -59,8 +59,8 @@ pub mod threshold;
 pub use actuator::{Actuator, Command, LastCommand, Motion};
 pub use chromotaxis::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase, Step, WallTurn};
 pub use controller::{
-    Behaviour, CogsisController, ControllerConfig, ForgetRule, LearningConfig, NeedConfig,
-    Polarity, TickInput, TickRecord,
+    Behaviour, CogsisController, ControllerConfig, ForgetRule, LearningConfig, MAX_DECISION_STEPS,
+    NeedConfig, Polarity, TickInput, TickRecord,
 };
 pub use ensemble::{
     Combine, Ensemble, EnsembleConfigError, EnsembleError, Members, OneOf2, OneOf3, OneOf4,
