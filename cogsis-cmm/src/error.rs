@@ -57,7 +57,7 @@ pub enum CmmError {
         value: i8,
     },
     /// The requested shape needs more words than the fixed storage holds (or than `usize` can
-    /// count, or than the heap can give a `Cmm`).
+    /// count, or than a heap `Cmm` may ask for).
     Capacity {
         /// Requested number of inputs.
         inputs: usize,
@@ -65,9 +65,20 @@ pub enum CmmError {
         outputs: usize,
         /// Words the shape needs (`inputs × ⌈outputs / 64⌉`; `usize::MAX` on overflow).
         needed_words: usize,
-        /// Words the storage holds. For a heap `Cmm`: `MAX_HEAP_WORDS` when the
-        /// shape exceeds it, 0 when the allocator refused the words.
+        /// Words the storage holds. For a heap `Cmm`: `MAX_HEAP_WORDS`, the most a `Vec`
+        /// may hold.
         capacity_words: usize,
+    },
+    /// A heap `Cmm`'s words are within `MAX_HEAP_WORDS` but the allocator refused them (more
+    /// than the machine's memory). Its [`kind`](CmmError::kind) is
+    /// [`ErrorKind::Capacity`], as for [`Capacity`](CmmError::Capacity).
+    Allocation {
+        /// Requested number of inputs.
+        inputs: usize,
+        /// Requested number of outputs.
+        outputs: usize,
+        /// Words the shape needs, which could not be allocated.
+        needed_words: usize,
     },
     /// A shape with zero inputs or zero outputs was requested.
     EmptyShape {
@@ -98,7 +109,7 @@ impl CmmError {
             | CmmError::ShapeMismatch { .. }
             | CmmError::IndexOutOfRange { .. } => ErrorKind::DimensionMismatch,
             CmmError::InvalidCue { .. } => ErrorKind::InvalidCue,
-            CmmError::Capacity { .. } => ErrorKind::Capacity,
+            CmmError::Capacity { .. } | CmmError::Allocation { .. } => ErrorKind::Capacity,
             CmmError::EmptyShape { .. } => ErrorKind::EmptyShape,
             CmmError::BadWords { .. } => ErrorKind::Other,
         }
@@ -117,13 +128,15 @@ impl fmt::Display for CmmError {
             CmmError::InputLength { expected, found } => {
                 write!(
                     f,
-                    "input pattern has length {found}, the memory has {expected} inputs"
+                    "input pattern has length {found}, the memory has {}",
+                    Count(expected, "input")
                 )
             }
             CmmError::OutputLength { expected, found } => {
                 write!(
                     f,
-                    "output pattern has length {found}, the memory has {expected} outputs"
+                    "output pattern has length {found}, the memory has {}",
+                    Count(expected, "output")
                 )
             }
             CmmError::BufferLength { expected, found } => {
@@ -159,7 +172,18 @@ impl fmt::Display for CmmError {
                 capacity_words,
             } => write!(
                 f,
-                "a {inputs}×{outputs} memory needs {needed_words} words, the storage holds {capacity_words}"
+                "a {inputs}×{outputs} memory needs {}, the storage holds {}",
+                Count(needed_words, "word"),
+                Count(capacity_words, "word")
+            ),
+            CmmError::Allocation {
+                inputs,
+                outputs,
+                needed_words,
+            } => write!(
+                f,
+                "a {inputs}×{outputs} memory needs {}: the heap allocation failed",
+                Count(needed_words, "word")
             ),
             CmmError::EmptyShape { inputs, outputs } => {
                 write!(
@@ -174,7 +198,8 @@ impl fmt::Display for CmmError {
             } => {
                 write!(
                     f,
-                    "got {found_words} words, the shape needs {expected_words}"
+                    "got {}, the shape needs {expected_words}",
+                    Count(found_words, "word")
                 )?;
                 if let Some(row) = stray_bits_row {
                     write!(f, "; row {row} has bits set beyond the last output")?;
@@ -186,3 +211,13 @@ impl fmt::Display for CmmError {
 }
 
 impl core::error::Error for CmmError {}
+
+/// `n` and `noun`, plural unless `n` is 1: "1 word", "2 words".
+struct Count(usize, &'static str);
+
+impl fmt::Display for Count {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = if self.0 == 1 { "" } else { "s" };
+        write!(f, "{} {}{s}", self.0, self.1)
+    }
+}

@@ -11,6 +11,8 @@
 #![cfg_attr(feature = "alloc", doc = "[`Cmm`]: crate::Cmm")]
 //! [`CmmBase<S>`]: crate::CmmBase
 //! [`CmmError`]: crate::CmmError
+//! [`CmmError::Capacity`]: crate::CmmError::Capacity
+//! [`CmmError::Allocation`]: crate::CmmError::Allocation
 //! [`CmmError::kind`]: crate::CmmError::kind
 //! [`image::ErrorKind`]: crate::image::ErrorKind
 //! [`image`]: crate::image

@@ -53,9 +53,9 @@ fn empty_and_oversized_shapes() {
     );
 }
 
-/// Shapes too big for the heap are a `Capacity` error: more words than a `Vec` may hold
-/// (was a "capacity overflow" panic) and words the allocator refuses (was an abort on a
-/// 512 GB allocation). The second case relies on the allocator refusing 512 GB, which
+/// Shapes too big for the heap are an error of kind `Capacity`: more words than a `Vec` may
+/// hold (`CmmError::Capacity`; was a "capacity overflow" panic) and words the allocator
+/// refuses (`CmmError::Allocation`; was an abort on a 512 GB allocation). The second case relies on the allocator refusing 512 GB, which
 /// `malloc` does on any machine with less memory (Linux's default overcommit heuristic
 /// refuses a single request larger than RAM + swap).
 #[test]
@@ -77,17 +77,66 @@ fn heap_shapes_beyond_memory_are_capacity_errors() {
     assert_eq!(e.kind(), ErrorKind::Capacity);
     assert_eq!(
         e,
-        CmmError::Capacity {
+        CmmError::Allocation {
             inputs: rows,
             outputs: 64,
             needed_words: rows,
-            capacity_words: 0,
         }
     );
     // A shape that fits still works, zeroed.
     let m = Cmm::new(1000, 640).unwrap();
     assert_eq!(m.as_words().len(), 10_000);
     assert!(m.as_words().iter().all(|&w| w == 0));
+}
+
+/// A refused allocation said "the storage holds 0"; counts of one said "1 words", "1 inputs".
+#[test]
+fn messages_say_what_failed_in_good_grammar() {
+    let e = Cmm::new(1, usize::MAX).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Capacity);
+    assert_eq!(
+        e.to_string(),
+        "a 1×18446744073709551615 memory needs 288230376151711744 words: the heap allocation \
+         failed"
+    );
+    assert_eq!(
+        FixedCmm::<1>::new(2, 3).unwrap_err().to_string(),
+        "a 2×3 memory needs 2 words, the storage holds 1 word"
+    );
+    assert_eq!(
+        FixedCmm::<0>::new(1, 3).unwrap_err().to_string(),
+        "a 1×3 memory needs 1 word, the storage holds 0 words"
+    );
+    assert_eq!(
+        Cmm::new(1usize << 61, 64).unwrap_err().to_string(),
+        "a 2305843009213693952×64 memory needs 2305843009213693952 words, the storage holds \
+         1152921504606846975 words"
+    );
+    let mut one = FixedCmm::<1>::new(1, 1).unwrap();
+    assert_eq!(
+        one.train(&[true; 2][..], &[true][..])
+            .unwrap_err()
+            .to_string(),
+        "input pattern has length 2, the memory has 1 input"
+    );
+    assert_eq!(
+        one.train(&[true][..], &[true; 2][..])
+            .unwrap_err()
+            .to_string(),
+        "output pattern has length 2, the memory has 1 output"
+    );
+    assert_eq!(
+        CmmView::from_words(2, 3, &[0u64][..])
+            .unwrap_err()
+            .to_string(),
+        "got 1 word, the shape needs 2"
+    );
+    assert_eq!(
+        CmmView::from_words(1, 3, &[0u64; 2][..])
+            .unwrap_err()
+            .to_string(),
+        "got 2 words, the shape needs 1"
+    );
 }
 
 #[test]

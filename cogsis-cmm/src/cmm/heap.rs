@@ -28,16 +28,16 @@ impl CmmBase<alloc::vec::Vec<u64>> {
     /// # Errors
     /// [`CmmError::EmptyShape`] if a side is zero; [`CmmError::Capacity`] if the word count
     /// overflows `usize` or exceeds [`MAX_HEAP_WORDS`] (then `capacity_words` is
-    /// [`MAX_HEAP_WORDS`]), or if the allocator refuses the words (then `capacity_words` is 0).
+    /// [`MAX_HEAP_WORDS`]); [`CmmError::Allocation`] if the allocator refuses the words. Both
+    /// are of kind [`ErrorKind::Capacity`](crate::image::ErrorKind::Capacity).
     pub fn new(inputs: usize, outputs: usize) -> Result<Self, CmmError> {
         let (wpr, needed) = shape_words(inputs, outputs, MAX_HEAP_WORDS)?;
         let mut words = alloc::vec::Vec::new();
         if words.try_reserve_exact(needed).is_err() {
-            return Err(CmmError::Capacity {
+            return Err(CmmError::Allocation {
                 inputs,
                 outputs,
                 needed_words: needed,
-                capacity_words: 0,
             });
         }
         words.resize(needed, 0);
