@@ -179,7 +179,8 @@ impl fmt::Display for EnsembleConfigError {
                 given,
             } => write!(
                 f,
-                "member {member} serves {given} needs, member 0 serves {expected}"
+                "member {member} serves {}, member 0 serves {expected}",
+                crate::error::Count(given, "need")
             ),
             EnsembleConfigError::TooManyNeeds { needs } => write!(
                 f,
@@ -279,7 +280,8 @@ impl<E: fmt::Display> fmt::Display for EnsembleError<E> {
                 given,
             } => write!(
                 f,
-                "ensemble member {member} serves {given} needs, the ensemble {expected}"
+                "ensemble member {member} serves {}, the ensemble {expected}",
+                crate::error::Count(*given, "need")
             ),
         }
     }

@@ -361,3 +361,13 @@ impl<DE: fmt::Debug, IE: fmt::Debug, AE: fmt::Debug> core::error::Error
     for ControlError<DE, IE, AE>
 {
 }
+
+/// `n` and `noun`, plural unless `n` is 1: "1 need", "2 needs".
+pub(crate) struct Count(pub(crate) usize, pub(crate) &'static str);
+
+impl fmt::Display for Count {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = if self.0 == 1 { "" } else { "s" };
+        write!(f, "{} {}{s}", self.0, self.1)
+    }
+}

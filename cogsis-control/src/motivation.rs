@@ -190,7 +190,11 @@ impl fmt::Display for CueError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match *self {
             CueError::WrongCount { expected, given } => {
-                write!(f, "expected {expected} cues (one per need), got {given}")
+                write!(
+                    f,
+                    "expected {} (one per need), got {given}",
+                    crate::error::Count(expected, "cue")
+                )
             }
             CueError::NonFinite { need } => write!(f, "need {need}: cue is NaN or infinite"),
             CueError::Negative { need } => write!(f, "need {need}: cue is negative"),

@@ -216,3 +216,37 @@ fn sensor_errors_convert_whole() {
     );
     assert!(ConfigError::new("x").source().is_none());
 }
+
+/// Counts of one used to read "serves 1 needs", "expected 1 cues".
+#[test]
+fn messages_count_in_good_grammar() {
+    use cogsis_control::{CueError, EnsembleError};
+    let e = CueError::WrongCount {
+        expected: 1,
+        given: 3,
+    };
+    assert_eq!(e.to_string(), "expected 1 cue (one per need), got 3");
+    let e = CueError::WrongCount {
+        expected: 2,
+        given: 1,
+    };
+    assert_eq!(e.to_string(), "expected 2 cues (one per need), got 1");
+    let e = EnsembleError::<core::convert::Infallible>::NeedsChanged {
+        member: 1,
+        expected: 2,
+        given: 1,
+    };
+    assert_eq!(
+        e.to_string(),
+        "ensemble member 1 serves 1 need, the ensemble 2"
+    );
+    let e = EnsembleError::<core::convert::Infallible>::NeedsChanged {
+        member: 1,
+        expected: 1,
+        given: 3,
+    };
+    assert_eq!(
+        e.to_string(),
+        "ensemble member 1 serves 3 needs, the ensemble 1"
+    );
+}

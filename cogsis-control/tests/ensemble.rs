@@ -279,7 +279,7 @@ fn mismatched_needs_in_a_tuple() {
     let err = Ensemble::new((flock(1), Picky::new(1, 1.0)), Combine::Any).unwrap_err();
     assert_eq!(
         err.to_string(),
-        "invalid ensemble: member 1 serves 1 needs, member 0 serves 2"
+        "invalid ensemble: member 1 serves 1 need, member 0 serves 2"
     );
     // It converts into the setup error.
     let setup: cogsis_control::SetupError = err.into();
