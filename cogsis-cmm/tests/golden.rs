@@ -3,7 +3,10 @@
 
 use cogsis_cmm::{Cmm, CmmView, FixedCmm, InternalImage, Threshold, words_for};
 
-/// Paper, § Self-organization. Rows: charge c, temperature t; columns: red, green, blue.
+/// Paper, § Self-organization. Rows as the paper prints them: charge c, temperature t;
+/// columns: red, green, blue. (A controller's memory uses the need order of
+/// `cogsis_control::paper`, temperature 0 and charge 1: the same matrix with the rows swapped,
+/// `paper::HOMEOSTASIS_ASSOCIATIONS`.)
 #[test]
 fn paper_homeostasis_matrices() {
     let mut ii = FixedCmm::<{ words_for(2, 3) }>::new(2, 3).unwrap();
@@ -42,7 +45,7 @@ fn paper_homeostasis_matrices() {
 }
 
 /// Conflict setup: the red lamp is charger and heat source; both needs stored against red,
-/// charge approached (+1), heat avoided (−1).
+/// charge approached (+1), heat avoided (−1). Rows as the paper prints them: charge, heat.
 #[test]
 fn paper_conflict_cancels() {
     let mut ii = Cmm::new(2, 3).unwrap();
