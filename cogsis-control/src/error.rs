@@ -183,7 +183,12 @@ impl fmt::Display for ConfigError {
             write!(f, ": expected {e}, given {g}")?;
         }
         if let Some(v) = self.value {
-            write!(f, ": given {v}")?;
+            // As the sensor errors print values: short, or in exponent form.
+            if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
+                write!(f, ": given {v}")?;
+            } else {
+                write!(f, ": given {v:e}")?;
+            }
         }
         Ok(())
     }

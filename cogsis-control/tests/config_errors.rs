@@ -215,6 +215,11 @@ fn sensor_errors_convert_whole() {
         "invalid configuration: chromotaxis step must be finite and positive: given -1"
     );
     assert!(ConfigError::new("x").source().is_none());
+    // Extreme values print in exponent form, never as 39 digits.
+    assert_eq!(
+        ConfigError::value_of("chromotaxis step must be finite and positive", -3e38).to_string(),
+        "invalid configuration: chromotaxis step must be finite and positive: given -3e38"
+    );
 }
 
 /// Counts of one used to read "serves 1 needs", "expected 1 cues".

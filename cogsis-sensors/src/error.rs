@@ -170,10 +170,22 @@ impl fmt::Display for Detail<'_> {
         }
         let mut sep = ": ";
         for (name, v) in e.values() {
-            write!(f, "{sep}{name} {v}")?;
+            write!(f, "{sep}{name} ")?;
+            write_number(f, v)?;
             sep = ", ";
         }
         Ok(())
+    }
+}
+
+/// A value as messages show it: plain where that is short (`0.225`, `60`), in exponent form
+/// otherwise (`1e-30`, `3.4028235e38`), never a 39-digit integer or 45 decimal places.
+fn write_number(f: &mut fmt::Formatter<'_>, v: f32) -> fmt::Result {
+    let a = v.abs();
+    if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&a) {
+        write!(f, "{v}")
+    } else {
+        write!(f, "{v:e}")
     }
 }
 
@@ -291,6 +303,22 @@ mod tests {
         );
         assert_eq!((e.index(), e.value()), (Some(2), Some(f32::NEG_INFINITY)));
         assert_eq!(e.detail().to_string(), "colour reading[2]: given -inf");
+        // Extreme values print in exponent form, never as 39 digits.
+        let e = ChangeDetector::new(-3e38).unwrap_err();
+        assert_eq!(
+            text(e),
+            "invalid configuration: min change must be positive: given -3e38"
+        );
+        let tiny = HomeostaticConfig {
+            start: 1e-30,
+            min: 1e-30,
+            max: 1e-31,
+            ..base
+        };
+        assert_eq!(
+            text(tiny.validate().unwrap_err()),
+            "invalid configuration: limits: min above max: min 1e-30, max 1e-31"
+        );
     }
 
     #[test]
