@@ -67,7 +67,7 @@
 use core::f32::consts::{FRAC_PI_2, PI};
 
 use cogsis_sensors::SensorError;
-use cogsis_sensors::error::ErrorKind;
+use cogsis_sensors::error::{ErrorKind, ValueName};
 
 use crate::actuator::Motion;
 use crate::error::ConfigError;
@@ -106,12 +106,12 @@ impl Obstacle {
     pub fn validate(&self) -> Result<(), SensorError> {
         if !(self.distance.is_finite() && self.bearing.is_finite()) {
             return Err(SensorError::new(ErrorKind::NonFinite, "obstacle")
-                .with_value("distance", self.distance)
-                .with_value("bearing", self.bearing));
+                .with_value(ValueName::Distance, self.distance)
+                .with_value(ValueName::Bearing, self.bearing));
         }
         if self.distance < 0.0 {
             return Err(SensorError::new(ErrorKind::Negative, "obstacle distance")
-                .with_value("given", self.distance));
+                .with_value(ValueName::Given, self.distance));
         }
         Ok(())
     }
@@ -306,13 +306,13 @@ impl Chromotaxis {
             Goal::Seek(ch) | Goal::Flee(ch) => {
                 let v = reading.get(ch).copied().ok_or(
                     SensorError::new(ErrorKind::DimensionMismatch, "chromotaxis channel")
-                        .with_value("given", ch as f32)
-                        .with_value("channels", reading.len() as f32),
+                        .with_value(ValueName::Given, ch as f32)
+                        .with_value(ValueName::Channels, reading.len() as f32),
                 )?;
                 if !v.is_finite() {
                     return Err(SensorError::new(ErrorKind::NonFinite, "colour reading")
                         .with_index(ch)
-                        .with_value("given", v));
+                        .with_value(ValueName::Given, v));
                 }
                 Some(v)
             }

@@ -38,15 +38,21 @@ use crate::ensemble::EnsembleConfigError;
 /// # Ok::<(), cogsis_control::SetupError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ConfigError {
     what: &'static str,
-    expected: Option<usize>,
-    given: Option<usize>,
-    value: Option<f32>,
-    field: Option<&'static str>,
-    index: Option<usize>,
-    sensor: Option<SensorError>,
+    /// The array field and the element's index.
+    element: Option<(&'static str, usize)>,
+    given: Given,
+}
+
+/// What a [`ConfigError`] reports besides its text; one of them at most, which keeps the
+/// error small (it is returned by value from every constructor).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Given {
+    Nothing,
+    Counts { expected: usize, given: usize },
+    Value(f32),
+    Sensor(SensorError),
 }
 
 impl ConfigError {
@@ -54,20 +60,15 @@ impl ConfigError {
     pub const fn new(what: &'static str) -> Self {
         ConfigError {
             what,
-            expected: None,
-            given: None,
-            value: None,
-            field: None,
-            index: None,
-            sensor: None,
+            element: None,
+            given: Given::Nothing,
         }
     }
 
     /// An error about a count: `expected` was required, `given` was given.
     pub const fn counts(what: &'static str, expected: usize, given: usize) -> Self {
         ConfigError {
-            expected: Some(expected),
-            given: Some(given),
+            given: Given::Counts { expected, given },
             ..Self::new(what)
         }
     }
@@ -75,7 +76,7 @@ impl ConfigError {
     /// An error about a number: the parameter was given `value`.
     pub const fn value_of(what: &'static str, value: f32) -> Self {
         ConfigError {
-            value: Some(value),
+            given: Given::Value(value),
             ..Self::new(what)
         }
     }
@@ -89,26 +90,23 @@ impl ConfigError {
         what: &'static str,
         value: f32,
     ) -> Self {
-        ConfigError {
-            value: Some(value),
-            ..Self::new(what).at(field, index)
-        }
+        Self::value_of(what, value).at(field, index)
     }
 
     /// A sensor check's error about element `index` of the array field `field` (a need's
     /// urgency mapping: `needs[1]`), kept as the [`sensor_error`](Self::sensor_error).
     pub const fn sensor_element(field: &'static str, index: usize, error: SensorError) -> Self {
         ConfigError {
-            sensor: Some(error),
-            ..Self::new("").at(field, index)
+            given: Given::Sensor(error),
+            ..Self::new("")
         }
+        .at(field, index)
     }
 
     /// The same error, about element `index` of the array field `field`.
     pub(crate) const fn at(self, field: &'static str, index: usize) -> Self {
         ConfigError {
-            field: Some(field),
-            index: Some(index),
+            element: Some((field, index)),
             ..self
         }
     }
@@ -117,8 +115,8 @@ impl ConfigError {
     /// array field, what the element must be (the field is [`field`](Self::field)); for one
     /// from a sensor check, the sensor error's [`what`](SensorError::what).
     pub const fn what(&self) -> &'static str {
-        match (self.what.is_empty(), self.sensor) {
-            (true, Some(e)) => e.what(),
+        match (self.what.is_empty(), self.given) {
+            (true, Given::Sensor(e)) => e.what(),
             _ => self.what,
         }
     }
@@ -126,33 +124,51 @@ impl ConfigError {
     /// For an error about an element of an array field: the field (`"needs"`,
     /// `"learning.internal_rise"`).
     pub const fn field(&self) -> Option<&'static str> {
-        self.field
+        match self.element {
+            Some((field, _)) => Some(field),
+            None => None,
+        }
     }
 
     /// For an error about an element of an array field: the element's index.
     pub const fn index(&self) -> Option<usize> {
-        self.index
+        match self.element {
+            Some((_, index)) => Some(index),
+            None => None,
+        }
     }
 
     /// For an error found by a sensor check (a need's urgency mapping, or a [`SensorError`]
     /// converted with `From`): that error, with its kind and values.
     pub const fn sensor_error(&self) -> Option<SensorError> {
-        self.sensor
+        match self.given {
+            Given::Sensor(e) => Some(e),
+            _ => None,
+        }
     }
 
     /// For an error about a count: the count required.
     pub const fn expected(&self) -> Option<usize> {
-        self.expected
+        match self.given {
+            Given::Counts { expected, .. } => Some(expected),
+            _ => None,
+        }
     }
 
     /// For an error about a count: the count given.
     pub const fn given(&self) -> Option<usize> {
-        self.given
+        match self.given {
+            Given::Counts { given, .. } => Some(given),
+            _ => None,
+        }
     }
 
     /// For an error about a number: the value given.
     pub const fn value(&self) -> Option<f32> {
-        self.value
+        match self.given {
+            Given::Value(v) => Some(v),
+            _ => None,
+        }
     }
 }
 
@@ -160,34 +176,29 @@ impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str("invalid configuration: ")?;
         let mut sep = "";
-        if let Some(field) = self.field {
-            f.write_str(field)?;
-            if let Some(i) = self.index {
-                write!(f, "[{i}]")?;
-            }
+        if let Some((field, i)) = self.element {
+            write!(f, "{field}[{i}]")?;
             sep = " ";
         }
         if !self.what.is_empty() {
             write!(f, "{sep}{}", self.what)?;
             sep = ": ";
         }
-        if let Some(e) = self.sensor {
-            f.write_str(sep)?;
-            // "invalid configuration" is already said; any other kind is news.
-            if e.kind() != SensorErrorKind::InvalidConfig {
-                write!(f, "{}: ", e.kind())?;
-            }
-            write!(f, "{}", e.detail())?;
-        }
-        if let (Some(e), Some(g)) = (self.expected, self.given) {
-            write!(f, ": expected {e}, given {g}")?;
-        }
-        if let Some(v) = self.value {
+        match self.given {
+            Given::Nothing => {}
+            Given::Counts { expected, given } => write!(f, ": expected {expected}, given {given}")?,
             // As the sensor errors print values: short, or in exponent form.
-            if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) {
+            Given::Value(v) if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) => {
                 write!(f, ": given {v}")?;
-            } else {
-                write!(f, ": given {v:e}")?;
+            }
+            Given::Value(v) => write!(f, ": given {v:e}")?,
+            Given::Sensor(e) => {
+                f.write_str(sep)?;
+                // "invalid configuration" is already said; any other kind is news.
+                if e.kind() != SensorErrorKind::InvalidConfig {
+                    write!(f, "{}: ", e.kind())?;
+                }
+                write!(f, "{}", e.detail())?;
             }
         }
         Ok(())
@@ -196,9 +207,28 @@ impl fmt::Display for ConfigError {
 
 impl core::error::Error for ConfigError {
     fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
-        self.sensor
-            .as_ref()
-            .map(|e| e as &(dyn core::error::Error + 'static))
+        match &self.given {
+            Given::Sensor(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+/// The fields as before (`what`, `expected`, `given`, `value`), then `field`, `index` and
+/// `sensor`, each `null` when absent.
+#[cfg(feature = "serde")]
+impl serde::Serialize for ConfigError {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut s = serializer.serialize_struct("ConfigError", 7)?;
+        s.serialize_field("what", self.what())?;
+        s.serialize_field("expected", &self.expected())?;
+        s.serialize_field("given", &self.given())?;
+        s.serialize_field("value", &self.value())?;
+        s.serialize_field("field", &self.field())?;
+        s.serialize_field("index", &self.index())?;
+        s.serialize_field("sensor", &self.sensor_error())?;
+        s.end()
     }
 }
 
@@ -207,7 +237,7 @@ impl core::error::Error for ConfigError {
 impl From<SensorError> for ConfigError {
     fn from(e: SensorError) -> Self {
         ConfigError {
-            sensor: Some(e),
+            given: Given::Sensor(e),
             ..ConfigError::new("")
         }
     }

@@ -97,12 +97,13 @@ fn invalid_urgency_mappings_are_config_errors_naming_the_need() {
 /// configuration: min change" (the NaN dropped) and "invalid configuration: detector level".
 #[test]
 fn learning_errors_name_the_field_index_and_value() {
-    let learning = |f: fn(&mut ControllerConfig<2, 3>)| {
+    let learning = |f: Edit| {
         let mut config = paper::homeostasis_cdm_config();
         f(&mut config);
         build(config).unwrap_err()
     };
-    let cases: [(fn(&mut ControllerConfig<2, 3>), &str, usize, &str); 7] = [
+    type Edit = fn(&mut ControllerConfig<2, 3>);
+    let cases: [(Edit, &str, usize, &str); 7] = [
         (
             |c| c.learning.internal_rise = [-1.0, 0.1],
             "learning.internal_rise",
@@ -254,4 +255,17 @@ fn messages_count_in_good_grammar() {
         e.to_string(),
         "ensemble member 1 serves 3 needs, the ensemble 1"
     );
+}
+
+/// Every constructor returns the error by value: it stays small (clippy's
+/// `result_large_err` bound is 128 bytes).
+#[test]
+fn errors_stay_small() {
+    use core::mem::size_of;
+    assert!(
+        size_of::<ConfigError>() <= 112,
+        "{}",
+        size_of::<ConfigError>()
+    );
+    assert!(size_of::<cogsis_sensors::SensorError>() <= 64);
 }

@@ -19,7 +19,7 @@
 //! # Ok::<(), cogsis_sensors::SensorError>(())
 //! ```
 
-use crate::error::{ErrorKind, SensorError, finite};
+use crate::error::{ErrorKind, SensorError, ValueName, finite};
 
 /// One colour channel of an [`Rgb`] reading; `as usize` gives its index (red 0, green 1,
 /// blue 2), the column order of the paper's CMM.
@@ -111,7 +111,7 @@ pub fn check_finite<'a>(values: &'a [f32], what: &'static str) -> Result<&'a [f3
         None => Ok(values),
         Some(i) => Err(SensorError::non_finite(what)
             .with_index(i)
-            .with_value("given", values[i])),
+            .with_value(ValueName::Given, values[i])),
     }
 }
 
@@ -192,8 +192,8 @@ impl Zone {
     pub fn contains(&self, reading: &[f32]) -> Result<bool, SensorError> {
         let r = reading.get(self.channel).copied().ok_or(
             SensorError::new(ErrorKind::DimensionMismatch, "zone channel")
-                .with_value("given", self.channel as f32)
-                .with_value("channels", reading.len() as f32),
+                .with_value(ValueName::Given, self.channel as f32)
+                .with_value(ValueName::Channels, reading.len() as f32),
         )?;
         let r = finite(r, "colour reading")?;
         let level = finite(self.above, "zone level")?;

@@ -36,6 +36,62 @@ impl fmt::Display for ErrorKind {
 /// The most values a [`SensorError`] carries (a value and the two limits it broke).
 pub const MAX_ERROR_VALUES: usize = 3;
 
+/// What a value reported by a [`SensorError`] is: the value checked or a limit it was
+/// checked against. A closed list rather than a string keeps the error small (it is returned
+/// by value everywhere, and nested in other crates' errors).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
+pub enum ValueName {
+    /// The value that was checked (`given`).
+    Given,
+    /// A lower limit (`min`).
+    Min,
+    /// An upper limit (`max`).
+    Max,
+    /// A start value (`start`).
+    Start,
+    /// A current value (`value`).
+    Value,
+    /// A fail point (`fail point`).
+    FailPoint,
+    /// The sensor value a mapping was given (`sensor value`).
+    SensorValue,
+    /// What a mapping returned (`result`).
+    Result,
+    /// The number of channels of a reading (`channels`).
+    Channels,
+    /// A distance (`distance`).
+    Distance,
+    /// A bearing (`bearing`).
+    Bearing,
+}
+
+impl ValueName {
+    /// The name as messages print it.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            ValueName::Given => "given",
+            ValueName::Min => "min",
+            ValueName::Max => "max",
+            ValueName::Start => "start",
+            ValueName::Value => "value",
+            ValueName::FailPoint => "fail point",
+            ValueName::SensorValue => "sensor value",
+            ValueName::Result => "result",
+            ValueName::Channels => "channels",
+            ValueName::Distance => "distance",
+            ValueName::Bearing => "bearing",
+        }
+    }
+}
+
+impl fmt::Display for ValueName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 /// An error of this crate: its [`kind`](SensorError::kind), a short static description of
 /// *which* value or parameter was wrong (e.g. `"reading"`, `"limits: min above max"`), and,
 /// where the check has them, the index of the offending element and the values involved.
@@ -63,7 +119,7 @@ pub struct SensorError {
     kind: ErrorKind,
     what: &'static str,
     index: Option<usize>,
-    values: [Option<(&'static str, f32)>; MAX_ERROR_VALUES],
+    values: [Option<(ValueName, f32)>; MAX_ERROR_VALUES],
 }
 
 impl SensorError {
@@ -84,11 +140,11 @@ impl SensorError {
         self
     }
 
-    /// The same error, also reporting `value` under `name` (`"given"` for the value that
-    /// was checked, `"min"` and `"max"` for the limits it was checked against). Beyond
-    /// [`MAX_ERROR_VALUES`] values, further ones are dropped.
+    /// The same error, also reporting `value` under `name` ([`ValueName::Given`] for the
+    /// value that was checked, [`ValueName::Min`] and [`ValueName::Max`] for the limits it
+    /// was checked against). Beyond [`MAX_ERROR_VALUES`] values, further ones are dropped.
     #[must_use]
-    pub const fn with_value(mut self, name: &'static str, value: f32) -> Self {
+    pub const fn with_value(mut self, name: ValueName, value: f32) -> Self {
         let mut i = 0;
         while i < MAX_ERROR_VALUES {
             if self.values[i].is_none() {
@@ -116,8 +172,8 @@ impl SensorError {
     }
 
     /// The values the check reports, each with its name, in order: first the value checked
-    /// (`"given"`, or the parameter's own name), then the limits it was checked against.
-    pub fn values(&self) -> impl Iterator<Item = (&'static str, f32)> + '_ {
+    /// (usually [`ValueName::Given`]), then the limits it was checked against.
+    pub fn values(&self) -> impl Iterator<Item = (ValueName, f32)> + '_ {
         self.values.iter().flatten().copied()
     }
 
@@ -202,7 +258,7 @@ pub(crate) fn finite(v: f32, what: &'static str) -> Result<f32, SensorError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(SensorError::non_finite(what).with_value("given", v))
+        Err(SensorError::non_finite(what).with_value(ValueName::Given, v))
     }
 }
 
@@ -324,15 +380,18 @@ mod tests {
     #[test]
     fn values_and_equality() {
         let e = SensorError::new(ErrorKind::InvalidConfig, "x")
-            .with_value("a", 1.0)
-            .with_value("b", f32::NAN)
-            .with_value("c", 3.0)
-            .with_value("dropped", 4.0);
+            .with_value(ValueName::Given, 1.0)
+            .with_value(ValueName::Min, f32::NAN)
+            .with_value(ValueName::Max, 3.0)
+            .with_value(ValueName::Value, 4.0);
         assert_eq!(
             e.values().collect::<std::vec::Vec<_>>().len(),
             MAX_ERROR_VALUES
         );
-        assert_eq!(e.to_string(), "invalid configuration: x: a 1, b NaN, c 3");
+        assert_eq!(
+            e.to_string(),
+            "invalid configuration: x: given 1, min NaN, max 3"
+        );
         assert_eq!(e, e, "NaN values compare bit for bit");
         assert_ne!(e, e.with_index(0));
         assert_ne!(e, SensorError::new(ErrorKind::InvalidConfig, "x"));

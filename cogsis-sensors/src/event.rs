@@ -33,7 +33,7 @@
 //! # Ok::<(), cogsis_sensors::SensorError>(())
 //! ```
 
-use crate::error::{SensorError, finite};
+use crate::error::{SensorError, ValueName, finite};
 
 /// Which side of the level a [`ThresholdDetector`] watches for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -92,7 +92,7 @@ impl ThresholdDetector {
         if hysteresis < 0.0 {
             return Err(
                 SensorError::config("detector hysteresis must be non-negative")
-                    .with_value("given", hysteresis),
+                    .with_value(ValueName::Given, hysteresis),
             );
         }
         Ok(ThresholdDetector {
@@ -192,7 +192,9 @@ impl ChangeDetector {
     pub fn new(min_change: f32) -> Result<Self, SensorError> {
         let m = finite(min_change, "min change")?;
         if m <= 0.0 {
-            return Err(SensorError::config("min change must be positive").with_value("given", m));
+            return Err(
+                SensorError::config("min change must be positive").with_value(ValueName::Given, m)
+            );
         }
         Ok(ChangeDetector {
             min_change: m,

@@ -26,7 +26,7 @@
 //! # Ok::<(), cogsis_sensors::SensorError>(())
 //! ```
 
-use crate::error::{SensorError, finite};
+use crate::error::{SensorError, ValueName, finite};
 
 /// On which side of its fail point a variable fails.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -95,25 +95,23 @@ impl HomeostaticConfig {
             finite(fp.value, "fail point")?;
         }
         if self.rise < 0.0 {
-            return Err(
-                SensorError::config("rise must be non-negative").with_value("given", self.rise)
-            );
+            return Err(SensorError::config("rise must be non-negative")
+                .with_value(ValueName::Given, self.rise));
         }
         if self.fall < 0.0 {
-            return Err(
-                SensorError::config("fall must be non-negative").with_value("given", self.fall)
-            );
+            return Err(SensorError::config("fall must be non-negative")
+                .with_value(ValueName::Given, self.fall));
         }
         if self.min > self.max {
             return Err(SensorError::config("limits: min above max")
-                .with_value("min", self.min)
-                .with_value("max", self.max));
+                .with_value(ValueName::Min, self.min)
+                .with_value(ValueName::Max, self.max));
         }
         if self.start < self.min || self.start > self.max {
             return Err(SensorError::config("start outside the limits")
-                .with_value("start", self.start)
-                .with_value("min", self.min)
-                .with_value("max", self.max));
+                .with_value(ValueName::Start, self.start)
+                .with_value(ValueName::Min, self.min)
+                .with_value(ValueName::Max, self.max));
         }
         Ok(())
     }
@@ -165,9 +163,9 @@ impl TryFrom<RawHomeostaticVariable> for HomeostaticVariable {
         let value = finite(raw.value, "value")?;
         if value < raw.config.min || value > raw.config.max {
             return Err(SensorError::config("value outside the limits")
-                .with_value("value", value)
-                .with_value("min", raw.config.min)
-                .with_value("max", raw.config.max));
+                .with_value(ValueName::Value, value)
+                .with_value(ValueName::Min, raw.config.min)
+                .with_value(ValueName::Max, raw.config.max));
         }
         v.value = value;
         v.failed = raw.failed;
@@ -178,8 +176,8 @@ impl TryFrom<RawHomeostaticVariable> for HomeostaticVariable {
             return Err(SensorError::config(
                 "failed is false but the value is past the fail point",
             )
-            .with_value("value", value)
-            .with_value("fail point", fp.value));
+            .with_value(ValueName::Value, value)
+            .with_value(ValueName::FailPoint, fp.value));
         }
         Ok(v)
     }

@@ -33,7 +33,7 @@
 //! # Ok::<(), cogsis_sensors::SensorError>(())
 //! ```
 
-use crate::error::{ErrorKind, SensorError, finite};
+use crate::error::{ErrorKind, SensorError, ValueName, finite};
 
 /// The largest urgency [`UrgencyMapping::Deficit`] returns: the saturation for a value at or
 /// near zero (an empty store). Above the paper's largest value, `20 / 0.02 − 1 = 999` at the
@@ -119,7 +119,8 @@ impl UrgencyMapping {
         if baseline.is_finite() && baseline > 0.0 {
             Ok(())
         } else {
-            Err(SensorError::new(ErrorKind::InvalidConfig, what).with_value("given", baseline))
+            Err(SensorError::new(ErrorKind::InvalidConfig, what)
+                .with_value(ValueName::Given, baseline))
         }
     }
 }
@@ -145,7 +146,7 @@ impl Urgency for UrgencyMapping {
                 if v < 0.0 {
                     Err(
                         SensorError::new(ErrorKind::Negative, "sensor value (identity mapping)")
-                            .with_value("given", v),
+                            .with_value(ValueName::Given, v),
                     )
                 } else {
                     Ok(v + 0.0) // -0.0 becomes +0.0
@@ -158,8 +159,8 @@ impl Urgency for UrgencyMapping {
                 } else {
                     Err(
                         SensorError::new(ErrorKind::InvalidUrgency, "custom mapping result")
-                            .with_value("sensor value", v)
-                            .with_value("result", u),
+                            .with_value(ValueName::SensorValue, v)
+                            .with_value(ValueName::Result, u),
                     )
                 }
             }
