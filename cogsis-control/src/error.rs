@@ -5,6 +5,7 @@
 use core::fmt;
 
 use cogsis_sensors::SensorError;
+use cogsis_sensors::error::ErrorKind as SensorErrorKind;
 
 use crate::ensemble::EnsembleConfigError;
 
@@ -12,7 +13,11 @@ use crate::ensemble::EnsembleConfigError;
 /// [`what`](ConfigError::what) says which parameter and what it must be, and, where the
 /// error is about a count or a number, [`expected`](ConfigError::expected),
 /// [`given`](ConfigError::given) and [`value`](ConfigError::value) say what was expected and
-/// what was given.
+/// what was given. An error about one element of an array field (`needs[1]`,
+/// `learning.internal_rise[0]`) names it with [`field`](ConfigError::field) and
+/// [`index`](ConfigError::index); one found by a sensor check (a need's urgency mapping)
+/// keeps that [`SensorError`] as its [`sensor_error`](ConfigError::sensor_error) and
+/// [`source`](core::error::Error::source).
 ///
 /// ```
 /// use cogsis_cdm::{Flock, FlockConfig};
@@ -33,12 +38,21 @@ use crate::ensemble::EnsembleConfigError;
 /// # Ok::<(), cogsis_control::SetupError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ConfigError {
     what: &'static str,
-    expected: Option<usize>,
-    given: Option<usize>,
-    value: Option<f32>,
+    /// The array field and the element's index.
+    element: Option<(&'static str, usize)>,
+    given: Given,
+}
+
+/// What a [`ConfigError`] reports besides its text; one of them at most, which keeps the
+/// error small (it is returned by value from every constructor).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Given {
+    Nothing,
+    Counts { expected: usize, given: usize },
+    Value(f32),
+    Sensor(SensorError),
 }
 
 impl ConfigError {
@@ -46,71 +60,186 @@ impl ConfigError {
     pub const fn new(what: &'static str) -> Self {
         ConfigError {
             what,
-            expected: None,
-            given: None,
-            value: None,
+            element: None,
+            given: Given::Nothing,
         }
     }
 
     /// An error about a count: `expected` was required, `given` was given.
     pub const fn counts(what: &'static str, expected: usize, given: usize) -> Self {
         ConfigError {
-            what,
-            expected: Some(expected),
-            given: Some(given),
-            value: None,
+            given: Given::Counts { expected, given },
+            ..Self::new(what)
         }
     }
 
     /// An error about a number: the parameter was given `value`.
     pub const fn value_of(what: &'static str, value: f32) -> Self {
         ConfigError {
-            what,
-            expected: None,
-            given: None,
-            value: Some(value),
+            given: Given::Value(value),
+            ..Self::new(what)
         }
     }
 
-    /// Which parameter was wrong, and what it must be.
+    /// An error about element `index` of the array field `field`, which was given `value`;
+    /// `what` is what the element must be. Shown as `invalid configuration:
+    /// learning.internal_rise[0] must be finite and positive: given -1`.
+    pub const fn element(
+        field: &'static str,
+        index: usize,
+        what: &'static str,
+        value: f32,
+    ) -> Self {
+        Self::value_of(what, value).at(field, index)
+    }
+
+    /// A sensor check's error about element `index` of the array field `field` (a need's
+    /// urgency mapping: `needs[1]`), kept as the [`sensor_error`](Self::sensor_error).
+    pub const fn sensor_element(field: &'static str, index: usize, error: SensorError) -> Self {
+        ConfigError {
+            given: Given::Sensor(error),
+            ..Self::new("")
+        }
+        .at(field, index)
+    }
+
+    /// The same error, about element `index` of the array field `field`.
+    pub(crate) const fn at(self, field: &'static str, index: usize) -> Self {
+        ConfigError {
+            element: Some((field, index)),
+            ..self
+        }
+    }
+
+    /// Which parameter was wrong, and what it must be. For an error about an element of an
+    /// array field, what the element must be (the field is [`field`](Self::field)); for one
+    /// from a sensor check, the sensor error's [`what`](SensorError::what).
     pub const fn what(&self) -> &'static str {
-        self.what
+        match (self.what.is_empty(), self.given) {
+            (true, Given::Sensor(e)) => e.what(),
+            _ => self.what,
+        }
+    }
+
+    /// For an error about an element of an array field: the field (`"needs"`,
+    /// `"learning.internal_rise"`).
+    pub const fn field(&self) -> Option<&'static str> {
+        match self.element {
+            Some((field, _)) => Some(field),
+            None => None,
+        }
+    }
+
+    /// For an error about an element of an array field: the element's index.
+    pub const fn index(&self) -> Option<usize> {
+        match self.element {
+            Some((_, index)) => Some(index),
+            None => None,
+        }
+    }
+
+    /// For an error found by a sensor check (a need's urgency mapping, or a [`SensorError`]
+    /// converted with `From`): that error, with its kind and values.
+    pub const fn sensor_error(&self) -> Option<SensorError> {
+        match self.given {
+            Given::Sensor(e) => Some(e),
+            _ => None,
+        }
     }
 
     /// For an error about a count: the count required.
     pub const fn expected(&self) -> Option<usize> {
-        self.expected
+        match self.given {
+            Given::Counts { expected, .. } => Some(expected),
+            _ => None,
+        }
     }
 
     /// For an error about a count: the count given.
     pub const fn given(&self) -> Option<usize> {
-        self.given
+        match self.given {
+            Given::Counts { given, .. } => Some(given),
+            _ => None,
+        }
     }
 
     /// For an error about a number: the value given.
     pub const fn value(&self) -> Option<f32> {
-        self.value
+        match self.given {
+            Given::Value(v) => Some(v),
+            _ => None,
+        }
     }
 }
 
 impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid configuration: {}", self.what)?;
-        if let (Some(e), Some(g)) = (self.expected, self.given) {
-            write!(f, ": expected {e}, given {g}")?;
+        f.write_str("invalid configuration: ")?;
+        let mut sep = "";
+        if let Some((field, i)) = self.element {
+            write!(f, "{field}[{i}]")?;
+            sep = " ";
         }
-        if let Some(v) = self.value {
-            write!(f, ": given {v}")?;
+        if !self.what.is_empty() {
+            write!(f, "{sep}{}", self.what)?;
+            sep = ": ";
+        }
+        match self.given {
+            Given::Nothing => {}
+            Given::Counts { expected, given } => write!(f, ": expected {expected}, given {given}")?,
+            // As the sensor errors print values: short, or in exponent form.
+            Given::Value(v) if v == 0.0 || !v.is_finite() || (1e-4..1e9).contains(&v.abs()) => {
+                write!(f, ": given {v}")?;
+            }
+            Given::Value(v) => write!(f, ": given {v:e}")?,
+            Given::Sensor(e) => {
+                f.write_str(sep)?;
+                // "invalid configuration" is already said; any other kind is news.
+                if e.kind() != SensorErrorKind::InvalidConfig {
+                    write!(f, "{}: ", e.kind())?;
+                }
+                write!(f, "{}", e.detail())?;
+            }
         }
         Ok(())
     }
 }
 
-impl core::error::Error for ConfigError {}
+impl core::error::Error for ConfigError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        match &self.given {
+            Given::Sensor(e) => Some(e),
+            _ => None,
+        }
+    }
+}
 
+/// The fields as before (`what`, `expected`, `given`, `value`), then `field`, `index` and
+/// `sensor`, each `null` when absent.
+#[cfg(feature = "serde")]
+impl serde::Serialize for ConfigError {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut s = serializer.serialize_struct("ConfigError", 7)?;
+        s.serialize_field("what", self.what())?;
+        s.serialize_field("expected", &self.expected())?;
+        s.serialize_field("given", &self.given())?;
+        s.serialize_field("value", &self.value())?;
+        s.serialize_field("field", &self.field())?;
+        s.serialize_field("index", &self.index())?;
+        s.serialize_field("sensor", &self.sensor_error())?;
+        s.end()
+    }
+}
+
+/// Keeps the sensor error whole: its kind, what, index and values show in the message
+/// (`invalid configuration: value is NaN or infinite: min change: given NaN`).
 impl From<SensorError> for ConfigError {
     fn from(e: SensorError) -> Self {
-        ConfigError::new(e.what())
+        ConfigError {
+            given: Given::Sensor(e),
+            ..ConfigError::new("")
+        }
     }
 }
 
@@ -266,4 +395,14 @@ impl<DE: fmt::Debug, IE: fmt::Debug, AE: fmt::Debug> fmt::Display for ControlErr
 impl<DE: fmt::Debug, IE: fmt::Debug, AE: fmt::Debug> core::error::Error
     for ControlError<DE, IE, AE>
 {
+}
+
+/// `n` and `noun`, plural unless `n` is 1: "1 need", "2 needs".
+pub(crate) struct Count(pub(crate) usize, pub(crate) &'static str);
+
+impl fmt::Display for Count {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = if self.0 == 1 { "" } else { "s" };
+        write!(f, "{} {}{s}", self.0, self.1)
+    }
 }
