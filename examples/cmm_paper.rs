@@ -1,5 +1,5 @@
-//! The paper's internal image, step by step: a 2 × 3 CMM (needs: charge, temperature;
-//! colours: red, green, blue) learns from coincident events, then tells the robot what to seek
+//! The paper's internal image, step by step: a 2 × 3 CMM (needs in `cogsis_control::paper`'s
+//! order: temperature, charge; colours: red, green, blue) learns from coincident events, then tells the robot what to seek
 //! or flee, in the homeostasis and the conflict setups.
 //!
 //! Run: `cargo run -p cogsis-examples --example cmm_paper`
@@ -7,7 +7,7 @@
 
 use cogsis_cmm::{CmmError, FixedCmm, InternalImage, words_for};
 
-const NEEDS: [&str; 2] = ["charge", "temperature"];
+const NEEDS: [&str; 2] = ["temperature", "charge"];
 const COLOURS: [&str; 3] = ["red", "green", "blue"];
 
 fn describe(act: &[i8]) -> String {
@@ -32,14 +32,14 @@ fn main() -> Result<(), CmmError> {
     println!("empty:\n{ii}\n");
     // An internal event (charge fell below its threshold) coincides with an external one
     // (the blue channel rose above its own): one-shot learning.
-    ii.learn(&[true, false], &[false, false, true])?;
+    ii.learn(&[false, true], &[false, false, true])?;
     println!("after the blue charging lamp:\n{ii}\n");
-    ii.learn(&[false, true], &[true, false, false])?;
+    ii.learn(&[true, false], &[true, false, false])?;
     println!("after the red warming lamp too:\n{ii}\n");
 
     for (cue, what) in [
-        ([1i8, 0], "charge urgent"),
-        ([0, 1], "warmth urgent"),
+        ([0i8, 1], "charge urgent"),
+        ([1, 0], "warmth urgent"),
         ([1, 1], "both urgent"),
     ] {
         let mut act = [0i8; 3];
@@ -52,9 +52,9 @@ fn main() -> Result<(), CmmError> {
     conflict.learn(&[true, true], &[true, false, false])?;
     println!("{conflict}\n");
     for (cue, what) in [
-        ([1i8, 0], "charge urgent"),
-        ([0, -1], "heat urgent"),
-        ([1, -1], "both urgent"),
+        ([0i8, 1], "charge urgent"),
+        ([-1, 0], "heat urgent"),
+        ([-1, 1], "both urgent"),
     ] {
         let mut act = [0i8; 3];
         conflict.recall_signed(&cue, &mut act)?;

@@ -162,7 +162,7 @@ fn endless_work_is_refused_naming_the_fields() {
     });
     assert_bad(&experiment(&c, &out), "timing.cdm_steps_per_tick");
     let c = config_file(&dir, "c.json", |v| {
-        v["timing"]["cdm_steps_per_tick"] = serde_json::json!(100_000);
+        v["timing"]["cdm_steps_per_tick"] = serde_json::json!(10_000);
         v["timing"]["cdm_step"] = serde_json::json!(1e-6);
     });
     let o = experiment(&c, &out);

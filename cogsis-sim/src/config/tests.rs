@@ -253,9 +253,18 @@ fn work_is_bounded() {
     let m = message(&c);
     assert!(m.contains("timing.cdm_steps_per_tick"), "{m}");
     readable(&m);
-    // 1e5 steps of 1 µs per tick: 17,400 ticks × 1e5 steps.
+    // More steps per tick than the controller takes.
+    c.timing.cdm_steps_per_tick = cogsis_control::MAX_DECISION_STEPS + 1;
+    let m = message(&c);
+    assert!(
+        m.contains("timing.cdm_steps_per_tick must be at most 10000") && m.contains("10001"),
+        "{m}"
+    );
+    c.timing.cdm_steps_per_tick = cogsis_control::MAX_DECISION_STEPS;
+    c.validate().unwrap();
+    // 1e4 steps of 1 µs per tick: 174,000 ticks × 1e4 steps.
     let mut c = Config::conflict();
-    c.timing.cdm_steps_per_tick = 100_000;
+    c.timing.cdm_steps_per_tick = 10_000;
     c.timing.cdm_step = 1e-6;
     let m = message(&c);
     assert!(

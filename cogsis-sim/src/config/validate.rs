@@ -186,6 +186,14 @@ impl Config {
         if t.cdm_steps_per_tick == 0 {
             return bad("timing.cdm_steps_per_tick must be at least 1, got 0".into());
         }
+        // The controller refuses more (a tick's work is bounded there too).
+        if t.cdm_steps_per_tick > cogsis_control::MAX_DECISION_STEPS {
+            return bad(format!(
+                "timing.cdm_steps_per_tick must be at most {} (the controller's MAX_DECISION_STEPS), got {}",
+                cogsis_control::MAX_DECISION_STEPS,
+                t.cdm_steps_per_tick
+            ));
+        }
         if t.tick() > TICK_MAX {
             return bad(format!(
                 "timing.cdm_step × timing.cdm_steps_per_tick (one control tick) must be at most {} s, got {} s",

@@ -134,6 +134,9 @@ impl FieldPath {
             (Step::Index(_), Value::Array(list)) if list.is_empty() => {
                 format!("{at} is an empty list")
             }
+            (Step::Index(_), Value::Array(list)) if list.len() == 1 => {
+                format!("{at} holds 1 entry ({at}[0])")
+            }
             (Step::Index(_), Value::Array(list)) => format!(
                 "{at} holds {} entries ({at}[0] to {at}[{}])",
                 list.len(),
