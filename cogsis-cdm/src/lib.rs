@@ -94,3 +94,19 @@ pub use rand_core;
 
 /// The `num-traits` crate whose [`FloatCore`](num_traits::float::FloatCore) [`Real`] builds on.
 pub use num_traits;
+
+/// The `heapless` crate whose [`Vec`](heapless::Vec) holds [`FlockConfig::needs`]: build a
+/// custom list of needs with `cogsis_cdm::heapless::Vec` and no dependency of your own.
+///
+/// ```
+/// use cogsis_cdm::{Attractor, FlockConfig, MAX_NEEDS, heapless};
+/// let mut cfg = FlockConfig::<f32>::reference();
+/// let mut needs = heapless::Vec::<Attractor<f32>, MAX_NEEDS>::new();
+/// needs.push(Attractor::new(15.0, 15.0, 7.0, 0.0)).unwrap();
+/// needs.push(Attractor::new(45.0, 45.0, 7.0, 0.0)).unwrap();
+/// needs.push(Attractor::new(45.0, 15.0, 7.0, 0.0)).unwrap();
+/// cfg.needs = needs;
+/// cfg.validate()?;
+/// # Ok::<(), cogsis_cdm::ConfigError>(())
+/// ```
+pub use heapless;
