@@ -79,14 +79,46 @@ impl Pattern for [bool] {
     fn word(&self, w: usize, len: usize) -> u64 {
         let start = w.saturating_mul(64);
         let end = start.saturating_add(64).min(len).min(self.len());
-        match self.get(start..end) {
-            Some(bits) => bits
-                .iter()
-                .enumerate()
-                .fold(0u64, |acc, (b, &on)| acc | (u64::from(on) << b)),
-            None => 0,
+        let Some(bits) = self.get(start..end) else {
+            return 0;
+        };
+        if bits.len() < 8 {
+            // A few bools (the paper's 2 × 3 memory): the plain loop, inlined.
+            return fold_bools(bits, 0);
+        }
+        pack_bools(bits)
+    }
+}
+
+/// `bits` (at most 64) as a word, bit by bit from bit `from` on.
+#[inline(always)]
+fn fold_bools(bits: &[bool], from: usize) -> u64 {
+    bits.iter()
+        .enumerate()
+        .fold(0u64, |acc, (b, &on)| acc | (u64::from(on) << (from + b)))
+}
+
+/// `bits` (at most 64) as a word, eight at a time. Out of line, so that the inlined
+/// [`Pattern::word`] of a short pattern stays small.
+#[inline(never)]
+fn pack_bools(bits: &[bool]) -> u64 {
+    let mut chunks = bits.chunks_exact(8);
+    let mut word = 0u64;
+    for (c, chunk) in chunks.by_ref().enumerate() {
+        if let Ok(eight) = <&[bool; 8]>::try_from(chunk) {
+            word |= pack8(eight) << (8 * c);
         }
     }
+    let rest = chunks.remainder();
+    word | fold_bools(rest, bits.len() - rest.len())
+}
+
+/// Eight `bool`s as the low byte of a word, the first in bit 0: the bools as bytes (0 or 1,
+/// one load), times a constant that moves byte i's bit to bit 56 + i without carries.
+#[inline(always)]
+fn pack8(b: &[bool; 8]) -> u64 {
+    let bytes = u64::from_le_bytes(b.map(u8::from));
+    bytes.wrapping_mul(0x0102_0408_1020_4080) >> 56
 }
 
 impl PatternMut for [bool] {
@@ -102,12 +134,48 @@ impl PatternMut for [bool] {
     fn set_word(&mut self, w: usize, len: usize, bits: u64) {
         let start = w.saturating_mul(64);
         let end = start.saturating_add(64).min(len).min(self.len());
-        if let Some(out) = self.get_mut(start..end) {
-            for (b, o) in out.iter_mut().enumerate() {
-                *o = (bits >> b) & 1 == 1;
-            }
+        let Some(out) = self.get_mut(start..end) else {
+            return;
+        };
+        if out.len() < 8 {
+            // A few bools (the paper's 2 × 3 memory): the plain loop, inlined.
+            return unfold_bools(out, bits, 0);
+        }
+        unpack_bools(out, bits);
+    }
+}
+
+/// Writes `out` (at most 64) from `bits`, bit by bit from bit `from` on.
+#[inline(always)]
+fn unfold_bools(out: &mut [bool], bits: u64, from: usize) {
+    for (b, o) in out.iter_mut().enumerate() {
+        *o = (bits >> (from + b)) & 1 == 1;
+    }
+}
+
+/// Writes `out` (at most 64) from `bits`, eight at a time. Out of line, so that the inlined
+/// [`PatternMut::set_word`] of a short pattern stays small.
+#[inline(never)]
+fn unpack_bools(out: &mut [bool], bits: u64) {
+    let len = out.len();
+    let mut chunks = out.chunks_exact_mut(8);
+    for (c, chunk) in chunks.by_ref().enumerate() {
+        if let Ok(eight) = <&mut [bool; 8]>::try_from(chunk) {
+            *eight = unpack8(bits >> (8 * c));
         }
     }
+    let rest = chunks.into_remainder();
+    let from = len - rest.len();
+    unfold_bools(rest, bits, from);
+}
+
+/// The low byte of `bits` as eight `bool`s, bit 0 first: the byte in every byte of a word,
+/// byte i keeping its bit i, and that bit carried to the byte's top (no carry crosses bytes).
+#[inline(always)]
+fn unpack8(bits: u64) -> [bool; 8] {
+    let spread = ((bits & 0xff).wrapping_mul(0x0101_0101_0101_0101)) & 0x8040_2010_0804_0201;
+    let tops = (spread + 0x7f7f_7f7f_7f7f_7f7f) & 0x8080_8080_8080_8080;
+    tops.to_le_bytes().map(|b| b != 0)
 }
 
 impl<const N: usize> Pattern for [bool; N] {
@@ -293,6 +361,40 @@ pub(crate) fn for_each_one<P: Pattern + ?Sized>(p: &P, len: usize, mut f: impl F
 mod tests {
     use super::*;
     use bitvec::prelude::*;
+
+    #[test]
+    fn bools_pack_like_the_bit_by_bit_fold() {
+        for v in 0..=255u8 {
+            let b: [bool; 8] = core::array::from_fn(|i| (v >> i) & 1 == 1);
+            assert_eq!(pack8(&b), u64::from(v));
+            assert_eq!(unpack8(u64::from(v) | 0xabcd_ef00), b);
+        }
+        // Every length up to three words and every word, against the plain fold.
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let bools: [bool; 192] = core::array::from_fn(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x & 1 == 1
+        });
+        for len in 0..=192 {
+            let p = &bools[..len];
+            for w in 0..4 {
+                let start = (w * 64).min(len);
+                let end = (w * 64 + 64).min(len);
+                let want = p[start..end]
+                    .iter()
+                    .enumerate()
+                    .fold(0u64, |acc, (b, &on)| acc | (u64::from(on) << b));
+                assert_eq!(p.word(w, len), want, "len {len}, word {w}");
+                // And back: set_word writes exactly the positions of word w.
+                let mut out = [true; 192];
+                out[..len].set_word(w, len, want);
+                assert_eq!(out[start..end], p[start..end], "len {len}, word {w}");
+                assert!(out[..start].iter().chain(&out[end..]).all(|&o| o));
+            }
+        }
+    }
 
     #[test]
     fn masks() {

@@ -18,6 +18,7 @@ pub(super) struct Active {
 }
 
 impl Active {
+    #[inline]
     fn empty() -> Self {
         Self {
             idx: [0; ACTIVE_CAP],
@@ -45,12 +46,21 @@ impl Active {
         }
     }
 
-    pub(super) fn binary<P: Pattern + ?Sized>(input: &P, len: usize) -> Self {
-        let mut a = Self::empty();
-        for_each_one(input, len, |i| a.push(i, 1));
-        a
+    /// Adds the active inputs of a binary `input` of `len` positions. Filled in place rather
+    /// than returned: a returned list (about 350 bytes) was copied out of the constructor,
+    /// a memcpy that cost the 2 × 3 recall 15 % of its instructions.
+    #[inline(always)]
+    pub(super) fn fill_binary<P: Pattern + ?Sized>(&mut self, input: &P, len: usize) {
+        for_each_one(input, len, |i| self.push(i, 1));
     }
 
+    /// No active inputs yet (see [`fill_binary`](Self::fill_binary)).
+    #[inline(always)]
+    pub(super) fn new() -> Self {
+        Self::empty()
+    }
+
+    #[inline]
     pub(super) fn signed(cue: &[i8]) -> Self {
         let mut a = Self::empty();
         for_each_nonzero(cue, |i, c| a.push(i, c));

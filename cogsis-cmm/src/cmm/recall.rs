@@ -207,7 +207,8 @@ impl<S: Storage> CmmBase<S> {
             }
             return ow.iter().map(|x| x.count_ones() as usize).sum();
         }
-        let active = Active::binary(input, self.inputs);
+        let mut active = Active::new();
+        active.fill_binary(input, self.inputs);
         let mut n = 0;
         let mut w0 = 0;
         while w0 < self.wpr {
@@ -238,7 +239,8 @@ impl<S: Storage> CmmBase<S> {
         input: &P,
         mut f: impl FnMut(usize, &[u32]),
     ) -> u32 {
-        let active = Active::binary(input, self.inputs);
+        let mut active = Active::new();
+        active.fill_binary(input, self.inputs);
         let mut max = 0;
         let mut w0 = 0;
         while w0 < self.wpr {
@@ -306,7 +308,8 @@ impl<S: Storage> CmmBase<S> {
             out.set_word(0, self.outputs, bits);
             return bits.count_ones() as usize;
         }
-        let active = Active::binary(input, self.inputs);
+        let mut active = Active::new();
+        active.fill_binary(input, self.inputs);
         if theta as usize > active.count {
             // No sum can reach θ (and −θ might not fit the planes).
             for w in 0..self.wpr {
