@@ -185,271 +185,25 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use core::time::Duration;
-
 use cogsis_cdm::{DecisionMaker, MAX_NEEDS, NeedSet};
 use cogsis_cmm::InternalImage;
-use cogsis_sensors::{
-    Change, ChangeDetector, Crossing, ThresholdDetector, Urgency, UrgencyMapping, check_finite,
-};
+#[cfg(doc)]
+use cogsis_sensors::UrgencyMapping;
+use cogsis_sensors::{Change, ChangeDetector, Crossing, ThresholdDetector, Urgency, check_finite};
 
-use crate::actuator::{Actuator, Command, Motion};
-use crate::chromotaxis::{Chromotaxis, ChromotaxisConfig, Goal, Obstacle, Phase};
+#[cfg(doc)]
+use crate::actuator::Motion;
+use crate::actuator::{Actuator, Command};
+use crate::chromotaxis::{Chromotaxis, Goal};
 use crate::error::{ConfigError, ControlError};
 
-/// Whether an active need makes the robot approach or avoid its associated cue.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum Polarity {
-    /// Restore a deficit: seek the cue (cue sign `+1`): charge, warmth.
-    Approach,
-    /// Avoid an excess: flee the cue (cue sign `−1`): heat in the conflict setup.
-    Avoid,
-}
+mod config;
+mod tick;
 
-impl Polarity {
-    /// The cue sign of an active need: `+1` or `−1`.
-    pub const fn sign(self) -> i8 {
-        match self {
-            Polarity::Approach => 1,
-            Polarity::Avoid => -1,
-        }
-    }
-}
-
-/// One need as the controller sees it.
-#[derive(Debug, Clone, Copy)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct NeedConfig {
-    /// From the need's raw sensor value to its urgency.
-    pub mapping: UrgencyMapping,
-    /// Approach or avoid the associated cue.
-    pub polarity: Polarity,
-}
-
-impl NeedConfig {
-    /// A need from its mapping and polarity.
-    pub const fn new(mapping: UrgencyMapping, polarity: Polarity) -> Self {
-        NeedConfig { mapping, polarity }
-    }
-}
-
-/// Online learning parameters (see the [module docs](self#learning)). With the `serde`
-/// feature it is (de)serializable for `NEEDS, COLOURS ≤ 32` (serde's array limit).
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(bound(
-        serialize = "[f32; NEEDS]: serde::Serialize, [f32; COLOURS]: serde::Serialize",
-        deserialize = "[f32; NEEDS]: serde::Deserialize<'de>, [f32; COLOURS]: serde::Deserialize<'de>"
-    ))
-)]
-pub struct LearningConfig<const NEEDS: usize, const COLOURS: usize> {
-    /// Learning on or off (off in the paper's experiments).
-    pub enabled: bool,
-    /// Per need: the rise of its raw value (`> 0`) that counts as an internal event.
-    pub internal_rise: [f32; NEEDS],
-    /// Per colour: the level the channel must exceed to count as an external event.
-    pub cue_level: [f32; COLOURS],
-    /// Per colour: how far (`≥ 0`) below its level the channel must fall to re-arm.
-    pub cue_hysteresis: [f32; COLOURS],
-    /// Forget a stale association after this many consecutive ticks (`≥ 1`) at the need's
-    /// recalled colours without an internal event; `None` (the default) never forgets. Runs
-    /// only while learning is on. See the [module docs](self#forgetting).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub forget_after: Option<u32>,
-    /// Which colours the stale-association counter watches and forgets:
-    /// [`ForgetRule::AllRecalled`] (the default) or [`ForgetRule::Sought`]. Used only with
-    /// `forget_after: Some(_)`; a rule other than the default without it is refused by
-    /// [`CogsisController::new`]. See the [module docs](self#forgetting).
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub forget_rule: ForgetRule,
-}
-
-/// Which association of a need the stale-association counter watches, and what it forgets
-/// ([`LearningConfig::forget_rule`]; see the [module docs](self#forgetting)).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum ForgetRule {
-    /// Count while the robot is at *every* colour the image recalls for the need; forget
-    /// them all. The default, and the only rule before [`ForgetRule::Sought`] existed.
-    #[default]
-    AllRecalled,
-    /// Count while the robot is at the colour the controller is steering by for the need
-    /// (the tick's [`goal`](TickRecord::goal), when the image recalls that colour for the
-    /// need and the goal's direction is the need's polarity); forget that one colour, and
-    /// keep the need's other colours.
-    Sought,
-}
-
-impl<const NEEDS: usize, const COLOURS: usize> LearningConfig<NEEDS, COLOURS> {
-    /// Learning off, with the defaults: internal rise 0.15 (below the smallest net rise of
-    /// the paper's variables under their lamps, 0.2 for conflict charge, and above float
-    /// noise), cue level 10 with hysteresis 2 (the lowest zone threshold of the published
-    /// simulation, red > 10 for heating, in its light units), never forgetting
-    /// (`forget_after: None`, `forget_rule: AllRecalled`).
-    pub const DEFAULT: Self = LearningConfig {
-        enabled: false,
-        internal_rise: [0.15; NEEDS],
-        cue_level: [10.0; COLOURS],
-        cue_hysteresis: [2.0; COLOURS],
-        forget_after: None,
-        forget_rule: ForgetRule::AllRecalled,
-    };
-}
-
-impl<const NEEDS: usize, const COLOURS: usize> Default for LearningConfig<NEEDS, COLOURS> {
-    fn default() -> Self {
-        Self::DEFAULT
-    }
-}
-
-/// Everything a [`CogsisController`] is built from, besides its three components.
-/// (De)serializable with the `serde` feature for `NEEDS, COLOURS ≤ 32`.
-#[derive(Debug, Clone, Copy)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(bound(
-        serialize = "[NeedConfig; NEEDS]: serde::Serialize, [f32; NEEDS]: serde::Serialize, [f32; COLOURS]: serde::Serialize",
-        deserialize = "[NeedConfig; NEEDS]: serde::Deserialize<'de>, [f32; NEEDS]: serde::Deserialize<'de>, [f32; COLOURS]: serde::Deserialize<'de>"
-    ))
-)]
-pub struct ControllerConfig<const NEEDS: usize, const COLOURS: usize> {
-    /// One entry per need, in the decision maker's need order.
-    pub needs: [NeedConfig; NEEDS],
-    /// Decision steps per control tick (`1 ≤ decision_steps ≤` [`MAX_DECISION_STEPS`]); the
-    /// published simulation: 2.
-    pub decision_steps: u32,
-    /// Ticks to stop for while a need is being met; the published simulation: 10.
-    pub dwell_ticks: u32,
-    /// Chromotaxis parameters.
-    pub chromotaxis: ChromotaxisConfig,
-    /// Online learning.
-    pub learning: LearningConfig<NEEDS, COLOURS>,
-}
-
-impl<const NEEDS: usize, const COLOURS: usize> ControllerConfig<NEEDS, COLOURS> {
-    /// The published simulation's schedule for these needs: 2 decision steps per tick, a
-    /// 10-tick dwell, [`ChromotaxisConfig::PAPER`], learning off with the default
-    /// parameters.
-    pub const fn new(needs: [NeedConfig; NEEDS]) -> Self {
-        ControllerConfig {
-            needs,
-            decision_steps: 2,
-            dwell_ticks: 10,
-            chromotaxis: ChromotaxisConfig::PAPER,
-            learning: LearningConfig::DEFAULT,
-        }
-    }
-}
-
-/// The input of one control tick: what the robot senses now, and how long the tick lasts.
-/// (De)serializable with the `serde` feature for `NEEDS, COLOURS ≤ 32`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(bound(
-        serialize = "[f32; NEEDS]: serde::Serialize, [f32; COLOURS]: serde::Serialize",
-        deserialize = "[f32; NEEDS]: serde::Deserialize<'de>, [f32; COLOURS]: serde::Deserialize<'de>"
-    ))
-)]
-pub struct TickInput<const NEEDS: usize, const COLOURS: usize> {
-    /// Raw internal sensor values, one per need (charge, temperature, ...), in the decision
-    /// maker's need order.
-    pub internal: [f32; NEEDS],
-    /// The colour reading, one value per channel (`[r, g, b]`), measured where the robot is
-    /// now.
-    pub colour: [f32; COLOURS],
-    /// The nearest obstacle, if the proximity sensors see one.
-    pub obstacle: Option<Obstacle>,
-    /// The needs the environment reports as being met now; `None` lets the controller infer
-    /// it from the sensor values (see the [module docs](self#how-the-controller-knows-a-need-is-being-met)).
-    pub met: Option<NeedSet>,
-    /// Length of this control tick; each decision step gets `dt / decision_steps`.
-    pub dt: Duration,
-}
-
-impl<const NEEDS: usize, const COLOURS: usize> TickInput<NEEDS, COLOURS> {
-    /// An input with no obstacle and `met` inferred.
-    pub const fn new(internal: [f32; NEEDS], colour: [f32; COLOURS], dt: Duration) -> Self {
-        TickInput {
-            internal,
-            colour,
-            obstacle: None,
-            met: None,
-            dt,
-        }
-    }
-}
-
-/// What the robot did in a tick, besides moving.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub enum Behaviour {
-    /// Chromotaxis (or wandering, or wall avoidance) in this phase.
-    Moving(Phase),
-    /// Stopped while a need is being met; `remaining` ticks of the dwell are left after this
-    /// one.
-    Dwelling {
-        /// Ticks of the dwell left after this one.
-        remaining: u32,
-    },
-}
-
-/// The observable record of one control tick. (De)serializable with the `serde` feature
-/// for `NEEDS, COLOURS ≤ 32`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(bound(
-        serialize = "[f32; NEEDS]: serde::Serialize, [i8; NEEDS]: serde::Serialize, [i8; COLOURS]: serde::Serialize, [bool; COLOURS]: serde::Serialize",
-        deserialize = "[f32; NEEDS]: serde::Deserialize<'de>, [i8; NEEDS]: serde::Deserialize<'de>, [i8; COLOURS]: serde::Deserialize<'de>, [bool; COLOURS]: serde::Deserialize<'de>"
-    ))
-)]
-pub struct TickRecord<const NEEDS: usize, const COLOURS: usize> {
-    /// Index of this tick, from 0.
-    pub tick: u64,
-    /// The urgency of each need passed to the decision maker.
-    pub urgencies: [f32; NEEDS],
-    /// The needs active after the tick's last decision step.
-    pub active: NeedSet,
-    /// The signed cue given to the image (`+1` approach, `−1` avoid, `0` inactive).
-    pub cue: [i8; NEEDS],
-    /// The image's answer per colour (`+1` seek, `−1` flee, `0` neither).
-    pub recalled: [i8; COLOURS],
-    /// The target chosen by priority.
-    pub goal: Goal,
-    /// The needs being met (given or inferred).
-    pub met: NeedSet,
-    /// Moving or dwelling.
-    pub behaviour: Behaviour,
-    /// The command sent to the actuator.
-    pub command: Command,
-    /// The needs whose internal event was learned this tick (empty if nothing was learned).
-    pub learned_needs: NeedSet,
-    /// The colours they were associated with this tick.
-    pub learned_colours: [bool; COLOURS],
-    /// The needs whose stale association was forgotten this tick (see the
-    /// [module docs](self#forgetting)); always empty with `forget_after: None`.
-    #[cfg_attr(feature = "serde", serde(default))]
-    pub forgot: NeedSet,
-}
-
-/// The most decision steps per control tick ([`ControllerConfig::decision_steps`]) that
-/// [`CogsisController::new`] accepts: 10,000.
-///
-/// Every tick runs all of them, so this bounds a tick's work: unbounded, `u32::MAX` steps
-/// would make one tick run for hours. The bound is generous: 5,000 times the published
-/// schedule's 2 and 1,000 times the finest schedule the simulator's sweeps study (10 per
-/// 0.45 s tick); at the paper's tick it gives steps of 45 µs, far finer than the flock's
-/// motion needs. The paper's 15-agent flock takes about 10 ms of one core for 10,000 steps;
-/// a step's cost grows with the flock's size and with the decision maker (an ensemble steps
-/// every member), so the tick's time is the bound times the cost of one step.
-pub const MAX_DECISION_STEPS: u32 = 10_000;
+pub use config::{
+    ControllerConfig, ForgetRule, LearningConfig, MAX_DECISION_STEPS, NeedConfig, Polarity,
+};
+pub use tick::{Behaviour, TickInput, TickRecord};
 
 /// The CogSis controller (see the [module docs](self)).
 ///
@@ -993,12 +747,5 @@ where
         self.improving = NeedSet::EMPTY;
         self.dwell_left = 0;
         self.ticks = 0;
-    }
-}
-
-impl<const NEEDS: usize, const COLOURS: usize> TickRecord<NEEDS, COLOURS> {
-    /// The motion of this tick, `None` while dwelling.
-    pub const fn motion(&self) -> Option<Motion> {
-        self.command.motion()
     }
 }
