@@ -320,6 +320,37 @@ pub fn bootstrap_a(x: &[f64], y: &[f64], settings: Bootstrap) -> Result<[f64; 2]
     ])
 }
 
+/// How two samples differ, as every experiment reports it: the Mann-Whitney p, Vargha and
+/// Delaney's A and A's bootstrap interval (the default resamples and level, seeded).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Effect {
+    /// The Mann-Whitney test (its two-sided p and how it was computed).
+    pub mann_whitney: MannWhitney,
+    /// A: the chance that a value of the first sample exceeds one of the second.
+    pub a: f64,
+    /// A's 95 % bootstrap interval.
+    pub a_ci95: [f64; 2],
+}
+
+/// [`Effect`] of `x` against `y`, the bootstrap seeded with `seed`.
+///
+/// # Errors
+/// As [`mann_whitney`], [`vargha_delaney_a`] and [`bootstrap_a`].
+pub fn effect(x: &[f64], y: &[f64], seed: u64) -> Result<Effect, StatsError> {
+    Ok(Effect {
+        mann_whitney: mann_whitney(x, y)?,
+        a: vargha_delaney_a(x, y)?,
+        a_ci95: bootstrap_a(
+            x,
+            y,
+            Bootstrap {
+                seed,
+                ..Bootstrap::default()
+            },
+        )?,
+    })
+}
+
 /// The median of `values` (mean of the two middle values for an even count); NaN when empty.
 pub fn median(values: &[f64]) -> f64 {
     let mut v: Vec<f64> = values.to_vec();

@@ -9,7 +9,7 @@ use crate::experiments::{Model, Options, Replayed, cause_name, recording, split_
 use crate::models::intended::world::World;
 use crate::models::{Arm, Recording, RunResult, intended, published};
 use crate::seed::replicate_seed;
-use crate::stats::{self, Bootstrap};
+use crate::stats;
 
 /// The paper's figures for a setup (published simulation): replicates per arm, p and A.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -233,21 +233,14 @@ fn pair_stats(arms: &Arms, seed: u64) -> Result<Vec<PairStats>, SimError> {
     let mut pairs = Vec::new();
     for (i, (xa, x)) in list.iter().enumerate() {
         for (ya, y) in &list[i + 1..] {
-            let (xs, ys) = (&x.survival_minutes, &y.survival_minutes);
+            let e = stats::effect(&x.survival_minutes, &y.survival_minutes, seed)?;
             pairs.push(PairStats {
                 x: xa.name().into(),
                 y: ya.name().into(),
-                p: stats::mann_whitney(xs, ys)?.p,
+                p: e.mann_whitney.p,
                 p_holm: 0.0,
-                a: stats::vargha_delaney_a(xs, ys)?,
-                a_ci95: stats::bootstrap_a(
-                    xs,
-                    ys,
-                    Bootstrap {
-                        seed,
-                        ..Bootstrap::default()
-                    },
-                )?,
+                a: e.a,
+                a_ci95: e.a_ci95,
             });
         }
     }
@@ -368,16 +361,7 @@ pub fn compare_with(
         threshold: thr,
         ..
     } = &all;
-    let mw = stats::mann_whitney(&cdm.survival_minutes, &thr.survival_minutes)?;
-    let a = stats::vargha_delaney_a(&cdm.survival_minutes, &thr.survival_minutes)?;
-    let ci = stats::bootstrap_a(
-        &cdm.survival_minutes,
-        &thr.survival_minutes,
-        Bootstrap {
-            seed: opts.seed,
-            ..Bootstrap::default()
-        },
-    )?;
+    let effect = stats::effect(&cdm.survival_minutes, &thr.survival_minutes, opts.seed)?;
     let (cap_ticks, tick_seconds, cap_seconds) = match model {
         Model::Intended => (
             config.timing.cap_ticks(),
@@ -397,9 +381,9 @@ pub fn compare_with(
         cap_minutes: cap_seconds / 60.0,
         cap_ticks,
         tick_seconds,
-        mann_whitney_p: mw.p,
-        vargha_delaney_a: a,
-        a_ci95: ci,
+        mann_whitney_p: effect.mann_whitney.p,
+        vargha_delaney_a: effect.a,
+        a_ci95: effect.a_ci95,
         paper: PaperFigures::of(config.setup),
         pairs,
         arms: all,
@@ -427,6 +411,6 @@ pub fn compare_with(
         rows,
         recorded,
         replays,
-        method: mw.method,
+        method: effect.mann_whitney.method,
     })
 }

@@ -32,7 +32,7 @@ use crate::models::intended::run::{RunSpec, run, start_pose};
 use crate::models::intended::world::World;
 use crate::models::{Arm, RunResult};
 use crate::seed::{flock_seed, replicate_seed};
-use crate::stats::{self, Bootstrap};
+use crate::stats;
 
 /// When the charger moves, seconds.
 pub const MOVE_AT: f64 = 300.0;
@@ -310,19 +310,13 @@ pub(crate) fn relocation(
         }
         let without = &survival[0];
         for (memory, with) in Memory::ALL.into_iter().zip(&survival).skip(1) {
+            let e = stats::effect(with, without, opts.seed)?;
             effects.push(CopingEffect {
                 arm: arm.name().into(),
                 memory,
-                p: stats::mann_whitney(with, without)?.p,
-                a: stats::vargha_delaney_a(with, without)?,
-                a_ci95: stats::bootstrap_a(
-                    with,
-                    without,
-                    Bootstrap {
-                        seed: opts.seed,
-                        ..Bootstrap::default()
-                    },
-                )?,
+                p: e.mann_whitney.p,
+                a: e.a,
+                a_ci95: e.a_ci95,
             });
         }
     }

@@ -26,7 +26,7 @@ use crate::models::intended::swarm::{
 };
 use crate::models::intended::world::World;
 use crate::seed::{flock_seed, replicate_seed};
-use crate::stats::{self, Bootstrap};
+use crate::stats;
 
 /// Robots per arena unless the configuration sets more than one.
 pub const DEFAULT_ROBOTS: u32 = 8;
@@ -300,18 +300,12 @@ pub(crate) fn sharing(
     let mut effects = Vec::new();
     for (measure, v) in [("survival", &survival), ("knows_charger", &know)] {
         let (off, on) = (&v[0], &v[1]);
+        let e = stats::effect(on, off, opts.seed)?;
         effects.push(SharingEffect {
             measure: measure.into(),
-            p: stats::mann_whitney(on, off)?.p,
-            a: stats::vargha_delaney_a(on, off)?,
-            a_ci95: stats::bootstrap_a(
-                on,
-                off,
-                Bootstrap {
-                    seed: opts.seed,
-                    ..Bootstrap::default()
-                },
-            )?,
+            p: e.mann_whitney.p,
+            a: e.a,
+            a_ci95: e.a_ci95,
         });
     }
     let [_, on] = configs;
