@@ -50,6 +50,17 @@ fn trained_threshold_arm(config: ControllerConfig<2, 3>) -> paper::ThresholdCont
     .unwrap()
 }
 
+/// The conflict setup's threshold arm with the paper's conflict associations and `config`.
+fn trained_conflict_arm(config: ControllerConfig<2, 3>) -> paper::ThresholdController<Recording> {
+    CogsisController::new(
+        paper::conflict_threshold(),
+        paper::memory(Some(&paper::CONFLICT_ASSOCIATIONS)).unwrap(),
+        Recording::default(),
+        config,
+    )
+    .unwrap()
+}
+
 /// Warm enough (warmth inactive), charge `charge` (active below 2.5), in blue light `blue`.
 fn at_blue(charge: f32, blue: f32) -> TickInput<2, 3> {
     TickInput::new([22.0, charge], [0.0, 0.0, blue], TICK)
@@ -334,13 +345,7 @@ fn an_avoided_need_forgets_a_colour_that_no_longer_raises_it() {
     let mut config = paper::conflict_threshold_config();
     config.learning.enabled = true;
     config.learning.forget_after = Some(3);
-    let mut ctl = CogsisController::new(
-        paper::conflict_threshold(),
-        paper::memory(Some(&paper::CONFLICT_ASSOCIATIONS)).unwrap(),
-        Recording::default(),
-        config,
-    )
-    .unwrap();
+    let mut ctl = trained_conflict_arm(config);
     let hot_in_red = TickInput::new([30.0, 9.0], [50.0, 0.0, 0.0], TICK);
     assert_eq!(ctl.tick(&hot_in_red).unwrap().goal, Goal::Flee(0));
     ctl.tick(&hot_in_red).unwrap();
@@ -909,13 +914,7 @@ fn sought_forgets_the_colour_an_avoided_need_flees() {
     config.learning.enabled = true;
     config.learning.forget_after = Some(3);
     config.learning.forget_rule = ForgetRule::Sought;
-    let mut ctl = CogsisController::new(
-        paper::conflict_threshold(),
-        paper::memory(Some(&paper::CONFLICT_ASSOCIATIONS)).unwrap(),
-        Recording::default(),
-        config,
-    )
-    .unwrap();
+    let mut ctl = trained_conflict_arm(config);
     let hot_in_red = TickInput::new([30.0, 9.0], [50.0, 0.0, 0.0], TICK);
     assert_eq!(ctl.tick(&hot_in_red).unwrap().goal, Goal::Flee(0));
     assert_eq!(ctl.stale_ticks(), &[1, 0]);
